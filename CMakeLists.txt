@@ -1,0 +1,131 @@
+# tsunamix: SPH + deal.II shallow-water toolkit for dam-break / tsunami-like waves.
+cmake_minimum_required(VERSION 3.20)
+project(tsunamix VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TSUNAMIX_NATIVE "Compile the hot code for this CPU (-march=native)" ON)
+option(TSUNAMIX_TESTS "Build the test suite" ON)
+option(TSUNAMIX_BENCH "Build the benchmarks" ON)
+option(TSUNAMIX_WITH_SWE "Build the deal.II shallow-water solver" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# ---- deal.II with the features tsunamix relies on --------------------------
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR} /usr/share/cmake/deal.II)
+if(NOT TARGET ${DEAL_II_TARGET_RELEASE})
+  include(${DEAL_II_TARGET_CONFIG})
+endif()
+foreach(feature MPI P4EST HDF5 CGAL TRILINOS)
+  if(NOT DEAL_II_WITH_${feature})
+    message(FATAL_ERROR "tsunamix needs deal.II configured with ${feature} "
+      "(DEAL_II_WITH_${feature}=OFF in ${deal.II_DIR}). Install Debian's libdeal.ii-dev "
+      "or rebuild deal.II with -DDEAL_II_WITH_${feature}=ON.")
+  endif()
+endforeach()
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+set(HDF5_PREFER_PARALLEL ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(WARNING "HDF5 is not the MPI-parallel build: install libhdf5-openmpi-dev")
+endif()
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(Zoltan REQUIRED HINTS /usr/lib/x86_64-linux-gnu/cmake/Zoltan)
+
+# deal.II's own setup macro uses the plain target_link_libraries signature;
+# this keyword-style equivalent links the release library with its flags
+# (without -g, which only slows the build down).
+function(tsunamix_use_dealii target)
+  target_include_directories(${target} SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
+  target_link_libraries(${target} PUBLIC ${DEAL_II_TARGET_RELEASE})
+  separate_arguments(_flags UNIX_COMMAND "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_RELEASE}")
+  list(REMOVE_ITEM _flags -g -pedantic -Wsynth)
+  list(FILTER _flags EXCLUDE REGEX "^-ffile-prefix-map")
+  target_compile_options(${target} PRIVATE ${_flags})
+  get_target_property(_type ${target} TYPE)
+  if(_type STREQUAL "EXECUTABLE")
+    separate_arguments(_lflags UNIX_COMMAND "${DEAL_II_LINKER_FLAGS}")
+    target_link_options(${target} PRIVATE ${_lflags})
+  endif()
+endfunction()
+
+# ---- version string (git describe) -----------------------------------------
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TSUNAMIX_GIT_VERSION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TSUNAMIX_GIT_VERSION)
+  set(TSUNAMIX_GIT_VERSION "${PROJECT_VERSION}")
+endif()
+
+# Flags for our own hot code (no deal.II headers there).
+set(TSUNAMIX_HOT_FLAGS -O3 -fno-math-errno -Wall -Wextra)
+if(TSUNAMIX_NATIVE)
+  list(APPEND TSUNAMIX_HOT_FLAGS -march=native)
+endif()
+
+# ---- libraries -------------------------------------------------------------
+# common/: plain C++ shared by every solver (parameters as structs, analytic
+# solutions, probes post-processing, output helpers). No deal.II.
+file(GLOB TSUNAMIX_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/*.cc)
+add_library(tsunamix_common STATIC ${TSUNAMIX_COMMON_SOURCES})
+target_include_directories(tsunamix_common PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_options(tsunamix_common PRIVATE ${TSUNAMIX_HOT_FLAGS})
+target_link_libraries(tsunamix_common PUBLIC nlohmann_json::nlohmann_json MPI::MPI_CXX
+  HDF5::HDF5 OpenMP::OpenMP_CXX)
+target_compile_definitions(tsunamix_common PUBLIC TSUNAMIX_VERSION="${TSUNAMIX_GIT_VERSION}")
+
+# sph/: the SPH solver. No deal.II headers: fast to build, free to optimise.
+file(GLOB TSUNAMIX_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sph/*.cc)
+add_library(tsunamix_sph STATIC ${TSUNAMIX_SPH_SOURCES})
+target_compile_options(tsunamix_sph PRIVATE ${TSUNAMIX_HOT_FLAGS})
+target_link_libraries(tsunamix_sph PUBLIC tsunamix_common OpenMP::OpenMP_CXX)
+
+# swe/: the deal.II shallow-water solver.
+file(GLOB TSUNAMIX_SWE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/swe/*.cc)
+if(TSUNAMIX_SWE_SOURCES AND TSUNAMIX_WITH_SWE)
+  add_library(tsunamix_swe STATIC ${TSUNAMIX_SWE_SOURCES})
+  target_link_libraries(tsunamix_swe PUBLIC tsunamix_common)
+  tsunamix_use_dealii(tsunamix_swe)
+  target_compile_options(tsunamix_swe PRIVATE -Wno-deprecated-declarations)
+endif()
+
+# app/: command line, deal.II ParameterHandler, run driver, output directory.
+file(GLOB TSUNAMIX_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc
+  ${CMAKE_SOURCE_DIR}/coupling/*.cc)
+list(REMOVE_ITEM TSUNAMIX_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cc)
+add_library(tsunamix_app STATIC ${TSUNAMIX_APP_SOURCES})
+target_link_libraries(tsunamix_app PUBLIC tsunamix_sph tsunamix_common CLI11::CLI11)
+if(TARGET tsunamix_swe)
+  target_link_libraries(tsunamix_app PUBLIC tsunamix_swe)
+  target_compile_definitions(tsunamix_app PUBLIC TSUNAMIX_HAVE_SWE=1)
+endif()
+tsunamix_use_dealii(tsunamix_app)
+
+add_executable(tsunamix app/main.cc)
+target_link_libraries(tsunamix PRIVATE tsunamix_app)
+tsunamix_use_dealii(tsunamix)
+
+# ---- tests and benchmarks --------------------------------------------------
+if(TSUNAMIX_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TSUNAMIX_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

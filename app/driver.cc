@@ -1,0 +1,690 @@
+#include "app/driver.h"
+
+#include <deal.II/base/revision.h>
+#include <deal.II/base/config.h>
+
+#include <hdf5.h>
+#include <mpi.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/parameters.h"
+#include "common/binary_io.h"
+#include "common/errors.h"
+#include "common/solver.h"
+#include "sph/sph_solver.h"
+
+#if defined(TSUNAMIX_HAVE_SWE) && __has_include("swe/swe_solver.h")
+#  include "swe/swe_solver.h"
+#  define TSUNAMIX_SWE_AVAILABLE 1
+#endif
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace tsunamix
+{
+  namespace
+  {
+    volatile std::sig_atomic_t stop_requested = 0;
+    void on_signal(int) { stop_requested = 1; }
+
+    double wall_clock()
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+    }
+
+    /// Everything printed goes to stdout (rank 0) and to log.txt.
+    class Log
+    {
+    public:
+      Log(const std::string &path, const bool root, const bool append)
+        : root(root)
+      {
+        if (root)
+          file.open(path, append ? std::ios::app : std::ios::trunc);
+      }
+      void line(const std::string &s)
+      {
+        if (!root)
+          return;
+        if (progress_shown)
+          {
+            std::cout << "\n";
+            progress_shown = false;
+          }
+        std::cout << s << std::endl;
+        file << s << std::endl;
+      }
+      void progress(const std::string &s, const bool to_file)
+      {
+        if (!root)
+          return;
+        if (isatty(STDOUT_FILENO))
+          {
+            std::cout << "\r" << s << "\033[K" << std::flush;
+            progress_shown = true;
+          }
+        else if (to_file)
+          std::cout << s << std::endl;
+        if (to_file)
+          file << s << std::endl;
+      }
+      void finish_progress()
+      {
+        if (root && progress_shown)
+          std::cout << "\n";
+        progress_shown = false;
+      }
+
+    private:
+      bool          root;
+      bool          progress_shown = false;
+      std::ofstream file;
+    };
+
+    std::string format_seconds(double s)
+    {
+      if (!std::isfinite(s) || s < 0)
+        return "?";
+      std::ostringstream o;
+      const long        n = std::lround(s);
+      if (n >= 3600)
+        o << n / 3600 << "h" << std::setw(2) << std::setfill('0') << (n % 3600) / 60 << "m";
+      else if (n >= 60)
+        o << n / 60 << "m" << std::setw(2) << std::setfill('0') << n % 60 << "s";
+      else
+        o << n << "s";
+      return o.str();
+    }
+
+    /// A CSV file that rank 0 appends to; its byte size is checkpointed so a
+    /// resumed run truncates it back and ends exactly as an uninterrupted one.
+    class CsvFile
+    {
+    public:
+      void open(const std::string &p, const std::string &header, const bool root,
+                const std::int64_t resume_size)
+      {
+        path = p;
+        if (!root)
+          return;
+        if (resume_size >= 0)
+          {
+            if (fs::exists(path))
+              fs::resize_file(path, static_cast<std::uintmax_t>(resume_size));
+            out.open(path, std::ios::app);
+          }
+        else
+          {
+            out.open(path, std::ios::trunc);
+            out << header << "\n";
+          }
+        out << std::setprecision(10);
+        active = true;
+      }
+      std::ofstream &stream() { return out; }
+      std::int64_t size()
+      {
+        if (!active)
+          return -1;
+        out.flush();
+        return static_cast<std::int64_t>(fs::file_size(path));
+      }
+      bool is_open() const { return active; }
+
+    private:
+      std::string   path;
+      std::ofstream out;
+      bool          active = false;
+    };
+
+    struct GaugeState
+    {
+      bool   arrived = false;
+      double arrival = std::numeric_limits<double>::quiet_NaN();
+      double h_prev  = 0, t_prev = 0;
+    };
+
+    /// Driver state saved with the solver in checkpoint/state.bin.
+    struct DriverState
+    {
+      std::uint64_t           steps = 0;
+      std::uint64_t           n_gauge_samples = 0, n_velocity_samples = 0, n_field_samples = 0;
+      std::vector<GaugeState> gauges;
+      bool                    profile_written = false;
+      double                  profile_time    = std::numeric_limits<double>::quiet_NaN();
+      double                  loop_wall_seconds = 0;
+      std::map<std::string, std::int64_t> file_sizes;
+      double                  min_dt = std::numeric_limits<double>::max(), max_dt = 0;
+
+      json to_json() const
+      {
+        json g = json::array();
+        for (const auto &s : gauges)
+          g.push_back({s.arrived, s.arrived ? s.arrival : 0.0, s.h_prev, s.t_prev});
+        return {{"steps", steps},
+                {"n_gauge_samples", n_gauge_samples},
+                {"n_velocity_samples", n_velocity_samples},
+                {"n_field_samples", n_field_samples},
+                {"gauges", g},
+                {"profile_written", profile_written},
+                {"profile_time", profile_written ? profile_time : 0.0},
+                {"loop_wall_seconds", loop_wall_seconds},
+                {"file_sizes", file_sizes},
+                {"min_dt", min_dt},
+                {"max_dt", max_dt}};
+      }
+      void from_json(const json &j)
+      {
+        steps              = j.at("steps");
+        n_gauge_samples    = j.at("n_gauge_samples");
+        n_velocity_samples = j.at("n_velocity_samples");
+        n_field_samples    = j.at("n_field_samples");
+        gauges.clear();
+        for (const auto &g : j.at("gauges"))
+          {
+            GaugeState s;
+            s.arrived = g[0];
+            s.arrival = s.arrived ? g[1].get<double>() : std::numeric_limits<double>::quiet_NaN();
+            s.h_prev  = g[2];
+            s.t_prev  = g[3];
+            gauges.push_back(s);
+          }
+        profile_written   = j.at("profile_written");
+        profile_time      = profile_written ? j.at("profile_time").get<double>() :
+                                              std::numeric_limits<double>::quiet_NaN();
+        loop_wall_seconds = j.at("loop_wall_seconds");
+        file_sizes        = j.at("file_sizes").get<std::map<std::string, std::int64_t>>();
+        min_dt            = j.at("min_dt");
+        max_dt            = j.at("max_dt");
+      }
+    };
+
+    std::uint64_t fnv1a(const std::string &s)
+    {
+      std::uint64_t h = 1469598103934665603ull;
+      for (const unsigned char c : s)
+        {
+          h ^= c;
+          h *= 1099511628211ull;
+        }
+      return h;
+    }
+
+    constexpr std::uint64_t checkpoint_magic = 0x5453554e414d4958ull; // "TSUNAMIX"
+
+    /// Atomic checkpoint: write state.bin.tmp, flush, rename over state.bin.
+    void write_checkpoint(const fs::path &dir, const DriverState &state, const Solver &solver)
+    {
+      fs::create_directories(dir);
+      std::ostringstream payload;
+      const std::string  header = state.to_json().dump();
+      binary::put(payload, std::uint64_t(header.size()));
+      payload << header;
+      solver.save_checkpoint(payload);
+      const std::string data = payload.str();
+      const fs::path    tmp  = dir / "state.bin.tmp";
+      {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        binary::put(out, checkpoint_magic);
+        binary::put(out, std::uint64_t(data.size()));
+        binary::put(out, fnv1a(data));
+        out << data;
+        out.flush();
+        if (!out)
+          throw std::runtime_error("cannot write checkpoint " + tmp.string());
+      }
+      fs::rename(tmp, dir / "state.bin");
+    }
+
+    void read_checkpoint(const fs::path &dir, DriverState &state, Solver &solver)
+    {
+      const fs::path file = dir / "state.bin";
+      if (!fs::is_regular_file(file))
+        throw InputError("--resume " + dir.string() + ": no checkpoint there (missing " +
+                         file.string() + ")");
+      std::ifstream in(file, std::ios::binary);
+      std::uint64_t magic = 0, size = 0, hash = 0;
+      binary::get(in, magic);
+      binary::get(in, size);
+      binary::get(in, hash);
+      if (magic != checkpoint_magic)
+        throw InputError("--resume: " + file.string() + " is not a tsunamix checkpoint");
+      std::string data(size, '\0');
+      in.read(data.data(), static_cast<std::streamsize>(size));
+      if (!in || fnv1a(data) != hash)
+        throw InputError("--resume: checkpoint " + file.string() +
+                         " is corrupt (truncated or checksum mismatch)");
+      std::istringstream payload(data);
+      std::uint64_t      header_size = 0;
+      binary::get(payload, header_size);
+      std::string header(header_size, '\0');
+      payload.read(header.data(), static_cast<std::streamsize>(header_size));
+      try
+        {
+          state.from_json(json::parse(header));
+        }
+      catch (const json::exception &e)
+        {
+          throw InputError("--resume: corrupt checkpoint header: " + std::string(e.what()));
+        }
+      solver.load_checkpoint(payload);
+    }
+
+    std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int n_ranks)
+    {
+      if (prm.mode == "sph")
+        {
+          if (n_ranks > 1)
+            throw InputError("Mode = sph runs on one MPI rank in this version (it is "
+                             "thread-parallel inside the rank); start it without mpirun or "
+                             "with -np 1");
+          return sph::make_solver(prm);
+        }
+      if (prm.mode == "swe")
+        {
+#ifdef TSUNAMIX_SWE_AVAILABLE
+          return swe::make_solver(prm, MPI_COMM_WORLD);
+#else
+          throw InputError("Mode = swe: this build has no shallow-water solver yet");
+#endif
+        }
+      throw InputError("Mode = " + prm.mode + ": coupled mode is not available in this version "
+                       "(allowed now: sph, swe)");
+    }
+
+    json null_or(const double v)
+    {
+      return std::isfinite(v) ? json(v) : json(nullptr);
+    }
+  } // namespace
+
+  int run_case(const RunOptions &opt)
+  {
+    int rank = 0, n_ranks = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &n_ranks);
+    const bool root = rank == 0;
+
+    // ---- parameters and output directory ---------------------------------
+    const bool resuming = !opt.resume.empty();
+    fs::path   out_dir;
+    RunParameters prm;
+    if (resuming)
+      {
+        fs::path ck = fs::path(opt.resume);
+        if (ck.filename() != "checkpoint")
+          ck /= "checkpoint";
+        out_dir = ck.parent_path();
+        if (out_dir.empty())
+          out_dir = ".";
+        if (!fs::is_regular_file(out_dir / "run.prm"))
+          throw InputError("--resume " + opt.resume + ": " + (out_dir / "run.prm").string() +
+                           " is missing (not a tsunamix output directory)");
+        prm = read_parameters((out_dir / "run.prm").string(), opt.overrides);
+      }
+    else
+      {
+        prm = read_parameters(opt.case_file, opt.overrides);
+        out_dir = opt.output_directory.empty() ? fs::path(prm.output.directory) :
+                                                 fs::path(opt.output_directory);
+        int refuse = 0;
+        if (root && fs::exists(out_dir))
+          {
+            if (!fs::is_directory(out_dir))
+              refuse = 2;
+            else if (!fs::is_empty(out_dir))
+              refuse = opt.overwrite ? 0 : 1;
+          }
+        MPI_Bcast(&refuse, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        if (refuse == 1)
+          throw InputError("output directory '" + out_dir.string() +
+                           "' exists and is not empty: nothing was written; choose another "
+                           "with -o, or pass --overwrite to replace it");
+        if (refuse == 2)
+          throw InputError("output path '" + out_dir.string() + "' exists and is not a directory");
+        if (root)
+          {
+            if (opt.overwrite && fs::exists(out_dir))
+              for (const auto &e : fs::directory_iterator(out_dir))
+                fs::remove_all(e.path());
+            fs::create_directories(out_dir / "fields");
+            std::ofstream(out_dir / "run.prm") << prm.effective_prm;
+          }
+        MPI_Barrier(MPI_COMM_WORLD);
+      }
+    const fs::path fields_dir = out_dir / "fields";
+    const fs::path ckpt_dir   = out_dir / "checkpoint";
+
+    Log log((out_dir / "log.txt").string(), root, resuming);
+    {
+      std::ostringstream s;
+      s << "tsunamix " << TSUNAMIX_VERSION << " | deal.II " << DEAL_II_PACKAGE_VERSION
+        << " | HDF5 " << H5_VERS_MAJOR << "." << H5_VERS_MINOR << "." << H5_VERS_RELEASE
+        << " | MPI ranks " << n_ranks << " | threads per rank " << omp_get_max_threads();
+      log.line(s.str());
+      log.line(std::string(resuming ? "resuming " : "case ") +
+               (resuming ? opt.resume : (opt.case_file.empty() ? "(defaults)" : opt.case_file)) +
+               " | mode " + prm.mode + " | dimension " + std::to_string(prm.dimension) +
+               " | end time " + std::to_string(prm.end_time) + " s | output " + out_dir.string());
+    }
+
+    auto solver = make_solver(prm, n_ranks);
+    if (prm.sph.threads > 0)
+      omp_set_num_threads(prm.sph.threads);
+
+    const auto  &G       = prm.gauges;
+    const double h0      = prm.dam_break.still_water_depth;
+    const double thresh  = h0 + G.arrival_threshold;
+    DriverState  state;
+    state.gauges.resize(G.names.size());
+
+    const double t_setup = wall_clock();
+    if (resuming)
+      read_checkpoint(out_dir / "checkpoint", state, *solver);
+    else
+      solver->prepare();
+    const double setup_seconds = wall_clock() - t_setup;
+    {
+      const json sz = solver->sizes();
+      log.line("set-up " + std::to_string(setup_seconds) + " s | " + sz.dump());
+    }
+
+    // ---- output files -----------------------------------------------------
+    auto resume_size = [&](const std::string &name) -> std::int64_t {
+      if (!resuming)
+        return -1;
+      const auto it = state.file_sizes.find(name);
+      return it == state.file_sizes.end() ? 0 : it->second;
+    };
+    CsvFile gauges_csv, front_csv;
+    {
+      std::string header = "t";
+      for (const auto &n : G.names)
+        header += "," + n;
+      gauges_csv.open((out_dir / "gauges.csv").string(), header, root, resume_size("gauges.csv"));
+      front_csv.open((out_dir / "front.csv").string(), "t,x_front", root,
+                     resume_size("front.csv"));
+    }
+    const bool             velocity_on = G.velocity_interval > 0 && prm.mode != "swe";
+    std::vector<CsvFile>   velocity_csv(G.names.size());
+    if (velocity_on)
+      for (std::size_t g = 0; g < G.names.size(); ++g)
+        velocity_csv[g].open((out_dir / ("velocity_" + G.names[g] + ".csv")).string(), "t,z,u",
+                             root, resume_size("velocity_" + G.names[g] + ".csv"));
+
+    const double probe_dx =
+      prm.mode == "swe" ? prm.swe.cell_size : prm.sph.particle_spacing;
+    auto write_profile = [&](const double t) {
+      const double        x0 = -prm.dam_break.reservoir_length, x1 = prm.dam_break.channel_length;
+      const double        dxp = std::max(probe_dx, (x1 - x0) / 20000.0);
+      std::vector<double> xs;
+      for (double x = x0 + 0.5 * dxp; x < x1; x += dxp)
+        xs.push_back(x);
+      const auto h = solver->depths(xs);
+      if (root)
+        {
+          std::ofstream p(out_dir / "profile.csv");
+          p << "x,h\n" << std::setprecision(10);
+          for (std::size_t k = 0; k < xs.size(); ++k)
+            p << xs[k] << "," << h[k] << "\n";
+        }
+      state.profile_written = true;
+      state.profile_time    = t;
+    };
+
+    auto sample_gauges = [&](const double t) {
+      const auto h = solver->depths(G.positions);
+      const double xf = solver->front_position();
+      if (root)
+        {
+          auto &o = gauges_csv.stream();
+          o << t;
+          for (const double v : h)
+            o << "," << v;
+          o << "\n";
+          front_csv.stream() << t << "," << xf << "\n";
+        }
+      for (std::size_t g = 0; g < h.size(); ++g)
+        {
+          auto &s = state.gauges[g];
+          if (!s.arrived && h[g] > thresh && state.n_gauge_samples > 0)
+            {
+              s.arrived = true;
+              // linear interpolation between the last sample below and this one
+              const double w = (thresh - s.h_prev) / std::max(h[g] - s.h_prev, 1e-300);
+              s.arrival      = s.t_prev + std::clamp(w, 0.0, 1.0) * (t - s.t_prev);
+            }
+          s.h_prev = h[g];
+          s.t_prev = t;
+        }
+      ++state.n_gauge_samples;
+      if (!state.profile_written && !G.names.empty() && state.gauges.back().arrived)
+        write_profile(t);
+    };
+
+    auto sample_velocity = [&](const double t) {
+      if (velocity_on)
+        for (std::size_t g = 0; g < G.names.size(); ++g)
+          {
+            const auto prof = solver->velocity_profile(G.positions[g]);
+            if (root)
+              for (const auto &zu : prof)
+                velocity_csv[g].stream() << t << "," << zu[0] << "," << zu[1] << "\n";
+          }
+      ++state.n_velocity_samples;
+    };
+
+    auto sample_fields = [&]() {
+      if (prm.output.field_interval > 0)
+        solver->write_fields(fields_dir.string());
+      ++state.n_field_samples;
+    };
+
+    auto record_sizes = [&]() {
+      state.file_sizes["gauges.csv"] = gauges_csv.size();
+      state.file_sizes["front.csv"]  = front_csv.size();
+      if (velocity_on)
+        for (std::size_t g = 0; g < G.names.size(); ++g)
+          state.file_sizes["velocity_" + G.names[g] + ".csv"] = velocity_csv[g].size();
+    };
+
+    auto checkpoint = [&]() {
+      record_sizes();
+      if (root || prm.mode == "swe")
+        {
+          // each rank of a distributed solver writes its own part under rank 0's name
+          // only when the solver is replicated; SPH is single-rank here.
+          if (root)
+            write_checkpoint(ckpt_dir, state, *solver);
+        }
+    };
+
+    if (!resuming)
+      {
+        sample_gauges(solver->time());
+        sample_velocity(solver->time());
+        sample_fields();
+      }
+
+    std::signal(SIGTERM, on_signal);
+    std::signal(SIGINT, on_signal);
+
+    // ---- time loop --------------------------------------------------------
+    const double end_time  = prm.end_time;
+    const double loop_start = wall_clock() - state.loop_wall_seconds;
+    double       last_progress = 0, last_log = wall_clock(), last_checkpoint = wall_clock();
+    const auto   work_at_start = solver->work();
+    const double wall_at_start = wall_clock();
+    auto next_time = [](const std::uint64_t n, const double interval) {
+      return interval > 0 ? n * interval : std::numeric_limits<double>::infinity();
+    };
+    const double eps = 1e-12 * std::max(1.0, end_time);
+    bool         interrupted = false;
+    try
+      {
+        while (solver->time() < end_time - eps)
+          {
+            const double t  = solver->time();
+            double       dt = solver->stable_time_step();
+            if (!(dt > 1e-12) || !std::isfinite(dt))
+              throw NumericalFailure("time step collapsed to " + std::to_string(dt) +
+                                     " s (CFL collapse)");
+            const double t_gauge = next_time(state.n_gauge_samples, G.output_interval);
+            const double t_vel   = velocity_on ? next_time(state.n_velocity_samples,
+                                                           G.velocity_interval) :
+                                                 std::numeric_limits<double>::infinity();
+            const double t_field = next_time(state.n_field_samples, prm.output.field_interval);
+            const double t_event = std::min({t_gauge, t_vel, t_field, end_time});
+            if (t + dt >= t_event - eps)
+              dt = t_event - t;
+            solver->advance(dt);
+            ++state.steps;
+            state.min_dt = std::min(state.min_dt, dt);
+            state.max_dt = std::max(state.max_dt, dt);
+            const double tn = solver->time();
+            if (tn >= t_gauge - eps)
+              sample_gauges(tn);
+            if (tn >= t_vel - eps)
+              sample_velocity(tn);
+            if (tn >= t_field - eps)
+              sample_fields();
+
+            const double now = wall_clock();
+            state.loop_wall_seconds = now - loop_start;
+            if (now - last_progress > 0.5 || tn >= end_time - eps)
+              {
+                const double elapsed = now - wall_at_start;
+                const double rate =
+                  (solver->work().steps - work_at_start.steps) / std::max(elapsed, 1e-9);
+                const double sim_rate = (tn - 0) / std::max(state.loop_wall_seconds, 1e-9);
+                std::ostringstream s;
+                s << std::fixed << std::setprecision(3) << "t = " << tn << " s  ("
+                  << std::setprecision(1) << 100.0 * tn / end_time << " %)  " << std::setprecision(0)
+                  << rate << " steps/s  dt " << std::scientific << std::setprecision(2) << dt
+                  << "  ETA " << format_seconds((end_time - tn) / std::max(sim_rate, 1e-30));
+                const bool to_file = now - last_log >= 10.0;
+                if (to_file)
+                  last_log = now;
+                log.progress(s.str(), to_file);
+                last_progress = now;
+              }
+            int stop = stop_requested;
+            MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+            int want_ckpt = prm.output.checkpoint_interval > 0 &&
+                            now - last_checkpoint >= prm.output.checkpoint_interval;
+            MPI_Bcast(&want_ckpt, 1, MPI_INT, 0, MPI_COMM_WORLD);
+            if (want_ckpt || stop)
+              {
+                checkpoint();
+                last_checkpoint = now;
+              }
+            if (stop)
+              {
+                interrupted = true;
+                break;
+              }
+          }
+      }
+    catch (const NumericalFailure &e)
+      {
+        log.finish_progress();
+        std::ostringstream s;
+        s << e.what() << " at step " << state.steps + 1 << ", t = " << solver->time()
+          << " s; the last checkpoint (if any) is kept in " << ckpt_dir.string();
+        log.line("numerical failure: " + s.str());
+        throw NumericalFailure(s.str());
+      }
+    log.finish_progress();
+    if (interrupted)
+      {
+        log.line("interrupted at t = " + std::to_string(solver->time()) +
+                 " s; checkpoint written; continue with: tsunamix run --resume " +
+                 (out_dir / "checkpoint").string());
+        return 130;
+      }
+
+    if (!state.profile_written)
+      write_profile(solver->time());
+    checkpoint();
+
+    // ---- summary ------------------------------------------------------------
+    const double loop_seconds = state.loop_wall_seconds;
+    const auto  &w            = solver->work();
+    json         arrivals = json::object(), celerity = json::object();
+    for (std::size_t g = 0; g < G.names.size(); ++g)
+      arrivals[G.names[g]] = null_or(state.gauges[g].arrival);
+    for (std::size_t g = 1; g < G.names.size(); ++g)
+      {
+        const double dt_arr = state.gauges[g].arrival - state.gauges[0].arrival;
+        celerity[G.names[g]] =
+          null_or(dt_arr > 0 ? (G.positions[g] - G.positions[0]) / dt_arr :
+                               std::numeric_limits<double>::quiet_NaN());
+      }
+    const MassBalance m  = solver->mass_balance();
+    json              sz = solver->sizes();
+    json summary = {{"mode", prm.mode},
+                    {"dimension", prm.dimension},
+                    {"mpi_ranks", n_ranks},
+                    {"threads_per_rank", omp_get_max_threads()},
+                    {"end_time", solver->time()},
+                    {"particles", sz.value("particles", 0)},
+                    {"cells", sz.value("cells", 0)},
+                    {"steps", w.steps},
+                    {"wall_seconds", loop_seconds},
+                    {"setup_seconds", setup_seconds},
+                    {"particle_steps_per_second", w.particle_steps / std::max(loop_seconds, 1e-9)},
+                    {"interactions_per_second", w.interactions / std::max(loop_seconds, 1e-9)},
+                    {"cell_updates_per_second", w.cell_updates / std::max(loop_seconds, 1e-9)},
+                    {"dof_stage_updates_per_second",
+                     w.dof_stage_updates / std::max(loop_seconds, 1e-9)},
+                    {"arrival_times", arrivals},
+                    {"front_celerity", celerity},
+                    {"front_position", solver->front_position()},
+                    {"profile_time", null_or(state.profile_time)},
+                    {"time_step", {{"min", state.min_dt}, {"max", state.max_dt}}},
+                    {"mass",
+                     {{"initial", m.initial},
+                      {"final", m.current},
+                      {"outflow", m.outflow},
+                      {"inflow", m.inflow},
+                      {"relative_imbalance",
+                       (m.current + m.outflow - m.inflow - m.initial) /
+                         std::max(std::abs(m.initial), 1e-300)}}},
+                    {"sizes", sz},
+                    {"solver", solver->statistics()},
+                    {"version", TSUNAMIX_VERSION}};
+    if (root)
+      std::ofstream(out_dir / "summary.json") << summary.dump(2) << "\n";
+
+    std::ostringstream s;
+    s << std::setprecision(4) << "done: " << w.steps << " steps in " << loop_seconds << " s";
+    if (w.particle_steps > 0)
+      s << " | " << w.particle_steps / loop_seconds << " particle-steps/s | "
+        << w.interactions / loop_seconds << " interactions/s";
+    if (w.cell_updates > 0)
+      s << " | " << w.cell_updates / loop_seconds << " cell-updates/s";
+    log.line(s.str());
+    log.line("results:   " + fs::absolute(out_dir).string() +
+             " (gauges.csv, front.csv, profile.csv, summary.json)");
+    log.line("ParaView:  " + fs::absolute(fields_dir).string() +
+             (prm.mode == "sph" ? "/particles.xmf" : "/"));
+    log.line("plots:     python3 scripts/plot_run.py " + out_dir.string());
+    return 0;
+  }
+} // namespace tsunamix

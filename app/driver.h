@@ -1,0 +1,27 @@
+#pragma once
+/**
+ * @file driver.h
+ * The run driver: one time loop for every mode. It owns the output
+ * directory (CONTRACT §4), the probes' bookkeeping (gauges, arrival times,
+ * front, profile, velocity profiles), progress, checkpoints and
+ * summary.json; the solvers only answer through the Solver face.
+ */
+#include <string>
+#include <vector>
+
+#include "common/run_parameters.h"
+
+namespace tsunamix
+{
+  struct RunOptions
+  {
+    std::string              case_file;
+    std::string              output_directory; ///< -o (overrides Output/Directory)
+    std::vector<std::string> overrides;        ///< -s
+    bool                     overwrite = false;
+    std::string              resume;           ///< DIR/checkpoint
+  };
+
+  /// Run a case; returns the process exit code (throws InputError / NumericalFailure).
+  int run_case(const RunOptions &options);
+} // namespace tsunamix

@@ -1,0 +1,378 @@
+#include "app/parameters.h"
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/errors.h"
+
+namespace tsunamix
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    void declare_global_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Mode", "sph", Selection("sph|swe|coupled"),
+                        "Which solver runs: sph (particles only), swe (shallow water only), "
+                        "coupled (SWE reservoir/far field + SPH channel).");
+      prm.declare_entry("Dimension", "2", Integer(1, 3),
+                        "sph: 2 (vertical x-z plane) or 3; swe: 1 or 2 (plan view); "
+                        "coupled: the SPH's, the SWE runs in one dimension less.");
+      prm.declare_entry("End time", "10", Double(0), "Simulated time, s.");
+    }
+
+    void declare_dam_break_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Dam break");
+      prm.declare_entry("Reservoir length", "50", Double(0),
+                        "L, m: the reservoir occupies -L <= x <= 0; dam/gate at x = 0.");
+      prm.declare_entry("Impoundment depth", "0.40", Double(0), "d0, m: reservoir depth.");
+      prm.declare_entry("Still water depth", "0.0", Double(0),
+                        "h0, m: still water in the channel 0 < x <= channel length (0 = dry bed).");
+      prm.declare_entry("Channel length", "14", Double(0), "m, from the dam to the channel end.");
+      prm.declare_entry("Channel width", "1.4", Double(0), "m (3D SPH, 2D SWE).");
+      prm.declare_entry("Channel end", "open", Selection("open|wall"),
+                        "open: water leaves and is counted as outflow; wall: closed tank.");
+      prm.leave_subsection();
+    }
+
+    void declare_sph_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("SPH");
+      prm.declare_entry("Particle spacing", "0.005", Double(0), "dx, m: initial lattice spacing.");
+      prm.declare_entry("Smoothing length ratio", "2.1", Double(1.0, 4.0),
+                        "l / particle spacing; the Wendland kernel support is 2 l (eq. 1).");
+      prm.declare_entry("Speed of sound", "125", Double(0), "c0, m/s, in the Tait EOS (eq. 5).");
+      prm.declare_entry("Reference density", "1000", Double(0), "rho0, kg/m^3.");
+      prm.declare_entry("Kinematic viscosity", "1e-6", Double(0), "nu^K, m^2/s (eq. 7).");
+      prm.declare_entry("Smagorinsky constant", "0.17", Double(0, 1),
+                        "Cs in nu_LES = (Cs l)^2 |S| (eq. 6); 0 switches the LES model off.");
+      prm.declare_entry("Gravity", "9.81", Double(0), "g, m/s^2.");
+      prm.declare_entry("Density diffusion", "true", Bool(),
+                        "delta-SPH density diffusion with hydrostatic correction "
+                        "(Fourtakas et al. 2019); the seed paper has none.");
+      prm.declare_entry("Density diffusion coefficient", "0.1", Double(0, 1), "delta.");
+      prm.declare_entry("Time integrator", "verlet", Selection("verlet|symplectic euler"),
+                        "verlet: kick-drift-kick leapfrog (2nd order, one force evaluation per "
+                        "step); symplectic euler: the seed paper's kick-then-drift scheme.");
+      prm.declare_entry("CFL number", "0.2", Double(0, 1),
+                        "Acoustic limit dt <= C l / (c0 + |v|max).");
+      prm.declare_entry("Force CFL number", "0.25", Double(0, 1), "dt <= C sqrt(l / |a|max).");
+      prm.declare_entry("Viscous CFL number", "0.125", Double(0, 1), "dt <= C l^2 / nu_max.");
+      prm.declare_entry("Neighbour skin ratio", "0.15", Double(0, 1),
+                        "Verlet skin of the cached pair list, as a fraction of 2 l.");
+      prm.declare_entry("Wall layers", "0", Integer(0, 20),
+                        "Layers of wall particles; 0 = enough to cover the kernel support.");
+      prm.declare_entry("Wall height ratio", "2.0", Double(1, 10),
+                        "Height of the reservoir back wall and closed channel end, / d0.");
+      prm.declare_entry("Threads", "0", Integer(0, 1024),
+                        "Threads per rank; 0 = OMP_NUM_THREADS or every core.");
+      prm.leave_subsection();
+    }
+
+  } // namespace
+
+  // The SWE section is kept in two functions so the SWE solver's owner can
+  // extend it without touching the rest.
+  void declare_swe_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("SWE");
+    prm.declare_entry("Cell size", "0.05", Double(0), "m.");
+    prm.declare_entry("Darcy friction factor", "0", Double(0, 1),
+                      "f in S_f = f u|u| / (8 g h); 0 = frictionless (flume: about 0.02).");
+    prm.declare_entry("CFL number", "0.5", Double(0, 1), "");
+    prm.declare_entry("Dry depth", "1e-6", Double(0), "m: wet/dry cutoff.");
+    prm.declare_entry("Polynomial degree", "1", Integer(1, 2), "");
+    prm.declare_entry("Second order", "true", Bool(), "Convex-limited high-order update.");
+    prm.declare_entry("Left boundary", "wall", Anything(),
+                      "wall | outflow | inflow | state");
+    prm.declare_entry("Right boundary", "auto", Anything(),
+                      "auto (from Dam break/Channel end) | wall | outflow | inflow | state");
+    prm.declare_entry("Inflow hydrograph", "", Anything(),
+                      "t0:Q0, t1:Q1, ... discharge, m^3/s (per unit width in 1D).");
+    prm.declare_entry("Mesh file", "", Anything(), "Gmsh mesh for 2D; empty = channel of width W.");
+    prm.declare_entry("Bathymetry", "flat", Anything(), "flat | bump");
+    prm.leave_subsection();
+  }
+
+  void parse_swe_parameters(ParameterHandler &prm, SweParameters &swe)
+  {
+    prm.enter_subsection("SWE");
+    swe.cell_size             = prm.get_double("Cell size");
+    swe.darcy_friction_factor = prm.get_double("Darcy friction factor");
+    swe.cfl_number            = prm.get_double("CFL number");
+    swe.dry_depth             = prm.get_double("Dry depth");
+    swe.polynomial_degree     = prm.get_integer("Polynomial degree");
+    swe.second_order          = prm.get_bool("Second order");
+    swe.left_boundary         = prm.get("Left boundary");
+    swe.right_boundary        = prm.get("Right boundary");
+    swe.inflow_hydrograph     = prm.get("Inflow hydrograph");
+    swe.mesh_file             = prm.get("Mesh file");
+    swe.bathymetry            = prm.get("Bathymetry");
+    prm.leave_subsection();
+  }
+
+  namespace
+  {
+    void declare_coupling_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Coupling");
+      prm.declare_entry("Interface position", "8.0", Double(),
+                        "m: x where SPH takes over (2D/1D coupled case).");
+      prm.declare_entry("Overlap width", "0.5", Double(0), "m.");
+      prm.leave_subsection();
+    }
+
+    void declare_output_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Gauges");
+      prm.declare_entry("Names", "US1, US2, US3, US4, US5, US6, US7", List(Anything()),
+                        "Gauge names (columns of gauges.csv).");
+      prm.declare_entry("Positions", "2.0, 10.10, 12.10, 13.10, 13.35, 13.60, 13.85",
+                        List(Double()), "x of each gauge, m from the dam.");
+      prm.declare_entry("Output interval", "0.01", Double(0), "s between gauge/front samples.");
+      prm.declare_entry("Arrival threshold", "0.01", Double(0),
+                        "m above the still water depth h0 (the seed paper's definition).");
+      prm.declare_entry("Velocity profile interval", "0.1", Double(0),
+                        "s between vertical velocity profiles (velocity_<gauge>.csv); 0 = none.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Output");
+      prm.declare_entry("Directory", "", Anything(),
+                        "Results directory; empty = out/<case file name>.");
+      prm.declare_entry("Field interval", "0.5", Double(0),
+                        "s between HDF5/XDMF field snapshots; 0 = none.");
+      prm.declare_entry("Checkpoint interval", "60", Double(0),
+                        "Wall-clock seconds between checkpoints; 0 = only at the end.");
+      prm.leave_subsection();
+    }
+
+    void declare_all(ParameterHandler &prm, const std::string &mode)
+    {
+      declare_global_parameters(prm);
+      declare_dam_break_parameters(prm);
+      if (mode != "swe")
+        declare_sph_parameters(prm);
+      if (mode != "sph")
+        declare_swe_parameters(prm);
+      if (mode == "coupled" || mode == "all")
+        declare_coupling_parameters(prm);
+      declare_output_parameters(prm);
+    }
+
+    std::string deal_message(const dealii::ExceptionBase &e)
+    {
+      std::ostringstream s;
+      e.print_info(s);
+      std::string m = s.str();
+      while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+        m.pop_back();
+      return m;
+    }
+
+    void check(bool ok, const std::string &where, const std::string &parameter,
+               const std::string &what)
+    {
+      if (!ok)
+        throw InputError(where + ": parameter '" + parameter + "' " + what);
+    }
+
+    /// "Section/Sub/Name=value" -> enter sections, set the value.
+    void apply_override(ParameterHandler &prm, const std::string &spec)
+    {
+      const auto eq = spec.find('=');
+      if (eq == std::string::npos)
+        throw InputError("override '-s " + spec +
+                         "': expected \"Section/Sub/Name=value\", e.g. "
+                         "\"SPH/Particle spacing=0.01\"");
+      auto path  = dealii::Utilities::split_string_list(spec.substr(0, eq), '/');
+      auto value = dealii::Utilities::trim(spec.substr(eq + 1));
+      if (path.empty())
+        throw InputError("override '-s " + spec + "': empty parameter name");
+      const std::string name = path.back();
+      path.pop_back();
+      unsigned int entered = 0;
+      try
+        {
+          for (const auto &section : path)
+            {
+              prm.enter_subsection(section);
+              ++entered;
+            }
+          prm.set(name, value);
+        }
+      catch (const dealii::ExceptionBase &e)
+        {
+          for (; entered > 0; --entered)
+            prm.leave_subsection();
+          throw InputError("override '-s " + spec + "': unknown parameter or invalid value: " +
+                           deal_message(e));
+        }
+      for (; entered > 0; --entered)
+        prm.leave_subsection();
+    }
+  } // namespace
+
+  RunParameters read_parameters(const std::string &case_file,
+                                const std::vector<std::string> &overrides)
+  {
+    ParameterHandler prm;
+    declare_all(prm, "all");
+    const std::string where = case_file.empty() ? "(defaults)" : case_file;
+    if (!case_file.empty())
+      {
+        if (!std::filesystem::is_regular_file(case_file))
+          throw InputError("case file '" + case_file + "' does not exist or is not a file");
+        try
+          {
+            prm.parse_input(case_file, "", false, false);
+          }
+        catch (const dealii::ExceptionBase &e)
+          {
+            throw InputError(case_file + ": " + deal_message(e) +
+                             "\n(see 'tsunamix params' for every parameter and what is allowed)");
+          }
+      }
+    for (const auto &o : overrides)
+      apply_override(prm, o);
+
+    RunParameters p;
+    p.case_file = case_file;
+    p.mode      = prm.get("Mode");
+    p.dimension = prm.get_integer("Dimension");
+    p.end_time  = prm.get_double("End time");
+
+    prm.enter_subsection("Dam break");
+    auto &db             = p.dam_break;
+    db.reservoir_length  = prm.get_double("Reservoir length");
+    db.impoundment_depth = prm.get_double("Impoundment depth");
+    db.still_water_depth = prm.get_double("Still water depth");
+    db.channel_length    = prm.get_double("Channel length");
+    db.channel_width     = prm.get_double("Channel width");
+    db.open_end          = prm.get("Channel end") == "open";
+    prm.leave_subsection();
+
+    prm.enter_subsection("SPH");
+    auto &s                   = p.sph;
+    s.particle_spacing        = prm.get_double("Particle spacing");
+    s.smoothing_length_ratio  = prm.get_double("Smoothing length ratio");
+    s.speed_of_sound          = prm.get_double("Speed of sound");
+    s.reference_density       = prm.get_double("Reference density");
+    s.kinematic_viscosity     = prm.get_double("Kinematic viscosity");
+    s.smagorinsky_constant    = prm.get_double("Smagorinsky constant");
+    s.gravity                 = prm.get_double("Gravity");
+    s.density_diffusion       = prm.get_bool("Density diffusion");
+    s.density_diffusion_delta = prm.get_double("Density diffusion coefficient");
+    s.integrator = prm.get("Time integrator") == "verlet" ? TimeIntegrator::verlet :
+                                                             TimeIntegrator::symplectic_euler;
+    s.cfl_number           = prm.get_double("CFL number");
+    s.force_cfl_number     = prm.get_double("Force CFL number");
+    s.viscous_cfl_number   = prm.get_double("Viscous CFL number");
+    s.neighbour_skin_ratio = prm.get_double("Neighbour skin ratio");
+    s.wall_layers          = prm.get_integer("Wall layers");
+    s.wall_height_ratio    = prm.get_double("Wall height ratio");
+    s.threads              = prm.get_integer("Threads");
+    prm.leave_subsection();
+
+    parse_swe_parameters(prm, p.swe);
+
+    prm.enter_subsection("Coupling");
+    p.coupling.interface_position = prm.get_double("Interface position");
+    p.coupling.overlap_width      = prm.get_double("Overlap width");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Gauges");
+    p.gauges.names = dealii::Utilities::split_string_list(prm.get("Names"), ',');
+    for (const auto &x : dealii::Utilities::split_string_list(prm.get("Positions"), ','))
+      p.gauges.positions.push_back(dealii::Utilities::string_to_double(x));
+    p.gauges.output_interval   = prm.get_double("Output interval");
+    p.gauges.arrival_threshold = prm.get_double("Arrival threshold");
+    p.gauges.velocity_interval = prm.get_double("Velocity profile interval");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    p.output.directory           = prm.get("Directory");
+    p.output.field_interval      = prm.get_double("Field interval");
+    p.output.checkpoint_interval = prm.get_double("Checkpoint interval");
+    prm.leave_subsection();
+
+    // ---- semantic checks: what a Pattern cannot say ----------------------
+    const bool sph = p.mode != "swe";
+    if (p.mode == "sph")
+      check(p.dimension == 2 || p.dimension == 3, where, "Dimension",
+            "= " + std::to_string(p.dimension) + ": SPH mode allows 2 (x-z plane) or 3");
+    if (p.mode == "swe")
+      check(p.dimension == 1 || p.dimension == 2, where, "Dimension",
+            "= " + std::to_string(p.dimension) + ": SWE mode allows 1 or 2 (plan view)");
+    if (p.mode == "coupled")
+      check(p.dimension == 2 || p.dimension == 3, where, "Dimension",
+            "= " + std::to_string(p.dimension) + ": coupled mode allows 2 or 3 (the SPH's)");
+    check(p.end_time > 0, where, "End time", "must be > 0 s");
+    check(db.impoundment_depth > 0, where, "Dam break/Impoundment depth", "must be > 0 m");
+    check(db.reservoir_length > 0, where, "Dam break/Reservoir length", "must be > 0 m");
+    check(db.still_water_depth < db.impoundment_depth, where, "Dam break/Still water depth",
+          "must be smaller than the impoundment depth d0");
+    check(!(p.dimension == 3 || (p.mode == "swe" && p.dimension == 2)) ||
+            db.channel_width > 0,
+          where, "Dam break/Channel width", "must be > 0 m");
+    if (sph)
+      {
+        const double dx = s.particle_spacing;
+        check(dx > 0, where, "SPH/Particle spacing", "must be > 0 m");
+        check(dx <= 0.5 * db.impoundment_depth, where, "SPH/Particle spacing",
+              "= " + std::to_string(dx) +
+                " m is too coarse: at least two particles must fit in the impoundment depth (" +
+                std::to_string(db.impoundment_depth) + " m)");
+        check(db.still_water_depth == 0 || db.still_water_depth >= dx, where,
+              "Dam break/Still water depth",
+              "must be 0 (dry bed) or at least one particle spacing (" + std::to_string(dx) +
+                " m)");
+        check(s.speed_of_sound > 0, where, "SPH/Speed of sound", "must be > 0 m/s");
+        check(s.reference_density > 0, where, "SPH/Reference density", "must be > 0");
+      }
+    else
+      {
+        check(p.swe.cell_size > 0, where, "SWE/Cell size", "must be > 0 m");
+      }
+    check(p.gauges.names.size() == p.gauges.positions.size(), where, "Gauges/Names",
+          "has " + std::to_string(p.gauges.names.size()) + " entries but Gauges/Positions has " +
+            std::to_string(p.gauges.positions.size()));
+    for (const auto &n : p.gauges.names)
+      check(!n.empty() && n.find_first_of(",/ \t") == std::string::npos, where, "Gauges/Names",
+            "entry '" + n + "': names must be non-empty, without spaces, commas or slashes");
+    check(p.gauges.output_interval > 0, where, "Gauges/Output interval", "must be > 0 s");
+
+    // Full effective parameter set, for run.prm.
+    std::ostringstream effective;
+    prm.print_parameters(effective, ParameterHandler::PRM);
+    p.effective_prm = effective.str();
+    if (p.output.directory.empty())
+      {
+        const std::string stem =
+          case_file.empty() ? "default" : std::filesystem::path(case_file).stem().string();
+        p.output.directory = "out/" + stem;
+      }
+    return p;
+  }
+
+  std::string parameter_documentation(const std::string &mode)
+  {
+    ParameterHandler prm;
+    declare_all(prm, mode);
+    std::ostringstream s;
+    prm.print_parameters(s, ParameterHandler::PRM);
+    return s.str();
+  }
+} // namespace tsunamix

@@ -1,0 +1,47 @@
+// SPH throughput benchmark: a 2D dry-bed dam break, particle-steps/s and
+// particle-neighbour interactions/s, one force evaluation per step.
+//   build/bench_sph --benchmark_counters_tabular=true
+// Threads: OMP_NUM_THREADS (default every core).
+#include <benchmark/benchmark.h>
+
+#include "sph/dam_break_geometry.h"
+#include "sph/sph_system.h"
+
+using namespace tsunamix;
+
+static void BM_DamBreak2D(benchmark::State &state)
+{
+  // Reservoir of d0 = 0.4 m; the spacing sets the particle count.
+  const double        dx = 0.4 / state.range(0);
+  DamBreakParameters  db;
+  db.reservoir_length = 1.0 * state.range(1) / 100.0;
+  db.channel_length   = db.reservoir_length;
+  db.impoundment_depth = 0.4;
+  SphParameters sph;
+  sph.particle_spacing = dx;
+  sph.speed_of_sound   = 30;
+  sph::SphSystem<2> system(sph, dx);
+  const sph::TaitEOS eos(sph.reference_density, sph.speed_of_sound);
+  auto G = sph::make_dam_break_geometry<2>(db, sph, eos);
+  const auto n_fluid = G.particles.count(sph::fluid);
+  system.outflow_x = G.outflow_x;
+  system.initialise(std::move(G.particles));
+  // Let the collapse start so that the list rebuilds are representative.
+  for (int k = 0; k < 50; ++k)
+    system.step(system.stable_time_step());
+  const auto i0 = system.interactions;
+  const auto u0 = system.particle_updates;
+  for (auto _ : state)
+    system.step(system.stable_time_step());
+  state.counters["particles"] = static_cast<double>(n_fluid);
+  state.counters["particle_steps_per_s"] =
+    benchmark::Counter(static_cast<double>(system.particle_updates - u0), benchmark::Counter::kIsRate);
+  state.counters["interactions_per_s"] =
+    benchmark::Counter(static_cast<double>(system.interactions - i0), benchmark::Counter::kIsRate);
+  state.counters["neighbours"] =
+    static_cast<double>(system.interactions - i0) / static_cast<double>(system.particle_updates - u0);
+}
+// (particles over d0, reservoir length in cm): ~21 000 and ~101 000 fluid particles
+BENCHMARK(BM_DamBreak2D)->Args({80, 330})->Args({160, 395})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();

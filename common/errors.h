@@ -1,0 +1,22 @@
+#pragma once
+/// @file errors.h  The three failure classes of CONTRACT §2 and their exit codes.
+#include <stdexcept>
+#include <string>
+
+namespace tsunamix
+{
+  /// Bad input: unknown/malformed parameter, value out of range, missing file. Exit code 2.
+  struct InputError : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
+  /// Numerical failure: NaN, particles escaping, time-step collapse. Exit code 3.
+  struct NumericalFailure : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
+  constexpr int exit_input_error       = 2;
+  constexpr int exit_numerical_failure = 3;
+} // namespace tsunamix

@@ -1,0 +1,113 @@
+#pragma once
+/**
+ * @file run_parameters.h
+ * Plain parameter structs for a tsunamix run. They are filled from the .prm
+ * file by app/parameters.cc (deal.II ParameterHandler) and read by the
+ * solvers, which therefore never see deal.II headers. Units are SI.
+ */
+#include <string>
+#include <vector>
+
+namespace tsunamix
+{
+  /// Geometry and initial state of the dam break (CONTRACT §3, "Dam break").
+  struct DamBreakParameters
+  {
+    double reservoir_length  = 50.0; ///< L, m: reservoir occupies -L <= x <= 0
+    double impoundment_depth = 0.40; ///< d0, m
+    double still_water_depth = 0.0;  ///< h0, m, over 0 < x <= channel length
+    double channel_length    = 14.0; ///< m
+    double channel_width     = 1.4;  ///< m (3D SPH, 2D SWE)
+    bool   open_end          = true; ///< channel end: open (outflow) or wall
+  };
+
+  enum class TimeIntegrator
+  {
+    symplectic_euler, ///< the seed paper's scheme: kick, then drift
+    verlet            ///< kick-drift-kick leapfrog, second order, one force evaluation
+  };
+
+  /// SPH model (CONTRACT §3, "SPH"); defaults are the seed's Table 1.
+  struct SphParameters
+  {
+    double particle_spacing       = 0.005; ///< dx, m
+    double smoothing_length_ratio = 2.1;   ///< l / dx
+    double speed_of_sound         = 125.0; ///< c0, m/s
+    double reference_density      = 1000.0; ///< rho0, kg/m^3
+    double kinematic_viscosity    = 1e-6;  ///< nu^K, m^2/s
+    double smagorinsky_constant   = 0.17;  ///< Cs, eq. (6)
+    double gamma                  = 7.0;   ///< Tait exponent, eq. (5)
+    double gravity                = 9.81;  ///< m/s^2
+    bool   density_diffusion      = true;  ///< delta-SPH (Fourtakas et al. 2019)
+    double density_diffusion_delta = 0.1;  ///< delta
+    TimeIntegrator integrator     = TimeIntegrator::verlet;
+    double cfl_number             = 0.2;   ///< acoustic CFL: dt <= C l / (c0 + |v|max)
+    double force_cfl_number       = 0.25;  ///< dt <= C sqrt(l / |a|max)
+    double viscous_cfl_number     = 0.125; ///< dt <= C l^2 / nu_max
+    double neighbour_skin_ratio   = 0.15;  ///< Verlet skin / (2 l)
+    int    wall_layers            = 0;     ///< 0 = enough to cover the kernel support
+    double wall_height_ratio      = 2.0;   ///< end/back wall height / d0
+    int    threads                = 0;     ///< 0 = OMP_NUM_THREADS or every core
+  };
+
+  /// Shallow-water solver (CONTRACT §3, "SWE").
+  struct SweParameters
+  {
+    double cell_size             = 0.05; ///< m
+    double darcy_friction_factor = 0.0;  ///< f; 0 = frictionless
+    double cfl_number            = 0.5;
+    double dry_depth             = 1e-6; ///< m: wet/dry cutoff
+    int    polynomial_degree     = 1;
+    bool   second_order          = true;
+    std::string left_boundary    = "wall";
+    std::string right_boundary   = "auto"; ///< auto: from Dam break/Channel end
+    std::string inflow_hydrograph;         ///< "t0:Q0, t1:Q1, ..." m^3/s (per unit width in 1D)
+    std::string mesh_file;                 ///< Gmsh file for 2D; empty = channel of width W
+    std::string bathymetry = "flat";       ///< flat | bump
+    // --- added by the SWE solver (issue 3), docs/swe.md ---
+    double bump_height     = 0.1;  ///< m, bump crest above the flat bed (Bathymetry = bump)
+    double bump_center     = -1.0; ///< m, x of the crest
+    double bump_half_width = 1.0;  ///< m: z = H max(0, 1 - ((x - xc)/w)^2)
+    std::string initial_state = "dam break"; ///< dam break | lake at rest (level d0 everywhere)
+    double state_depth     = 0.0;  ///< m, prescribed-state boundary depth
+    double state_velocity  = 0.0;  ///< m/s, prescribed-state boundary velocity (x)
+    double smoothness_power = 1.0; ///< p of the high-order viscosity indicator
+  };
+
+  struct CouplingParameters
+  {
+    double interface_position = 8.0; ///< m
+    double overlap_width      = 0.5; ///< m
+  };
+
+  struct GaugeParameters
+  {
+    std::vector<std::string> names;
+    std::vector<double>      positions;  ///< x, m from the dam
+    double output_interval   = 0.01;     ///< s
+    double arrival_threshold = 0.01;     ///< m above h0
+    double velocity_interval = 0.1;      ///< s between velocity profiles (0 = none)
+  };
+
+  struct OutputParameters
+  {
+    std::string directory      = "out/default";
+    double      field_interval = 0.5;  ///< s; 0 = none
+    double      checkpoint_interval = 60.0; ///< s of wall time between checkpoints; 0 = none
+  };
+
+  struct RunParameters
+  {
+    std::string mode      = "sph"; ///< sph | swe | coupled
+    int         dimension = 2;
+    double      end_time  = 10.0;  ///< s
+    DamBreakParameters dam_break;
+    SphParameters      sph;
+    SweParameters      swe;
+    CouplingParameters coupling;
+    GaugeParameters    gauges;
+    OutputParameters   output;
+    std::string        case_file;     ///< the .prm path (for messages)
+    std::string        effective_prm; ///< the full effective parameter set as text
+  };
+} // namespace tsunamix

@@ -1,0 +1,85 @@
+#pragma once
+/**
+ * @file solver.h
+ * The one face every solver (SPH, SWE) shows to the run driver and to the
+ * coupling: prepare, stable time step, advance, probes, output, checkpoint.
+ * SPH-only and SWE-only runs are the same driver with one solver and no
+ * partner (STYLE.md §3).
+ */
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace tsunamix
+{
+  /// Mass bookkeeping, kg (SPH) or m^3 (SWE 1D: m^2 per unit width).
+  struct MassBalance
+  {
+    double initial = 0.0;
+    double current = 0.0;
+    double outflow = 0.0; ///< left through the open channel end
+    double inflow  = 0.0; ///< entered through an inflow boundary
+  };
+
+  /// Work counters for throughput (particle-steps/s, cell-updates/s).
+  struct WorkCounters
+  {
+    unsigned long long steps              = 0;
+    double             particle_steps     = 0; ///< sum over steps of active particles
+    double             interactions       = 0; ///< particle-neighbour pairs evaluated
+    double             cell_updates       = 0; ///< sum over steps (and stages) of cells
+    double             dof_stage_updates  = 0; ///< DoFs x RK stages
+  };
+
+  class Solver
+  {
+  public:
+    virtual ~Solver() = default;
+
+    /// Build the initial state (geometry, particles or mesh).
+    virtual void prepare() = 0;
+
+    /// Simulated time, s.
+    virtual double time() const = 0;
+
+    /// Largest stable step from the current state, s.
+    virtual double stable_time_step() = 0;
+
+    /// Advance by exactly @p dt. Throws NumericalFailure on NaN, escape, ...
+    virtual void advance(double dt) = 0;
+
+    /// Water depth (m above the bed) at channel positions @p x (centre line).
+    virtual std::vector<double> depths(const std::vector<double> &x) const = 0;
+
+    /// Position of the wave front, m.
+    virtual double front_position() const = 0;
+
+    /// Vertical profile (z, u) of horizontal velocity at @p x; empty if the
+    /// solver has no vertical structure or the column is dry.
+    virtual std::vector<std::array<double, 2>> velocity_profile(double x) const
+    {
+      (void)x;
+      return {};
+    }
+
+    virtual MassBalance mass_balance() const = 0;
+
+    /// Write one field snapshot into @p fields_dir (HDF5 + XDMF series).
+    virtual void write_fields(const std::string &fields_dir) = 0;
+
+    /// Sizes for summary.json: {"particles": n, "cells": n, ...}.
+    virtual nlohmann::json sizes() const = 0;
+
+    virtual const WorkCounters &work() const = 0;
+
+    /// Extra per-solver entries for summary.json (timings, ...).
+    virtual nlohmann::json statistics() const { return nlohmann::json::object(); }
+
+    /// Exact binary state for --resume.
+    virtual void save_checkpoint(std::ostream &out) const = 0;
+    virtual void load_checkpoint(std::istream &in)       = 0;
+  };
+} // namespace tsunamix

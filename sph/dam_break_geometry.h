@@ -1,0 +1,38 @@
+#pragma once
+/**
+ * @file dam_break_geometry.h
+ * Initial particles of the dam-break case on a regular lattice of spacing dx:
+ * reservoir -L <= x <= 0 of depth d0 (3D: 0 <= y <= W), optional still water
+ * h0 over the channel, hydrostatic density, wall particles (floor, reservoir
+ * back wall, closed channel end, 3D side walls) in layers thick enough to
+ * cover the kernel support. The gate is absent: it vanishes at t = 0.
+ * Coordinates: x along the channel, the last coordinate vertical (bed z = 0).
+ */
+#include "common/run_parameters.h"
+#include "sph/eos.h"
+#include "sph/particles.h"
+#include "sph/vec.h"
+
+namespace tsunamix::sph
+{
+  template <int dim>
+  struct DamBreakGeometry
+  {
+    ParticleSet<dim> particles;
+    int              wall_layers = 0;
+    Vec<dim>         box_low{}, box_high{}; ///< fluid leaving this box is "escaping"
+    double           outflow_x = 0;         ///< +inf for a closed end
+    double           wall_top  = 0;         ///< m
+  };
+
+  template <int dim>
+  DamBreakGeometry<dim> make_dam_break_geometry(const DamBreakParameters &db,
+                                                const SphParameters &sph, const TaitEOS &eos);
+
+  /// A closed rectangular tank of length @p length with water of depth @p depth
+  /// (used by the hydrostatic test and Martin & Moyce-like columns).
+  template <int dim>
+  DamBreakGeometry<dim> make_tank_geometry(double length, double width, double depth,
+                                           double water_length, const SphParameters &sph,
+                                           const TaitEOS &eos);
+} // namespace tsunamix::sph

@@ -1,0 +1,98 @@
+#pragma once
+/**
+ * @file particles.h
+ * Structure-of-arrays particle storage. Fluid and wall particles live in the
+ * same arrays (sorted by cell for locality); a particle that left through
+ * the open channel end is marked ParticleKind::gone and compacted away at
+ * the next neighbour-list rebuild. Wall particles never move: their velocity
+ * slot holds the extrapolated no-slip ghost velocity (Adami et al. 2012).
+ */
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace tsunamix::sph
+{
+  enum ParticleKind : std::uint8_t
+  {
+    fluid = 0,
+    wall  = 1,
+    gone  = 2
+  };
+
+  template <int dim>
+  struct ParticleSet
+  {
+    std::array<std::vector<double>, dim> x;      ///< position, m
+    std::array<std::vector<double>, dim> v;      ///< velocity (walls: ghost velocity), m/s
+    std::array<std::vector<double>, dim> a;      ///< acceleration at the last evaluation
+    std::array<std::vector<double>, dim> v_half; ///< leapfrog half-step velocity
+    std::vector<double>        rho;              ///< density, kg/m^3
+    std::vector<double>        rho_half;         ///< leapfrog half-step density
+    std::vector<double>        drho;             ///< d rho / dt at the last evaluation
+    std::vector<double>        p;                ///< pressure, Pa
+    std::vector<double>        mass;             ///< kg (2D: kg per m of width)
+    std::vector<double>        nu_les;           ///< Smagorinsky eddy viscosity, m^2/s
+    std::vector<std::uint16_t> n_fluid_neighbours;
+    std::vector<std::uint8_t>  kind;
+    std::vector<std::uint64_t> id;
+
+    std::size_t size() const { return rho.size(); }
+
+    void resize(const std::size_t n)
+    {
+      for (int d = 0; d < dim; ++d)
+        {
+          x[d].resize(n);
+          v[d].resize(n);
+          a[d].resize(n);
+          v_half[d].resize(n);
+        }
+      rho.resize(n);
+      rho_half.resize(n);
+      drho.resize(n);
+      p.resize(n);
+      mass.resize(n);
+      nu_les.resize(n);
+      n_fluid_neighbours.resize(n);
+      kind.resize(n);
+      id.resize(n);
+    }
+
+    /// Append one particle at rest.
+    void add(const std::array<double, dim> &position, const double density, const double m,
+             const ParticleKind k)
+    {
+      for (int d = 0; d < dim; ++d)
+        {
+          x[d].push_back(position[d]);
+          v[d].push_back(0.0);
+          a[d].push_back(0.0);
+          v_half[d].push_back(0.0);
+        }
+      rho.push_back(density);
+      rho_half.push_back(density);
+      drho.push_back(0.0);
+      p.push_back(0.0);
+      mass.push_back(m);
+      nu_les.push_back(0.0);
+      n_fluid_neighbours.push_back(0);
+      kind.push_back(k);
+      id.push_back(id.size());
+    }
+
+    /// Reorder so that new[i] = old[order[i]] (order may drop entries).
+    void permute(const std::vector<std::uint32_t> &order);
+
+    std::size_t count(const ParticleKind k) const
+    {
+      std::size_t n = 0;
+      for (const auto c : kind)
+        n += (c == k);
+      return n;
+    }
+  };
+
+  extern template struct ParticleSet<2>;
+  extern template struct ParticleSet<3>;
+} // namespace tsunamix::sph

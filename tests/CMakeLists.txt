@@ -1,0 +1,25 @@
+# Test layers (STYLE.md §5):
+#  unit/*.cc      GoogleTest unit, regression and verification tests (one binary)
+#  cli/*.sh       end-to-end tests of build/tsunamix (exit codes, outputs, MPI)
+# Every test carries the label "quick" (scripts/test) or "long".
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cc)
+add_executable(unit_tests ${UNIT_SOURCES})
+target_link_libraries(unit_tests PRIVATE tsunamix_app GTest::gtest GTest::gmock)
+target_compile_options(unit_tests PRIVATE -O2)
+target_compile_definitions(unit_tests PRIVATE
+  TSUNAMIX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUNAMIX_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+tsunamix_use_dealii(unit_tests)
+gtest_discover_tests(unit_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:tsunamix> ${CMAKE_SOURCE_DIR}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS quick TIMEOUT 900
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()

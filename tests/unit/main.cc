@@ -1,0 +1,12 @@
+// GoogleTest main that brings up MPI once for the tests that need it.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int result = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return result;
+}
