@@ -1,0 +1,387 @@
+// Mesh, DoFs, partitioner and the c_ij / lumped-mass graph (docs/swe.md §1, §4).
+#include "swe/offline_data.h"
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/shared_tria.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "common/errors.h"
+
+namespace tsunamix::swe
+{
+  using namespace dealii;
+
+  double bed_elevation(const SweParameters &swe, const double x, const double /*y*/)
+  {
+    if (swe.bathymetry == "flat")
+      return 0.0;
+    // "bump": a parabolic ridge across the channel (Goutal & Maurel / ryujin style)
+    const double s = (x - swe.bump_center) / swe.bump_half_width;
+    return swe.bump_height * std::max(0.0, 1.0 - s * s);
+  }
+
+
+  template <int dim>
+  OfflineData<dim>::OfflineData(MPI_Comm comm, const RunParameters &prm)
+    : comm(comm)
+    , prm(prm)
+    , fe(1)
+  {}
+
+
+  namespace
+  {
+    /// Boundary ids used by every mesh: 1 = left (x = -L), 2 = right (channel end), 0 = wall.
+    constexpr types::boundary_id left_id = 1, right_id = 2;
+
+    std::vector<double> steps(const double length_left, const double length_right,
+                              const double h, unsigned &n_left)
+    {
+      n_left                = std::max<unsigned>(1, std::lround(length_left / h));
+      const unsigned n_right = std::max<unsigned>(1, std::lround(length_right / h));
+      std::vector<double> s(n_left, length_left / n_left);
+      s.insert(s.end(), n_right, length_right / n_right);
+      return s;
+    }
+  } // namespace
+
+
+  template <int dim>
+  void OfflineData<dim>::make_mesh()
+  {
+    const auto  &db = prm.dam_break;
+    const double h  = prm.swe.cell_size;
+    x_min           = -db.reservoir_length;
+    x_max           = db.channel_length;
+    if constexpr (dim == 1)
+      {
+        // deal.II 9.4 cannot distribute a 1D mesh over p4est: parallel::shared,
+        // partitioned along the cell order (contiguous pieces of the channel).
+        auto tria = std::make_unique<parallel::shared::Triangulation<1>>(
+          comm, Triangulation<1>::none, /*allow_artificial_cells=*/true,
+          parallel::shared::Triangulation<1>::partition_zorder);
+        unsigned n_left = 0;
+        GridGenerator::subdivided_hyper_rectangle(
+          *tria, {steps(db.reservoir_length, db.channel_length, h, n_left)}, Point<1>(x_min),
+          Point<1>(x_max), /*colorize=*/true);
+        for (auto &face : tria->active_face_iterators())
+          if (face->at_boundary())
+            face->set_boundary_id(face->boundary_id() == 0 ? left_id : right_id);
+        triangulation = std::move(tria);
+      }
+    else
+      {
+        auto tria = std::make_unique<parallel::distributed::Triangulation<dim>>(comm);
+        if (prm.swe.mesh_file.empty())
+          {
+            // plan-view channel [-L, Lc] x [0, W]; dam on a mesh line.
+            const double W = db.channel_width;
+            unsigned     n_left = 0;
+            auto         sx     = steps(db.reservoir_length, db.channel_length, h, n_left);
+            const unsigned n_y  = std::max<unsigned>(1, std::lround(W / h));
+            // p4est handles many trees, but keep the coarse mesh moderate:
+            // merge cells into trees of 2^r x 2^r and refine r times.
+            unsigned r = 0;
+            while (sx.size() * n_y / std::pow(4.0, r) > 4.0e4 && n_left % (2u << r) == 0 &&
+                   (sx.size() - n_left) % (2u << r) == 0 && n_y % (2u << r) == 0)
+              ++r;
+            const unsigned m = 1u << r;
+            std::vector<double> cx, cy(n_y / m, W / (n_y / m));
+            for (unsigned k = 0; k < sx.size(); k += m)
+              cx.push_back(sx[k] * m);
+            Triangulation<dim> coarse;
+            GridGenerator::subdivided_hyper_rectangle(coarse, {cx, cy}, Point<dim>(x_min, 0.0),
+                                                      Point<dim>(x_max, W), true);
+            for (auto &face : coarse.active_face_iterators())
+              if (face->at_boundary())
+                {
+                  const auto id = face->boundary_id();
+                  face->set_boundary_id(id == 0 ? left_id : id == 1 ? right_id : 0);
+                }
+            tria->copy_triangulation(coarse);
+            tria->refine_global(r);
+            y_centre = 0.5 * W;
+          }
+        else
+          {
+            const std::string &file = prm.swe.mesh_file;
+            if (!std::filesystem::exists(file))
+              throw InputError("parameter SWE/Mesh file = '" + file +
+                               "': file not found (give a Gmsh .msh file; physical curve 1 = "
+                               "left boundary, 2 = right boundary, others = wall)");
+            Triangulation<dim> coarse;
+            GridIn<dim>        grid_in;
+            grid_in.attach_triangulation(coarse);
+            std::ifstream in(file);
+            try
+              {
+                grid_in.read_msh(in);
+              }
+            catch (const std::exception &e)
+              {
+                throw InputError("parameter SWE/Mesh file = '" + file +
+                                 "': cannot read Gmsh mesh: " + e.what());
+              }
+            for (auto &face : coarse.active_face_iterators())
+              if (face->at_boundary() && face->boundary_id() != left_id &&
+                  face->boundary_id() != right_id)
+                face->set_boundary_id(0);
+            tria->copy_triangulation(coarse);
+            const auto bb = GridTools::compute_bounding_box(coarse);
+            x_min         = bb.lower_bound(0);
+            x_max         = bb.upper_bound(0);
+            y_centre      = 0.5 * (bb.lower_bound(1) + bb.upper_bound(1));
+            // refine until the requested cell size is reached
+            double size = GridTools::maximal_cell_diameter(coarse) / std::sqrt(2.0);
+            while (size > 1.01 * h)
+              {
+                tria->refine_global(1);
+                size *= 0.5;
+              }
+          }
+        triangulation = std::move(tria);
+      }
+  }
+
+
+  template <int dim>
+  void OfflineData<dim>::assemble_graph()
+  {
+    dof_handler.reinit(*triangulation);
+    dof_handler.distribute_dofs(fe);
+
+    const IndexSet owned = dof_handler.locally_owned_dofs();
+    IndexSet       relevant;
+    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+    partitioner = std::make_shared<Utilities::MPI::Partitioner>(owned, relevant, comm);
+
+    auto &g         = graph;
+    g.n_owned       = partitioner->locally_owned_size();
+    g.n_relevant    = g.n_owned + partitioner->n_ghost_indices();
+    g.n_global_dofs = dof_handler.n_dofs();
+    g.n_global_cells = triangulation->n_global_active_cells();
+
+    // ghost lists in the partitioner's layout
+    g.exchange.comm = comm;
+    {
+      unsigned k = 0;
+      std::vector<unsigned> flat;
+      for (const auto &range : partitioner->import_indices())
+        for (unsigned i = range.first; i < range.second; ++i)
+          flat.push_back(i);
+      for (const auto &t : partitioner->import_targets())
+        {
+          g.exchange.send_ranks.push_back(t.first);
+          g.exchange.send_indices.emplace_back(flat.begin() + k, flat.begin() + k + t.second);
+          k += t.second;
+        }
+      unsigned begin = g.n_owned;
+      for (const auto &t : partitioner->ghost_targets())
+        {
+          g.exchange.recv_ranks.push_back(t.first);
+          g.exchange.recv_begin.push_back(begin);
+          g.exchange.recv_count.push_back(t.second);
+          begin += t.second;
+        }
+    }
+
+    g.global_index.resize(g.n_relevant);
+    for (unsigned i = 0; i < g.n_relevant; ++i)
+      g.global_index[i] = partitioner->local_to_global(i);
+
+    // support points and bathymetry
+    for (int d = 0; d < dim; ++d)
+      g.x[d].assign(g.n_relevant, 0.0);
+    g.z.assign(g.n_relevant, 0.0);
+    {
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() || cell->is_ghost())
+          {
+            cell->get_dof_indices(dofs);
+            for (unsigned v = 0; v < cell->n_vertices(); ++v)
+              {
+                // Q1: DoF v sits on vertex v
+                const unsigned li = partitioner->global_to_local(dofs[v]);
+                const auto     p  = cell->vertex(v);
+                for (int d = 0; d < dim; ++d)
+                  g.x[d][li] = p[d];
+                g.z[li] = bed_elevation(prm.swe, p[0], dim > 1 ? p[dim - 1] : 0.0);
+              }
+          }
+    }
+
+    // c_ij, lumped mass, boundary normals
+    struct Entry
+    {
+      unsigned            j;
+      std::array<double, dim> c_ij{}, c_ji{};
+    };
+    std::vector<std::vector<Entry>> rows(g.n_owned);
+    g.mass.assign(g.n_owned, 0.0);
+    std::map<std::pair<unsigned, int>, std::array<double, dim>> boundary_normals;
+
+    const QGauss<dim>     quadrature(2);
+    const QGauss<dim - 1> face_quadrature(2);
+    FEValues<dim>         fe_values(mapping, fe, quadrature,
+                                    update_values | update_gradients | update_JxW_values);
+    FEFaceValues<dim>     fe_face_values(mapping, fe, face_quadrature,
+                                         update_values | update_normal_vectors |
+                                           update_JxW_values);
+    const unsigned n_dofs = fe.n_dofs_per_cell();
+    std::vector<types::global_dof_index> dofs(n_dofs);
+    std::vector<unsigned>                local(n_dofs);
+    std::vector<std::array<double, dim>> C(n_dofs * n_dofs);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (!(cell->is_locally_owned() || cell->is_ghost()))
+          continue;
+        fe_values.reinit(cell);
+        cell->get_dof_indices(dofs);
+        for (unsigned a = 0; a < n_dofs; ++a)
+          local[a] = partitioner->global_to_local(dofs[a]);
+        for (auto &c : C)
+          c.fill(0.0);
+        std::vector<double> m(n_dofs, 0.0);
+        for (unsigned q = 0; q < quadrature.size(); ++q)
+          for (unsigned a = 0; a < n_dofs; ++a)
+            {
+              const double phi_a = fe_values.shape_value(a, q) * fe_values.JxW(q);
+              m[a] += phi_a;
+              for (unsigned b = 0; b < n_dofs; ++b)
+                {
+                  const auto grad_b = fe_values.shape_grad(b, q);
+                  for (int d = 0; d < dim; ++d)
+                    C[a * n_dofs + b][d] += phi_a * grad_b[d];
+                }
+            }
+        for (unsigned a = 0; a < n_dofs; ++a)
+          {
+            const unsigned i = local[a];
+            if (i >= g.n_owned)
+              continue;
+            g.mass[i] += m[a];
+            for (unsigned b = 0; b < n_dofs; ++b)
+              {
+                if (b == a)
+                  continue;
+                const unsigned j  = local[b];
+                auto          &row = rows[i];
+                auto           it  = std::find_if(row.begin(), row.end(),
+                                                  [j](const Entry &e) { return e.j == j; });
+                if (it == row.end())
+                  {
+                    row.push_back(Entry{j, {}, {}});
+                    it = row.end() - 1;
+                  }
+                for (int d = 0; d < dim; ++d)
+                  {
+                    it->c_ij[d] += C[a * n_dofs + b][d];
+                    it->c_ji[d] += C[b * n_dofs + a][d];
+                  }
+              }
+          }
+        for (const auto f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              fe_face_values.reinit(cell, f);
+              const int id = cell->face(f)->boundary_id();
+              for (unsigned a = 0; a < n_dofs; ++a)
+                {
+                  const unsigned i = local[a];
+                  if (i >= g.n_owned)
+                    continue;
+                  std::array<double, dim> N{};
+                  for (unsigned q = 0; q < face_quadrature.size(); ++q)
+                    for (int d = 0; d < dim; ++d)
+                      N[d] += fe_face_values.shape_value(a, q) * fe_face_values.normal_vector(q)[d] *
+                              fe_face_values.JxW(q);
+                  double norm = 0;
+                  for (int d = 0; d < dim; ++d)
+                    norm += N[d] * N[d];
+                  if (norm == 0.0)
+                    continue;
+                  auto &acc = boundary_normals[{i, id}];
+                  for (int d = 0; d < dim; ++d)
+                    acc[d] += N[d];
+                }
+            }
+      }
+
+    // CSR with the antisymmetric part a_ij = (c_ij - c_ji)/2 (docs/swe.md §2.1)
+    g.row_start.assign(g.n_owned + 1, 0);
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      {
+        auto &row = rows[i];
+        std::sort(row.begin(), row.end(),
+                  [&](const Entry &x, const Entry &y) { return x.j < y.j; });
+        g.row_start[i + 1] = g.row_start[i] + row.size();
+        for (const auto &e : row)
+          {
+            g.column.push_back(e.j);
+            double n2 = 0;
+            for (int d = 0; d < dim; ++d)
+              {
+                const double a = 0.5 * (e.c_ij[d] - e.c_ji[d]);
+                g.a[d].push_back(a);
+                n2 += a * a;
+              }
+            g.a_norm.push_back(std::sqrt(n2));
+          }
+      }
+    g.mass_inverse.resize(g.n_owned);
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      g.mass_inverse[i] = 1.0 / g.mass[i];
+
+    // boundary nodes: one entry per (node, boundary id), walls first
+    const BoundaryKind left_kind =
+      parse_boundary_kind(prm.swe.left_boundary, "SWE/Left boundary");
+    const std::string right =
+      prm.swe.right_boundary == "auto" ? (prm.dam_break.open_end ? "outflow" : "wall") :
+                                         prm.swe.right_boundary;
+    const BoundaryKind right_kind = parse_boundary_kind(right, "SWE/Right boundary");
+    for (const auto &[key, N] : boundary_normals)
+      {
+        BoundaryNode<dim> b;
+        b.index       = key.first;
+        b.boundary_id = key.second;
+        b.kind        = key.second == left_id ?
+                          left_kind :
+                          (key.second == right_id ? right_kind : BoundaryKind::wall);
+        double norm = 0;
+        for (int d = 0; d < dim; ++d)
+          norm += N[d] * N[d];
+        norm = std::sqrt(norm);
+        for (int d = 0; d < dim; ++d)
+          {
+            b.N[d]      = N[d];
+            b.normal[d] = N[d] / norm;
+          }
+        g.boundary.push_back(b);
+      }
+    std::stable_sort(g.boundary.begin(), g.boundary.end(),
+                     [](const auto &x, const auto &y) { return int(x.kind) < int(y.kind); });
+  }
+
+
+  template <int dim>
+  void OfflineData<dim>::setup()
+  {
+    make_mesh();
+    assemble_graph();
+  }
+
+  template class OfflineData<1>;
+  template class OfflineData<2>;
+} // namespace tsunamix::swe

@@ -1,0 +1,100 @@
+#pragma once
+/**
+ * @file solver_impl.h
+ * SweSolver<dim>: the Solver face (common/solver.h) over OfflineData (mesh,
+ * graph) and HyperbolicModule (explicit step). Probes (depths, front, mass)
+ * are reduced over MPI inside, so every rank returns the same numbers.
+ */
+#include <chrono>
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "common/solver.h"
+#include "swe/hyperbolic_module.h"
+#include "swe/offline_data.h"
+#include "swe/swe_solver.h"
+
+namespace tsunamix::swe
+{
+  /// Piecewise-linear hydrograph "t0:Q0, t1:Q1, ..." (constant beyond the ends).
+  struct Hydrograph
+  {
+    std::vector<std::pair<double, double>> points;
+    static Hydrograph parse(const std::string &text); ///< throws InputError
+    double operator()(double t) const;
+  };
+
+  /// Throws InputError for every SWE parameter a Pattern cannot check.
+  void check_parameters(const RunParameters &prm);
+
+  template <int dim>
+  class SweSolver final : public Solver, public PrescribedStateBoundary
+  {
+  public:
+    SweSolver(const RunParameters &prm, MPI_Comm comm);
+
+    void   prepare() override;
+    double time() const override { return t; }
+    double stable_time_step() override;
+    void   advance(double dt) override;
+    std::vector<double> depths(const std::vector<double> &x) const override;
+    double front_position() const override;
+    MassBalance mass_balance() const override;
+    void   write_fields(const std::string &fields_dir) override;
+    nlohmann::json sizes() const override;
+    const WorkCounters &work() const override { return counters; }
+    nlohmann::json statistics() const override;
+    void save_checkpoint(std::ostream &out) const override;
+    void load_checkpoint(std::istream &in) override;
+    void set_boundary_state(double h, double u) override;
+
+    // ---- for tests and benchmarks -------------------------------------
+    const Graph<dim> &graph() const { return offline.graph; }
+    const StateVectors<dim> &state() const { return U; }
+    StateVectors<dim> &state() { return U; }
+    HyperbolicModule<dim> &module() { return *hyperbolic; }
+    /// max |v| over wet nodes (global)
+    double max_velocity() const;
+    /// min h over all nodes (global)
+    double min_depth() const;
+    /// L1 norm of h - h_exact(x) and of h_exact over the mesh (global, Gauss quadrature)
+    std::pair<double, double> l1_error(const std::function<double(double)> &exact) const;
+
+  private:
+    void advance_recursive(double dt, unsigned depth);
+    void set_initial_state();
+
+    RunParameters prm;
+    MPI_Comm      comm;
+    int           rank = 0, n_ranks = 1;
+    OfflineData<dim> offline;
+    std::unique_ptr<HyperbolicModule<dim>> hyperbolic;
+    StateVectors<dim> U, backup;
+    Hydrograph    hydrograph;
+    double        t = 0.0;
+    double        initial_mass = 0.0;
+    WorkCounters  counters;
+    double        advance_seconds = 0.0;
+    unsigned long long n_substeps = 0;
+    double        min_dt = 0.0, max_dt = 0.0;
+
+    // 1D probes: owned elements [x0, x1] sorted by x0
+    struct Element
+    {
+      double   x0, x1;
+      unsigned i0, i1;
+    };
+    std::vector<Element> elements;
+    // 2D probes: cached point location x -> (local indices, weights)
+    mutable std::map<double, std::vector<std::pair<unsigned, double>>> point_cache;
+    std::vector<std::pair<unsigned, double>> locate(double x) const;
+
+    // output
+    std::vector<std::pair<double, std::string>> xdmf_entries_1d;
+    struct XdmfCache;
+    std::shared_ptr<XdmfCache> xdmf;
+    unsigned n_snapshots = 0;
+  };
+} // namespace tsunamix::swe

@@ -1,0 +1,579 @@
+// SweSolver<dim>: parameters, initial state, time stepping, probes, checkpoints.
+#include "swe/solver_impl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "common/binary_io.h"
+#include "common/errors.h"
+
+namespace tsunamix::swe
+{
+  // ------------------------------------------------------------ parameters
+  Hydrograph Hydrograph::parse(const std::string &text)
+  {
+    Hydrograph         h;
+    std::istringstream in(text);
+    std::string        item;
+    while (std::getline(in, item, ','))
+      {
+        if (item.find_first_not_of(" \t") == std::string::npos)
+          continue;
+        const auto colon = item.find(':');
+        try
+          {
+            if (colon == std::string::npos)
+              throw std::invalid_argument("no ':'");
+            std::size_t  used = 0;
+            const double ti   = std::stod(item.substr(0, colon), &used);
+            const double Qi   = std::stod(item.substr(colon + 1), &used);
+            if (!std::isfinite(ti) || !std::isfinite(Qi) || Qi < 0)
+              throw std::invalid_argument("bad number");
+            if (!h.points.empty() && ti <= h.points.back().first)
+              throw std::invalid_argument("times must increase");
+            h.points.emplace_back(ti, Qi);
+          }
+        catch (const std::exception &)
+          {
+            throw InputError("parameter SWE/Inflow hydrograph = '" + text + "': entry '" + item +
+                             "' is not 'time:discharge' with increasing times and discharge "
+                             ">= 0 (e.g. 0:0.1, 10:0.2)");
+          }
+      }
+    return h;
+  }
+
+  double Hydrograph::operator()(const double t) const
+  {
+    if (points.empty())
+      return 0.0;
+    if (t <= points.front().first)
+      return points.front().second;
+    if (t >= points.back().first)
+      return points.back().second;
+    const auto it = std::upper_bound(points.begin(), points.end(), t,
+                                     [](double x, const auto &p) { return x < p.first; });
+    const auto &[t1, Q1] = *it;
+    const auto &[t0, Q0] = *(it - 1);
+    return Q0 + (Q1 - Q0) * (t - t0) / (t1 - t0);
+  }
+
+  void check_parameters(const RunParameters &prm)
+  {
+    const auto &s  = prm.swe;
+    const auto &db = prm.dam_break;
+    auto fail = [](const std::string &name, const std::string &what) {
+      throw InputError("parameter " + name + " " + what);
+    };
+    if (prm.dimension != 1 && prm.dimension != 2)
+      fail("Dimension", "= " + std::to_string(prm.dimension) + ": SWE mode allows 1 or 2");
+    if (!(s.cell_size > 0) || !std::isfinite(s.cell_size))
+      fail("SWE/Cell size", "= " + std::to_string(s.cell_size) + ": must be > 0 m");
+    if (prm.dimension == 1 || s.mesh_file.empty())
+      if (s.cell_size > std::min(db.reservoir_length, db.channel_length))
+        fail("SWE/Cell size", "= " + std::to_string(s.cell_size) +
+                                " m: must not exceed the reservoir and channel lengths");
+    if (!(db.impoundment_depth > 0))
+      fail("Dam break/Impoundment depth", "must be > 0 m (a depth cannot be negative)");
+    if (!(db.still_water_depth >= 0))
+      fail("Dam break/Still water depth", "must be >= 0 m (a depth cannot be negative)");
+    if (!(db.reservoir_length > 0) || !(db.channel_length > 0))
+      fail("Dam break/Reservoir length and Channel length", "must be > 0 m");
+    if (prm.dimension == 2 && !(db.channel_width > 0))
+      fail("Dam break/Channel width", "must be > 0 m in 2D");
+    if (!(s.cfl_number > 0 && s.cfl_number <= 1))
+      fail("SWE/CFL number", "= " + std::to_string(s.cfl_number) + ": must be in (0, 1]");
+    if (!(s.dry_depth > 0) || !(s.dry_depth < db.impoundment_depth))
+      fail("SWE/Dry depth", "= " + std::to_string(s.dry_depth) +
+                              ": must be > 0 and below the impoundment depth");
+    if (s.polynomial_degree != 1)
+      fail("SWE/Polynomial degree", "= " + std::to_string(s.polynomial_degree) +
+                                      ": only 1 (continuous Q1) is implemented");
+    if (!(s.darcy_friction_factor >= 0))
+      fail("SWE/Darcy friction factor", "must be >= 0");
+    if (s.bathymetry != "flat" && s.bathymetry != "bump")
+      fail("SWE/Bathymetry", "= '" + s.bathymetry + "': allowed: flat | bump");
+    if (s.bathymetry == "bump" && !(s.bump_half_width > 0))
+      fail("SWE/Bump half width", "must be > 0 m");
+    if (s.initial_state != "dam break" && s.initial_state != "lake at rest")
+      fail("SWE/Initial state", "= '" + s.initial_state + "': allowed: dam break | lake at rest");
+    if (!(s.smoothness_power > 0))
+      fail("SWE/Smoothness power", "must be > 0");
+    if (!(s.state_depth >= 0))
+      fail("SWE/State depth", "must be >= 0 m (a depth cannot be negative)");
+    const auto left  = parse_boundary_kind(s.left_boundary, "SWE/Left boundary");
+    const auto right = s.right_boundary == "auto" ?
+                         (db.open_end ? BoundaryKind::outflow : BoundaryKind::wall) :
+                         parse_boundary_kind(s.right_boundary, "SWE/Right boundary");
+    const auto hydro = Hydrograph::parse(s.inflow_hydrograph);
+    if ((left == BoundaryKind::inflow || right == BoundaryKind::inflow) && hydro.points.empty())
+      fail("SWE/Inflow hydrograph", "is empty but a boundary is of type inflow: give "
+                                    "'time:discharge, ...' (m^3/s; per unit width in 1D)");
+    if (prm.dimension == 1 && !s.mesh_file.empty())
+      fail("SWE/Mesh file", "is only used in 2D (Dimension = 2)");
+  }
+
+  // ------------------------------------------------------------ solver
+  template <int dim>
+  SweSolver<dim>::SweSolver(const RunParameters &prm_in, MPI_Comm comm)
+    : prm(prm_in)
+    , comm(comm)
+    , offline(comm, prm)
+  {
+    check_parameters(prm);
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &n_ranks);
+    hydrograph = Hydrograph::parse(prm.swe.inflow_hydrograph);
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::set_initial_state()
+  {
+    const auto  &g  = offline.graph;
+    const auto  &db = prm.dam_break;
+    const bool   lake = prm.swe.initial_state == "lake at rest";
+    U.resize(g.n_relevant);
+    for (unsigned i = 0; i < g.n_relevant; ++i)
+      {
+        const double x     = g.x[0][i];
+        const double level = lake || x <= 0.0 ? db.impoundment_depth : db.still_water_depth;
+        U.h[i]             = std::max(0.0, level - g.z[i]);
+      }
+    U.ledger = Ledger{};
+    t        = 0.0;
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::prepare()
+  {
+    offline.setup();
+    const auto &g = offline.graph;
+
+    typename HyperbolicModule<dim>::Settings settings;
+    settings.cfl_number       = prm.swe.cfl_number;
+    settings.dry_depth        = prm.swe.dry_depth;
+    settings.friction_factor  = prm.swe.darcy_friction_factor;
+    settings.second_order     = prm.swe.second_order;
+    settings.smoothness_power = prm.swe.smoothness_power;
+    hyperbolic = std::make_unique<HyperbolicModule<dim>>(g, settings);
+
+    auto  &bd = hyperbolic->boundary_data();
+    double width = 0.0;
+    for (const auto &b : g.boundary)
+      if (b.kind == BoundaryKind::inflow)
+        width += std::sqrt(dot(b.N, b.N));
+    MPI_Allreduce(MPI_IN_PLACE, &width, 1, MPI_DOUBLE, MPI_SUM, comm);
+    bd.inflow_width     = width > 0 ? width : 1.0;
+    bd.inflow_discharge = [this](double time) { return hydrograph(time); };
+    bd.state_depth      = prm.swe.state_depth;
+    bd.state_velocity   = Vec<dim>{};
+    bd.state_velocity[0] = prm.swe.state_velocity;
+
+    set_initial_state();
+    hyperbolic->apply_boundary_conditions(U, 0.0);
+    U.ledger     = Ledger{};
+    initial_mass = mass_balance().current;
+
+    // 1D probe elements: [x_i, x_j] with x_j > x_i for owned i
+    elements.clear();
+    if constexpr (dim == 1)
+      {
+        for (unsigned i = 0; i < g.n_owned; ++i)
+          for (unsigned k = g.row_start[i]; k < g.row_start[i + 1]; ++k)
+            {
+              const unsigned j = g.column[k];
+              if (g.x[0][j] > g.x[0][i])
+                elements.push_back({g.x[0][i], g.x[0][j], i, j});
+            }
+        std::sort(elements.begin(), elements.end(),
+                  [](const Element &a, const Element &b) { return a.x0 < b.x0; });
+      }
+  }
+
+
+  template <int dim>
+  double SweSolver<dim>::stable_time_step()
+  {
+    const double tau = hyperbolic->tau_max(U);
+    if (!(tau > 0) || !std::isfinite(tau))
+      {
+        if (tau == std::numeric_limits<double>::max())
+          return 1e30; // everything dry and at rest
+        throw NumericalFailure("SWE: no stable time step (tau_max = " + std::to_string(tau) +
+                               ") at step " + std::to_string(counters.steps) +
+                               ", t = " + std::to_string(t) + " s");
+      }
+    return prm.swe.cfl_number * tau;
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::advance_recursive(const double dt, const unsigned depth)
+  {
+    const auto &g = offline.graph;
+    backup.h      = U.h;
+    for (int c = 0; c < dim; ++c)
+      backup.q[c] = U.q[c];
+    backup.ledger = U.ledger;
+    if (hyperbolic->step(U, t, dt))
+      {
+        t += dt;
+        ++n_substeps;
+        counters.cell_updates += 3.0 * double(g.n_global_cells);
+        counters.dof_stage_updates += 3.0 * double(g.n_global_dofs);
+        min_dt = n_substeps == 1 ? dt : std::min(min_dt, dt);
+        max_dt = std::max(max_dt, dt);
+        return;
+      }
+    // a stage broke the invariant-domain bound: halve (rare; e.g. sudden inflow)
+    if (depth > 30)
+      throw NumericalFailure("SWE: time step collapsed below " + std::to_string(dt) +
+                             " s (negative depth or NaN) at step " +
+                             std::to_string(counters.steps) + ", t = " + std::to_string(t) +
+                             " s");
+    U.h = backup.h;
+    for (int c = 0; c < dim; ++c)
+      U.q[c] = backup.q[c];
+    U.ledger = backup.ledger;
+    hyperbolic->invalidate_cache();
+    const auto saved_h = backup.h; // the recursion overwrites backup
+    advance_recursive(0.5 * dt, depth + 1);
+    advance_recursive(0.5 * dt, depth + 1);
+    (void)saved_h;
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::advance(const double dt)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    if (dt > 0)
+      advance_recursive(dt, 0);
+    ++counters.steps;
+    advance_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+
+  template <int dim>
+  std::vector<double> SweSolver<dim>::depths(const std::vector<double> &xs) const
+  {
+    std::vector<double> sum(2 * xs.size(), 0.0);
+    for (std::size_t p = 0; p < xs.size(); ++p)
+      {
+        const double x = xs[p];
+        if constexpr (dim == 1)
+          {
+            auto it = std::upper_bound(elements.begin(), elements.end(), x,
+                                       [](double v, const Element &e) { return v < e.x0; });
+            if (it == elements.begin())
+              continue;
+            --it;
+            const bool last = it->x1 >= offline.x_max;
+            if (x < it->x1 || (last && x <= it->x1))
+              {
+                const double w = (x - it->x0) / (it->x1 - it->x0);
+                sum[2 * p] += (1 - w) * U.h[it->i0] + w * U.h[it->i1];
+                sum[2 * p + 1] += 1.0;
+              }
+          }
+        else
+          {
+            const auto loc = locate(x);
+            if (!loc.empty())
+              {
+                double v = 0;
+                for (const auto &[i, w] : loc)
+                  v += w * U.h[i];
+                sum[2 * p] += v;
+                sum[2 * p + 1] += 1.0;
+              }
+          }
+      }
+    MPI_Allreduce(MPI_IN_PLACE, sum.data(), int(sum.size()), MPI_DOUBLE, MPI_SUM, comm);
+    std::vector<double> h(xs.size(), 0.0);
+    for (std::size_t p = 0; p < xs.size(); ++p)
+      h[p] = sum[2 * p + 1] > 0 ? sum[2 * p] / sum[2 * p + 1] : 0.0;
+    return h;
+  }
+
+
+  template <int dim>
+  double SweSolver<dim>::front_position() const
+  {
+    const auto  &g   = offline.graph;
+    const double thr = prm.dam_break.still_water_depth + prm.gauges.arrival_threshold;
+    double       xf  = -std::numeric_limits<double>::max();
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      {
+        const double h_i = U.h[i];
+        if (!(h_i > thr))
+          continue;
+        const double x_i = g.x[0][i];
+        xf               = std::max(xf, x_i);
+        for (unsigned k = g.row_start[i]; k < g.row_start[i + 1]; ++k)
+          {
+            const unsigned j   = g.column[k];
+            const double   x_j = g.x[0][j];
+            if (x_j > x_i && !(U.h[j] > thr))
+              xf = std::max(xf, x_i + (h_i - thr) / (h_i - U.h[j]) * (x_j - x_i));
+          }
+      }
+    MPI_Allreduce(MPI_IN_PLACE, &xf, 1, MPI_DOUBLE, MPI_MAX, comm);
+    return xf == -std::numeric_limits<double>::max() ? offline.x_min : xf;
+  }
+
+
+  template <int dim>
+  MassBalance SweSolver<dim>::mass_balance() const
+  {
+    const auto &g = offline.graph;
+    double      v[3] = {0.0, U.ledger.outflow, U.ledger.inflow};
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      v[0] += g.mass[i] * U.h[i];
+    MPI_Allreduce(MPI_IN_PLACE, v, 3, MPI_DOUBLE, MPI_SUM, comm);
+    MassBalance m;
+    m.initial = initial_mass;
+    m.current = v[0];
+    m.outflow = v[1];
+    m.inflow  = v[2];
+    return m;
+  }
+
+
+  template <int dim>
+  double SweSolver<dim>::max_velocity() const
+  {
+    const auto &g = offline.graph;
+    double      v = 0;
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      {
+        double q2 = 0;
+        for (int c = 0; c < dim; ++c)
+          q2 += U.q[c][i] * U.q[c][i];
+        if (U.h[i] > prm.swe.dry_depth)
+          v = std::max(v, std::sqrt(q2) / U.h[i]);
+      }
+    MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, comm);
+    return v;
+  }
+
+
+  template <int dim>
+  double SweSolver<dim>::min_depth() const
+  {
+    const auto &g = offline.graph;
+    double      v = std::numeric_limits<double>::max();
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      v = std::min(v, U.h[i]);
+    MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MIN, comm);
+    return v;
+  }
+
+
+  template <int dim>
+  std::pair<double, double>
+  SweSolver<dim>::l1_error(const std::function<double(double)> &exact) const
+  {
+    double v[2] = {0, 0};
+    if constexpr (dim == 1)
+      {
+        // 5-point Gauss on each owned element of the Q1 interpolant
+        static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                     0.5384693101056831, 0.9061798459386640};
+        static const double wg[5] = {0.2369268850561891, 0.4786286704993665,
+                                     0.5688888888888889, 0.4786286704993665,
+                                     0.2369268850561891};
+        for (const auto &e : elements)
+          {
+            const double len = e.x1 - e.x0;
+            for (int q = 0; q < 5; ++q)
+              {
+                const double s  = 0.5 * (xg[q] + 1.0);
+                const double x  = e.x0 + s * len;
+                const double hn = (1 - s) * U.h[e.i0] + s * U.h[e.i1];
+                const double he = exact(x);
+                v[0] += 0.5 * wg[q] * len * std::abs(hn - he);
+                v[1] += 0.5 * wg[q] * len * std::abs(he);
+              }
+          }
+      }
+    else
+      {
+        // lumped: sum_i m_i |h_i - h_exact(x_i)| (second-order consistent)
+        const auto &g = offline.graph;
+        for (unsigned i = 0; i < g.n_owned; ++i)
+          {
+            const double he = exact(g.x[0][i]);
+            v[0] += g.mass[i] * std::abs(U.h[i] - he);
+            v[1] += g.mass[i] * std::abs(he);
+          }
+      }
+    MPI_Allreduce(MPI_IN_PLACE, v, 2, MPI_DOUBLE, MPI_SUM, comm);
+    return {v[0], v[1]};
+  }
+
+
+  template <int dim>
+  nlohmann::json SweSolver<dim>::sizes() const
+  {
+    return {{"particles", 0},
+            {"cells", offline.graph.n_global_cells},
+            {"dofs", offline.graph.n_global_dofs}};
+  }
+
+
+  template <int dim>
+  nlohmann::json SweSolver<dim>::statistics() const
+  {
+    const auto   m   = mass_balance();
+    const double err = m.current - (m.initial + m.inflow - m.outflow);
+    nlohmann::json s;
+    s["swe"] = {{"dofs", offline.graph.n_global_dofs},
+                {"cells", offline.graph.n_global_cells},
+                {"rk_stages_per_step", 3},
+                {"substeps", n_substeps},
+                {"min_dt", min_dt},
+                {"max_dt", max_dt},
+                {"advance_seconds", advance_seconds},
+                {"cell_updates_per_second",
+                 advance_seconds > 0 ? counters.cell_updates / advance_seconds : 0.0},
+                {"dof_stage_updates_per_second",
+                 advance_seconds > 0 ? counters.dof_stage_updates / advance_seconds : 0.0},
+                {"mass_balance_error", err},
+                {"mass_balance_relative_error", m.initial > 0 ? err / m.initial : err},
+                {"dry_depth", prm.swe.dry_depth},
+                {"cfl_number", prm.swe.cfl_number},
+                {"second_order", prm.swe.second_order}};
+    return s;
+  }
+
+
+  // ------------------------------------------------------------ checkpoints
+  namespace
+  {
+    constexpr std::uint64_t swe_magic = 0x5357453130303031ull;
+  }
+
+  template <int dim>
+  void SweSolver<dim>::save_checkpoint(std::ostream &out) const
+  {
+    // collective: rank 0 gathers (global index, h, q) of every owned DoF
+    const auto &g = offline.graph;
+    std::vector<double> mine;
+    mine.reserve(g.n_owned * (2 + dim));
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      {
+        mine.push_back(double(g.global_index[i]));
+        mine.push_back(U.h[i]);
+        for (int c = 0; c < dim; ++c)
+          mine.push_back(U.q[c][i]);
+      }
+    int              n = int(mine.size());
+    std::vector<int> counts(n_ranks), displs(n_ranks, 0);
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+    std::vector<double> all;
+    if (rank == 0)
+      {
+        for (int r = 1; r < n_ranks; ++r)
+          displs[r] = displs[r - 1] + counts[r - 1];
+        all.resize(displs.back() + counts.back());
+      }
+    MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                MPI_DOUBLE, 0, comm);
+    double ledger[2] = {U.ledger.outflow, U.ledger.inflow};
+    MPI_Allreduce(MPI_IN_PLACE, ledger, 2, MPI_DOUBLE, MPI_SUM, comm);
+    if (rank != 0)
+      return;
+    const std::uint64_t n_global = g.n_global_dofs;
+    std::vector<double> h(n_global), q(n_global * dim);
+    for (std::size_t k = 0; k < all.size(); k += 2 + dim)
+      {
+        const auto gi = std::uint64_t(all[k]);
+        h[gi]         = all[k + 1];
+        for (int c = 0; c < dim; ++c)
+          q[gi * dim + c] = all[k + 2 + c];
+      }
+    binary::put(out, swe_magic);
+    binary::put(out, std::int32_t(dim));
+    binary::put(out, std::int32_t(n_ranks));
+    binary::put(out, t);
+    binary::put(out, initial_mass);
+    binary::put(out, ledger[0]);
+    binary::put(out, ledger[1]);
+    binary::put(out, counters);
+    binary::put(out, advance_seconds);
+    binary::put(out, n_substeps);
+    binary::put_vector(out, h);
+    binary::put_vector(out, q);
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::load_checkpoint(std::istream &in)
+  {
+    // every rank reads the whole stream (the driver reads the file on every rank)
+    std::uint64_t magic = 0;
+    std::int32_t  d = 0, ranks = 0;
+    binary::get(in, magic);
+    if (magic != swe_magic)
+      throw InputError("--resume: the checkpoint is not an SWE checkpoint");
+    binary::get(in, d);
+    binary::get(in, ranks);
+    if (d != dim)
+      throw InputError("--resume: the checkpoint has Dimension = " + std::to_string(d));
+    if (ranks != n_ranks)
+      throw InputError("--resume: the SWE checkpoint was written by " + std::to_string(ranks) +
+                       " MPI ranks; resume with mpirun -np " + std::to_string(ranks));
+    double ledger[2];
+    binary::get(in, t);
+    binary::get(in, initial_mass);
+    binary::get(in, ledger[0]);
+    binary::get(in, ledger[1]);
+    binary::get(in, counters);
+    binary::get(in, advance_seconds);
+    binary::get(in, n_substeps);
+    std::vector<double> h, q;
+    binary::get_vector(in, h);
+    binary::get_vector(in, q);
+    const auto &g = offline.graph;
+    if (h.size() != g.n_global_dofs)
+      throw InputError("--resume: the SWE checkpoint has " + std::to_string(h.size()) +
+                       " DoFs, this mesh " + std::to_string(g.n_global_dofs) +
+                       " (same SWE/Cell size needed)");
+    for (unsigned i = 0; i < g.n_relevant; ++i)
+      {
+        const auto gi = g.global_index[i];
+        U.h[i]        = h[gi];
+        for (int c = 0; c < dim; ++c)
+          U.q[c][i] = q[gi * dim + c];
+      }
+    U.ledger = Ledger{rank == 0 ? ledger[0] : 0.0, rank == 0 ? ledger[1] : 0.0};
+    hyperbolic->invalidate_cache();
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::set_boundary_state(const double h, const double u)
+  {
+    auto &bd             = hyperbolic->boundary_data();
+    bd.state_depth       = h;
+    bd.state_velocity[0] = u;
+  }
+
+
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm)
+  {
+    check_parameters(prm);
+    if (prm.dimension == 1)
+      return std::make_unique<SweSolver<1>>(prm, comm);
+    return std::make_unique<SweSolver<2>>(prm, comm);
+  }
+
+  template class SweSolver<1>;
+  template class SweSolver<2>;
+} // namespace tsunamix::swe
