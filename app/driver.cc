@@ -520,6 +520,7 @@ namespace tsunamix
         sample_gauges(solver->time());
         sample_velocity(solver->time());
         sample_fields();
+        checkpoint(); // there is always a checkpoint to go back to
       }
 
     std::signal(SIGTERM, on_signal);
@@ -536,6 +537,7 @@ namespace tsunamix
     };
     const double eps = 1e-12 * std::max(1.0, end_time);
     bool         interrupted = false;
+    long         steps_this_run = 0;
     try
       {
         while (solver->time() < end_time - eps)
@@ -585,6 +587,8 @@ namespace tsunamix
                 last_progress = now;
               }
             int stop = stop_requested;
+            if (opt.stop_after_steps > 0 && ++steps_this_run >= opt.stop_after_steps)
+              stop = 1;
             MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
             int want_ckpt = prm.output.checkpoint_interval > 0 &&
                             now - last_checkpoint >= prm.output.checkpoint_interval;

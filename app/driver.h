@@ -20,6 +20,7 @@ namespace tsunamix
     std::vector<std::string> overrides;        ///< -s
     bool                     overwrite = false;
     std::string              resume;           ///< DIR/checkpoint
+    long                     stop_after_steps = 0; ///< testing aid: act as on SIGTERM after N steps
   };
 
   /// Run a case; returns the process exit code (throws InputError / NumericalFailure).

@@ -32,6 +32,8 @@ int main(int argc, char **argv)
                         "Replace an existing non-empty output directory");
       run_cmd->add_option("--resume", run.resume,
                           "Continue the run that wrote DIR, from DIR/checkpoint");
+      run_cmd->add_option("--stop-after", run.stop_after_steps,
+                          "Testing aid: checkpoint and stop after N more steps, as on SIGTERM");
 
       std::string mode = "all";
       auto *params_cmd = app.add_subcommand("params", "Print every parameter with its default "

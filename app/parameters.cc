@@ -176,8 +176,16 @@ namespace tsunamix
     {
       std::ostringstream s;
       e.print_info(s);
-      std::string m = s.str();
-      while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+      // deal.II pads its messages with newlines and runs of blanks: collapse them.
+      std::string m, raw = s.str();
+      for (const char c : raw)
+        {
+          const bool blank = c == ' ' || c == '\n' || c == '\t';
+          if (blank && (m.empty() || m.back() == ' '))
+            continue;
+          m += blank ? ' ' : c;
+        }
+      while (!m.empty() && m.back() == ' ')
         m.pop_back();
       return m;
     }
@@ -217,8 +225,9 @@ namespace tsunamix
         {
           for (; entered > 0; --entered)
             prm.leave_subsection();
-          throw InputError("override '-s " + spec + "': unknown parameter or invalid value: " +
-                           deal_message(e));
+          throw InputError("override '-s " + spec + "': parameter '" + spec.substr(0, eq) +
+                           "' does not exist or the value is not allowed: " + deal_message(e) +
+                           " (see 'tsunamix params')");
         }
       for (; entered > 0; --entered)
         prm.leave_subsection();

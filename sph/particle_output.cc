@@ -83,7 +83,7 @@ namespace tsunamix::sph
       std::ofstream x(tmp);
       x << "<?xml version=\"1.0\" ?>\n"
         << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-        << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+        << "<Xdmf Version=\"3.0\">\n"
         << "  <Domain>\n"
         << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
       for (const auto &e : series)
@@ -97,7 +97,7 @@ namespace tsunamix::sph
           };
           x << "      <Grid Name=\"particles\" GridType=\"Uniform\">\n"
             << "        <Time Value=\"" << e.time << "\"/>\n"
-            << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << e.n
+            << "        <Topology TopologyType=\"Polyvertex\" Dimensions=\"" << e.n
             << "\" NodesPerElement=\"1\"/>\n"
             << "        <Geometry GeometryType=\"XYZ\">\n";
           item("/position", 3);

@@ -6,9 +6,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cc)
+if(NOT TARGET tsunamix_swe)
+  list(FILTER UNIT_SOURCES EXCLUDE REGEX "/test_swe[^/]*\\.cc$")
+endif()
 add_executable(unit_tests ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE tsunamix_app GTest::gtest GTest::gmock)
-target_compile_options(unit_tests PRIVATE -O2)
+target_compile_options(unit_tests PRIVATE -O2 -Wno-missing-braces)
 target_compile_definitions(unit_tests PRIVATE
   TSUNAMIX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUNAMIX_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 tsunamix_use_dealii(unit_tests)

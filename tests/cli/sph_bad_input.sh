@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Bad input: exit code 2 with a message naming the parameter; nothing written over.
+set -u
+exe=$1; src=$2
+w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
+cd "$w"
+cp "$src/cases/default.prm" case.prm
+fails=0
+expect2() { # name, pattern, args...
+  local name=$1 pattern=$2; shift 2
+  "$exe" "$@" > out.txt 2>&1; local rc=$?
+  if [ $rc -ne 2 ]; then echo "FAIL $name: exit $rc (want 2)"; cat out.txt; fails=$((fails+1)); return; fi
+  if ! grep -q -- "$pattern" out.txt; then echo "FAIL $name: message lacks '$pattern'"; cat out.txt; fails=$((fails+1)); return; fi
+  echo "ok   $name: $(head -c 300 out.txt | tr '\n' ' ')"
+}
+printf 'set Mode = sph\nset Bogus parameter = 3\n' > unknown.prm
+expect2 "unknown parameter"      "Bogus parameter"    run unknown.prm -o o1
+printf 'subsection SPH\n  set Particle spacing = abc\nend\n' > malformed.prm
+expect2 "malformed value"        "Particle spacing"   run malformed.prm -o o2
+expect2 "negative depth (-s)"    "Impoundment depth"  run case.prm -o o3 -s "Dam break/Impoundment depth=-0.4"
+printf 'subsection Dam break\n  set Impoundment depth = -0.4\nend\n' > negative.prm
+expect2 "negative depth (file)"  "Impoundment depth"  run negative.prm -o o3b
+expect2 "spacing > depth"        "Particle spacing"   run case.prm -o o4 -s "SPH/Particle spacing=0.5"
+expect2 "unknown override"       "Particle spaceing"    run case.prm -o o5 -s "SPH/Particle spaceing=0.01"
+expect2 "bad dimension"          "Dimension"          run case.prm -o o6 -s "Dimension=1"
+expect2 "gauge count"            "Gauges/Names"       run case.prm -o o7 -s "Gauges/Positions=1,2"
+expect2 "missing case file"      "does not exist"     run nothere.prm -o o8
+mkdir -p taken && echo "precious" > taken/gauges.csv
+expect2 "existing output dir"    "exists and is not empty" run case.prm -o taken
+if [ "$(cat taken/gauges.csv)" != "precious" ]; then echo "FAIL existing output dir was written over"; fails=$((fails+1)); fi
+for d in o1 o2 o3 o3b o4 o5 o6 o7 o8; do
+  if [ -e "$d" ]; then echo "FAIL bad input still created $d"; fails=$((fails+1)); fi
+done
+mkdir -p nockpt && cp case.prm nockpt/run.prm
+expect2 "missing checkpoint"     "no checkpoint"      run --resume nockpt/checkpoint
+expect2 "not an output dir"      "run.prm is missing" run --resume taken/checkpoint
+mkdir -p corrupt/checkpoint && cp case.prm corrupt/run.prm && head -c 100 /dev/urandom > corrupt/checkpoint/state.bin
+expect2 "corrupt checkpoint"     "checkpoint"         run --resume corrupt/checkpoint
+"$exe" params sph > params.txt || { echo "FAIL params"; fails=$((fails+1)); }
+for name in Mode Dimension "End time" "Dam break" "Impoundment depth" "Still water depth" \
+            "Particle spacing" "Smoothing length ratio" "Speed of sound" "Smagorinsky constant" \
+            Gauges Positions "Arrival threshold" Output "Field interval"; do
+  grep -q "$name" params.txt || { echo "FAIL params lacks $name"; fails=$((fails+1)); }
+done
+echo "$fails failures"
+[ $fails -eq 0 ]
