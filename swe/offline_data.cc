@@ -75,9 +75,12 @@ namespace tsunamix::swe
         GridGenerator::subdivided_hyper_rectangle(
           *tria, {steps(db.reservoir_length, db.channel_length, h, n_left)}, Point<1>(x_min),
           Point<1>(x_max), /*colorize=*/true);
-        for (auto &face : tria->active_face_iterators())
-          if (face->at_boundary())
-            face->set_boundary_id(face->boundary_id() == 0 ? left_id : right_id);
+        for (const auto &cell : tria->active_cell_iterators())
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              cell->face(f)->set_boundary_id(cell->face(f)->center()[0] < 0.5 * (x_min + x_max) ?
+                                               left_id :
+                                               right_id);
         triangulation = std::move(tria);
       }
     else

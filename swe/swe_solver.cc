@@ -138,9 +138,14 @@ namespace tsunamix::swe
     U.resize(g.n_relevant);
     for (unsigned i = 0; i < g.n_relevant; ++i)
       {
-        const double x     = g.x[0][i];
-        const double level = lake || x <= 0.0 ? db.impoundment_depth : db.still_water_depth;
-        U.h[i]             = std::max(0.0, level - g.z[i]);
+        const double x     = std::abs(g.x[0][i]) < 1e-8 * prm.swe.cell_size ? 0.0 : g.x[0][i];
+        // a node on the dam line gets the mean level: the lumped mass then
+        // holds exactly the volume of the discontinuous initial data
+        const double level = lake ? db.impoundment_depth :
+                             x < 0.0 ? db.impoundment_depth :
+                             x > 0.0 ? db.still_water_depth :
+                                       0.5 * (db.impoundment_depth + db.still_water_depth);
+        U.h[i] = std::max(0.0, level - g.z[i]);
       }
     U.ledger = Ledger{};
     t        = 0.0;
