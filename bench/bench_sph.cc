@@ -42,6 +42,6 @@ static void BM_DamBreak2D(benchmark::State &state)
     static_cast<double>(system.interactions - i0) / static_cast<double>(system.particle_updates - u0);
 }
 // (particles over d0, reservoir length in cm): ~21 000 and ~101 000 fluid particles
-BENCHMARK(BM_DamBreak2D)->Args({80, 330})->Args({160, 395})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DamBreak2D)->Args({80, 131})->Args({160, 158})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

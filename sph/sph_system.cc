@@ -141,18 +141,44 @@ namespace tsunamix::sph
   }
 
   template <int dim>
+  void SphSystem<dim>::prepare_pair_data()
+  {
+    // Per-particle factors of the pair terms, so that the pair loop has no
+    // division by rho_j and no branch on the particle kind: a particle that
+    // is gone has zero mass and volume here and so contributes nothing.
+    const std::size_t n = P.size();
+    pr.resize(n);
+    vol.resize(n);
+    m_eff.resize(n);
+    nu_eff.resize(n);
+    is_fluid.resize(n);
+    const double nu_k = prm.kinematic_viscosity;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const bool   live = P.kind[i] != gone;
+        const double rho  = P.rho[i];
+        pr[i]       = live ? P.p[i] / (rho * rho) : 0.0;
+        m_eff[i]    = live ? P.mass[i] : 0.0;
+        vol[i]      = live ? P.mass[i] / rho : 0.0;
+        nu_eff[i]   = nu_k + P.nu_les[i];
+        is_fluid[i] = P.kind[i] == fluid ? 1.0 : 0.0;
+      }
+  }
+
+  template <int dim>
   void SphSystem<dim>::fluid_pass()
   {
-    const std::size_t n      = P.size();
-    const int         vert   = dim - 1;
-    const double      g      = prm.gravity;
-    const double      supp2  = W.support_squared;
-    const double      inv_l  = W.inv_l;
+    prepare_pair_data();
+    const std::size_t n       = P.size();
+    const int         vert    = dim - 1;
+    const double      g       = prm.gravity;
+    const double      inv_l   = W.inv_l;
     const double      alpha_g = W.alpha_g;
-    const double      nu_k   = prm.kinematic_viscosity;
-    const double      cs_l   = prm.smagorinsky_constant * W.l;
-    const double      cs_l2  = cs_l * cs_l;
-    const double      eta2_  = eta2;
+    const double      nu_k    = prm.kinematic_viscosity;
+    const double      cs_l    = prm.smagorinsky_constant * W.l;
+    const double      cs_l2   = cs_l * cs_l;
+    const double      eta2_   = eta2;
     // delta-SPH (Fourtakas et al. 2019): D_i = delta l c0 sum_j psi_ij . grad W V_j with the
     // hydrostatic part of rho_j - rho_i removed (linearised Tait: rho0 g dz / c0^2).
     const double delta_term =
@@ -160,6 +186,20 @@ namespace tsunamix::sph
     const double hydro = eos_.rho0 * g / (prm.speed_of_sound * prm.speed_of_sound);
     if (nu_next.size() != n)
       nu_next.assign(n, 0.0);
+
+    const double *const X  = P.x[0].data();
+    const double *const Y  = P.x[1].data();
+    const double *const Z  = P.x[vert].data();
+    const double *const VX = P.v[0].data();
+    const double *const VY = P.v[1].data();
+    const double *const VZ = P.v[vert].data();
+    const double *const RHO = P.rho.data();
+    const double *const PR  = pr.data();
+    const double *const M   = m_eff.data();
+    const double *const VOL = vol.data();
+    const double *const NU  = nu_eff.data();
+    const double *const FL  = is_fluid.data();
+    const std::uint32_t *const NB = list.neighbours.data();
 
     double             vmax = 0, amax = 0, numax = 0;
     unsigned long long n_int = 0, n_upd = 0;
@@ -173,103 +213,87 @@ namespace tsunamix::sph
             nu_next[i] = 0;
             continue;
           }
-        Vec<dim> xi, vi;
-        for (int d = 0; d < dim; ++d)
+        const double xi = X[i], yi = Y[i], zi = Z[i];
+        const double vxi = VX[i], vyi = VY[i], vzi = VZ[i];
+        const double rhoi = RHO[i], pr_i = PR[i], nui = NU[i];
+        double ax = 0, ay = 0, az = 0, drho = 0, inside = 0, nf = 0;
+        double gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+        const std::uint64_t k0 = list.offsets[i], k1 = list.offsets[i + 1];
+#pragma omp simd reduction(+ : ax, ay, az, drho, inside, nf, gxx, gxy, gxz, gyx, gyy, gyz, gzx, \
+                             gzy, gzz)
+        for (std::uint64_t k = k0; k < k1; ++k)
           {
-            xi[d] = P.x[d][i];
-            vi[d] = P.v[d][i];
+            const std::uint32_t j  = NB[k];
+            const double        rx = xi - X[j];
+            const double        rz = zi - Z[j];
+            const double        ry = dim == 3 ? yi - Y[j] : 0.0;
+            const double        r2 = rx * rx + ry * ry + rz * rz;
+            const double        q  = std::sqrt(r2) * inv_l;
+            // grad_i W_ij = F r_ij, eq. (2); F = 0 beyond the support 2 l
+            const double t   = std::min(0.5 * q - 1.0, 0.0);
+            const double F   = alpha_g * t * t * t;
+            const double in  = t < 0.0 ? 1.0 : 0.0;
+            const double fj  = FL[j];
+            const double mj  = M[j];
+            const double Vj  = VOL[j];
+            const double vx  = vxi - VX[j];
+            const double vz  = vzi - VZ[j];
+            const double vy  = dim == 3 ? vyi - VY[j] : 0.0;
+            const double reg = r2 / (r2 + eta2_);
+            // eq. (3): pressure term and laminar + eddy viscous term (walls take the fluid's nu)
+            const double fp  = -mj * (pr_i + PR[j]) * F;
+            const double nuj = nui + fj * (NU[j] - nui);
+            const double fv  = mj * (nui + nuj) / (rhoi + RHO[j]) * 2.0 * F * reg;
+            ax += fp * rx + fv * vx;
+            az += fp * rz + fv * vz;
+            if constexpr (dim == 3)
+              ay += fp * ry + fv * vy;
+            // eq. (4): against the wall's own (zero) velocity for wall neighbours
+            const double cx = vxi - fj * VX[j], cz = vzi - fj * VZ[j];
+            double       cr = cx * rx + cz * rz;
+            if constexpr (dim == 3)
+              cr += (vyi - fj * VY[j]) * ry;
+            // delta-SPH between fluid particles only
+            const double drho_t = RHO[j] - rhoi - hydro * (zi - Z[j]);
+            drho += mj * F * cr - fj * delta_term * F * Vj * drho_t * reg;
+            // resolved velocity gradient sum_j V_j (v_j - v_i) (x) grad_i W_ij from fluid
+            // neighbours only (see the note in docs/theory.md: the mirrored no-slip ghost
+            // velocity would put the wall jump u/dx into |S|)
+            const double s = -fj * Vj * F;
+            gxx += s * vx * rx;
+            gxz += s * vx * rz;
+            gzx += s * vz * rx;
+            gzz += s * vz * rz;
+            if constexpr (dim == 3)
+              {
+                gxy += s * vx * ry;
+                gyx += s * vy * rx;
+                gyy += s * vy * ry;
+                gyz += s * vy * rz;
+                gzy += s * vz * ry;
+              }
+            inside += in * (mj > 0.0 ? 1.0 : 0.0);
+            nf += in * fj;
           }
-        const double rhoi = P.rho[i];
-        const double pr_i = P.p[i] / (rhoi * rhoi);
-        const double nui  = nu_k + P.nu_les[i];
-        Vec<dim>     acc{};
-        double       drho = 0, G[dim][dim] = {};
-        unsigned     nf = 0, cnt = 0;
+        az -= g;
 
-        for (std::uint64_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
-          {
-            const std::uint32_t j  = list.neighbours[k];
-            const std::uint8_t  kj = P.kind[j];
-            Vec<dim>            r;
-            double              r2 = 0;
-            for (int d = 0; d < dim; ++d)
-              {
-                r[d] = xi[d] - P.x[d][j];
-                r2 += r[d] * r[d];
-              }
-            if (r2 >= supp2 || kj == gone)
-              continue;
-            ++cnt;
-            const double q   = std::sqrt(r2) * inv_l;
-            const double t   = 0.5 * q - 1.0;
-            const double F   = alpha_g * t * t * t; // grad_i W_ij = F r_ij, eq. (2)
-            const double rhoj = P.rho[j];
-            const double mj   = P.mass[j];
-            const double Vj   = mj / rhoj;
-            Vec<dim>     vij;
-            double       vr = 0;
-            for (int d = 0; d < dim; ++d)
-              {
-                vij[d] = vi[d] - P.v[d][j];
-                vr += vij[d] * r[d];
-              }
-            // eq. (3), pressure term
-            const double fp = -mj * (pr_i + P.p[j] / (rhoj * rhoj)) * F;
-            // eq. (3), laminar + eddy viscous term (walls take the fluid's nu)
-            const bool   jf  = kj == fluid;
-            const double nuj = jf ? nu_k + P.nu_les[j] : nui;
-            const double fv  = mj * (nui + nuj) / (rhoi + rhoj) * 2.0 * F * r2 / (r2 + eta2_);
-            for (int d = 0; d < dim; ++d)
-              acc[d] += fp * r[d] + fv * vij[d];
-            if (jf)
-              {
-                // eq. (4) and delta-SPH
-                drho += mj * F * vr;
-                const double drho_t = P.rho[j] - rhoi - hydro * (xi[vert] - P.x[vert][j]);
-                drho -= delta_term * F * Vj * drho_t * r2 / (r2 + eta2_);
-                ++nf;
-                // resolved velocity gradient sum_j V_j (v_j - v_i) (x) grad_i W_ij, from
-                // fluid neighbours only: the mirrored no-slip ghost velocity would put
-                // the whole wall jump u/dx into |S| and an eddy viscosity that stops
-                // the thin front (no wall damping in plain Smagorinsky; docs/theory.md)
-                for (int a = 0; a < dim; ++a)
-                  for (int b = 0; b < dim; ++b)
-                    G[a][b] -= Vj * vij[a] * F * r[b];
-              }
-            else
-              {
-                // eq. (4) against the wall's own (zero) velocity
-                double vr_w = 0;
-                for (int d = 0; d < dim; ++d)
-                  vr_w += vi[d] * r[d];
-                drho += mj * F * vr_w;
-              }
-          }
-        acc[vert] -= g;
-
-        double a2 = 0, v2 = 0;
-        for (int d = 0; d < dim; ++d)
-          {
-            P.a[d][i] = acc[d];
-            a2 += acc[d] * acc[d];
-            v2 += vi[d] * vi[d];
-          }
+        P.a[0][i]    = ax;
+        P.a[vert][i] = az;
+        if constexpr (dim == 3)
+          P.a[1][i] = ay;
         P.drho[i]               = drho;
-        P.n_fluid_neighbours[i] = static_cast<std::uint16_t>(std::min(nf, 65535u));
+        P.n_fluid_neighbours[i] = static_cast<std::uint16_t>(std::min(nf, 65535.0));
         // eq. (6): nu_LES = (Cs l)^2 |S|, |S| = sqrt(2 S:S), S = (G + G^T)/2
-        double ss = 0;
-        for (int a = 0; a < dim; ++a)
-          for (int b = 0; b < dim; ++b)
-            {
-              const double s = 0.5 * (G[a][b] + G[b][a]);
-              ss += s * s;
-            }
+        double ss = gxx * gxx + gzz * gzz + 0.5 * (gxz + gzx) * (gxz + gzx);
+        if constexpr (dim == 3)
+          ss += gyy * gyy + 0.5 * (gxy + gyx) * (gxy + gyx) + 0.5 * (gyz + gzy) * (gyz + gzy);
         const double nu_les = cs_l2 * std::sqrt(2.0 * ss);
         nu_next[i]          = nu_les;
-        vmax                = std::max(vmax, v2);
-        amax                = std::max(amax, a2);
-        numax               = std::max(numax, nu_k + nu_les);
-        n_int += cnt;
+        const double a2 = ax * ax + ay * ay + az * az;
+        vmax            = std::max(vmax, vxi * vxi + vyi * vyi + vzi * vzi);
+        amax            = std::max(amax, a2);
+        numax           = std::max(numax, nu_k + nu_les);
+        n_int += static_cast<unsigned long long>(inside);
         ++n_upd;
         bad |= !(std::isfinite(a2) && std::isfinite(drho));
       }

@@ -81,6 +81,7 @@ namespace tsunamix::sph
   private:
     void wall_pass();
     void fluid_pass();
+    void prepare_pair_data();
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
     void rebuild_if_needed();
 
@@ -95,6 +96,7 @@ namespace tsunamix::sph
 
     double v_max = 0, a_max = 0, nu_max = 0;
     std::vector<double> nu_next;
+    std::vector<double> pr, vol, m_eff, nu_eff, is_fluid; ///< per-particle pair factors
     unsigned long long last_fluid_count = 0;
   };
 
