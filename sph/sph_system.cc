@@ -349,12 +349,23 @@ namespace tsunamix::sph
 #pragma omp parallel for schedule(static)
           for (std::size_t i = 0; i < n; ++i)
             if (P.kind[i] == fluid)
-              {
-                for (int d = 0; d < dim; ++d)
-                  P.v[d][i] += dt * P.a[d][i];
-                P.rho[i] += dt * P.drho[i];
-              }
+              for (int d = 0; d < dim; ++d)
+                P.v[d][i] += dt * P.a[d][i];
           drift(dt, P.v);
+        }
+        // The seed's order: density from the *updated* velocity (and positions).
+        // Using d rho/dt of the old state instead would make the acoustic
+        // (v, rho) pair a forward-Euler system, unstable at any step (measured:
+        // a tank at rest reaches |v| ~ 6 m/s in 1 s). So this scheme costs a
+        // second pair pass per step.
+        evaluate();
+        {
+          Timer        t{times.integrate};
+          const auto   nn = P.size();
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < nn; ++i)
+            if (P.kind[i] == fluid)
+              P.rho[i] += dt * P.drho[i];
         }
         evaluate();
       }

@@ -14,10 +14,14 @@
 using namespace tsunamix;
 using namespace tsunamix::sph;
 
-TEST(SphPhysics, HydrostaticTank)
+class HydrostaticTank : public ::testing::TestWithParam<TimeIntegrator>
+{};
+
+TEST_P(HydrostaticTank, BottomPressureAndNoPenetration)
 {
   // 0.4 m long tank, 0.2 m of water, dx = 1 cm: settle for 1 s.
   SphParameters prm;
+  prm.integrator       = GetParam();
   prm.particle_spacing = 0.01;
   prm.speed_of_sound   = 20.0; // > 10 sqrt(g H)
   const double H = 0.2, Lt = 0.4, dx = prm.particle_spacing;
@@ -78,6 +82,9 @@ TEST(SphPhysics, HydrostaticTank)
               "(rho g (H-dx/2) = %.1f), |v|max = %.2e m/s\n",
               sw / nw, rho_g * (H + 0.5 * dx), sf / nf, rho_g * (H - 0.5 * dx), vmax);
 }
+
+INSTANTIATE_TEST_SUITE_P(SphPhysics, HydrostaticTank,
+                         ::testing::Values(TimeIntegrator::verlet, TimeIntegrator::symplectic_euler));
 
 namespace
 {
