@@ -1,6 +1,7 @@
 // The explicit SWE update: low order + high order + limiter, SSPRK(3,3).
 // docs/swe.md §2 gives every formula used below. Plain C++, hot loops at O3.
-#pragma GCC optimize("O3")
+#pragma GCC optimize("O3", "no-math-errno")
+#pragma GCC target("avx2")
 
 #include "swe/hyperbolic_module.h"
 
@@ -88,6 +89,19 @@ namespace tsunamix::swe
   {
     const std::size_t nnz = graph.column.size();
     d.assign(nnz, 0.0);
+    transpose.assign(nnz, ~0u);
+    for (unsigned i = 0; i < graph.n_owned; ++i)
+      for (unsigned k = graph.row_start[i]; k < graph.row_start[i + 1]; ++k)
+        {
+          const unsigned j = graph.column[k];
+          if (j < graph.n_owned)
+            for (unsigned kt = graph.row_start[j]; kt < graph.row_start[j + 1]; ++kt)
+              if (graph.column[kt] == i)
+                transpose[k] = kt;
+        }
+    h_inverse.assign(graph.n_relevant, 0.0);
+    for (int c = 0; c < dim; ++c)
+      velocity[c].assign(graph.n_relevant, 0.0);
     p_h.assign(nnz, 0.0);
     for (int c = 0; c < dim; ++c)
       p_q[c].assign(nnz, 0.0);
@@ -124,43 +138,57 @@ namespace tsunamix::swe
     const double  h_eps = settings.dry_depth;
     const double *h     = U.h.data();
     const double *z     = graph.z.data();
-    const auto    *gidx = graph.global_index.data();
+    const auto   *gidx  = graph.global_index.data();
     double        local_tau = std::numeric_limits<double>::max();
+
+    // node pass: regularised inverse depth and velocity (used by passes A and B)
+    for (unsigned i = 0; i < graph.n_relevant; ++i)
+      h_inverse[i] = inverse_depth(h[i], h_eps);
+    for (int c = 0; c < dim; ++c)
+      {
+        const double *q = U.q[c].data();
+        double       *v = velocity[c].data();
+        for (unsigned i = 0; i < graph.n_relevant; ++i)
+          v[i] = q[i] * h_inverse[i];
+      }
 
     for (unsigned i = 0; i < graph.n_owned; ++i)
       {
         const double h_i   = h[i];
         const double z_i   = z[i];
         const double eta_i = h_i + z_i;
-        const double hinv_i = inverse_depth(h_i, h_eps);
-        Vec<dim>     v_i;
-        for (int c = 0; c < dim; ++c)
-          v_i[c] = U.q[c][i] * hinv_i;
 
         double sum_d = 0.0, num = 0.0, den = 0.0;
         for (unsigned k = graph.row_start[i]; k < graph.row_start[i + 1]; ++k)
           {
-            const unsigned j      = graph.column[k];
-            const double   h_j    = h[j];
-            const double   z_j    = z[j];
-            const double   hinv_j = inverse_depth(h_j, h_eps);
-            const double   an     = graph.a_norm[k];
-            double         un_i = 0.0, un_j = 0.0;
-            for (int c = 0; c < dim; ++c)
+            const unsigned j   = graph.column[k];
+            const double   h_j = h[j];
+            const double   z_j = z[j];
+            double         d_ij;
+            if (j < i) // owned pair already done from row j (ghosts have j >= n_owned > i)
+              d_ij = d[k];
+            else
               {
-                const double n_c = graph.a[c][k] / an;
-                un_i += v_i[c] * n_c;
-                un_j += U.q[c][j] * hinv_j * n_c;
+                const double an   = graph.a_norm[k];
+                double       un_i = 0.0, un_j = 0.0;
+                for (int c = 0; c < dim; ++c)
+                  {
+                    const double n_c = graph.a[c][k] / an;
+                    un_i += velocity[c][i] * n_c;
+                    un_j += velocity[c][j] * n_c;
+                  }
+                const double hs_ij = star_depth(h_i, z_i, z_j);
+                const double hs_ji = star_depth(h_j, z_j, z_i);
+                // canonical orientation (smaller global index on the left) makes
+                // d_ij == d_ji bitwise on every rank: exact conservation.
+                const double lambda = gidx[i] < gidx[j] ?
+                                        max_wave_speed(hs_ij, un_i, hs_ji, un_j, h_eps) :
+                                        max_wave_speed(hs_ji, -un_j, hs_ij, -un_i, h_eps);
+                d_ij = lambda * an;
+                d[k] = d_ij;
+                if (transpose[k] != ~0u)
+                  d[transpose[k]] = d_ij;
               }
-            const double hs_ij = star_depth(h_i, z_i, z_j);
-            const double hs_ji = star_depth(h_j, z_j, z_i);
-            // canonical orientation (smaller global index on the left) makes
-            // d_ij == d_ji bitwise on every rank: exact conservation.
-            const double lambda = gidx[i] < gidx[j] ?
-                                    max_wave_speed(hs_ij, un_i, hs_ji, un_j, h_eps) :
-                                    max_wave_speed(hs_ji, -un_j, hs_ij, -un_i, h_eps);
-            const double d_ij = lambda * an;
-            d[k]              = d_ij;
             sum_d += d_ij;
             const double deta = (h_j + z_j) - eta_i;
             num += deta;
@@ -213,12 +241,11 @@ namespace tsunamix::swe
       {
         const double h_i    = h[i];
         const double z_i    = z[i];
-        const double hinv_i = inverse_depth(h_i, h_eps);
         Vec<dim>     q_i, v_i;
         for (int c = 0; c < dim; ++c)
           {
             q_i[c] = U.q[c][i];
-            v_i[c] = q_i[c] * hinv_i;
+            v_i[c] = velocity[c][i];
           }
         const double alpha_i = alpha[i];
         const double factor  = tau * graph.mass_inverse[i];
@@ -233,12 +260,11 @@ namespace tsunamix::swe
             const unsigned j      = graph.column[k];
             const double   h_j    = h[j];
             const double   z_j    = z[j];
-            const double   hinv_j = inverse_depth(h_j, h_eps);
             Vec<dim>       q_j, v_j, a;
             for (int c = 0; c < dim; ++c)
               {
                 q_j[c] = U.q[c][j];
-                v_j[c] = q_j[c] * hinv_j;
+                v_j[c] = velocity[c][j];
                 a[c]   = graph.a[c][k];
               }
             const double d_ij  = d[k];

@@ -103,6 +103,8 @@ namespace tsunamix::swe
     BoundaryData      boundary_data_;
 
     std::vector<double> d;     ///< d_ij per entry
+    std::vector<unsigned> transpose; ///< entry of (j, i) for owned j, else ~0u
+    std::vector<double> h_inverse, velocity[dim]; ///< regularised 1/h and v, relevant
     std::vector<double> alpha; ///< smoothness indicator, relevant
     std::vector<double> p_h, p_q[dim]; ///< limiter increments per entry
     std::vector<double> r_plus, r_minus; ///< Zalesak ratios, relevant

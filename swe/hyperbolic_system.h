@@ -96,6 +96,8 @@ namespace tsunamix::swe
     const double du = u_L - u_R;
     const double tmp = std::max(du + 2.0 * (c_L + c_R), 0.0);
     double h_bound = tmp * tmp * (1.0 / (16.0 * gravity));
+    if (h_bound <= std::min(h_L, h_R)) // two rarefactions: the speeds are exact
+      return std::max(std::max(-(u_L - c_L), 0.0), std::max(u_R + c_R, 0.0));
 
     // thin-side bound (Z = shallower side, O = the other one)
     const bool left_thin = h_L <= h_R;

@@ -34,6 +34,7 @@ namespace tsunamix::swe
   {
   public:
     SweSolver(const RunParameters &prm, MPI_Comm comm);
+    ~SweSolver() override;
 
     void   prepare() override;
     double time() const override { return t; }
@@ -90,6 +91,16 @@ namespace tsunamix::swe
     // 2D probes: cached point location x -> (local indices, weights)
     mutable std::map<double, std::vector<std::pair<unsigned, double>>> point_cache;
     std::vector<std::pair<unsigned, double>> locate(double x) const;
+
+    // checkpoint: rank 0 reads every rank's owned state through MPI one-sided
+    // windows, so save_checkpoint works whether the driver calls it on rank 0
+    // only or on every rank (docs/swe.md §5)
+    std::vector<MPI_Win>  windows;
+    std::vector<double>   checkpoint_meta; ///< [outflow, inflow, n_owned]
+    std::vector<double>   global_index_double;
+    std::vector<unsigned> owned_per_rank;
+    void create_windows();
+    void free_windows();
 
     // output
     std::vector<std::pair<double, std::string>> xdmf_entries_1d;

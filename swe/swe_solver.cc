@@ -130,6 +130,54 @@ namespace tsunamix::swe
 
 
   template <int dim>
+  SweSolver<dim>::~SweSolver()
+  {
+    free_windows();
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::free_windows()
+  {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized)
+      for (auto &w : windows)
+        MPI_Win_free(&w);
+    windows.clear();
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::create_windows()
+  {
+    // collective (prepare): expose h, q, global indices and the ledger
+    free_windows();
+    const auto &g = offline.graph;
+    global_index_double.resize(g.n_owned);
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      global_index_double[i] = double(g.global_index[i]);
+    checkpoint_meta.assign(3, 0.0);
+    owned_per_rank.resize(n_ranks);
+    unsigned n = g.n_owned;
+    MPI_Allgather(&n, 1, MPI_UNSIGNED, owned_per_rank.data(), 1, MPI_UNSIGNED, comm);
+    if (n_ranks == 1)
+      return; // rank 0 reads its own data directly
+    auto expose = [&](double *data, std::size_t size) {
+      MPI_Win w;
+      MPI_Win_create(data, MPI_Aint(size * sizeof(double)), sizeof(double), MPI_INFO_NULL, comm,
+                     &w);
+      windows.push_back(w);
+    };
+    expose(checkpoint_meta.data(), checkpoint_meta.size());
+    expose(global_index_double.data(), global_index_double.size());
+    expose(U.h.data(), g.n_owned);
+    for (int c = 0; c < dim; ++c)
+      expose(U.q[c].data(), g.n_owned);
+  }
+
+
+  template <int dim>
   void SweSolver<dim>::set_initial_state()
   {
     const auto  &g  = offline.graph;
@@ -182,6 +230,7 @@ namespace tsunamix::swe
     hyperbolic->apply_boundary_conditions(U, 0.0);
     U.ledger     = Ledger{};
     initial_mass = mass_balance().current;
+    create_windows();
 
     // 1D probe elements: [x_i, x_j] with x_j > x_i for owned i
     elements.clear();
@@ -203,7 +252,11 @@ namespace tsunamix::swe
   template <int dim>
   double SweSolver<dim>::stable_time_step()
   {
-    const double tau = hyperbolic->tau_max(U);
+    const auto   start = std::chrono::steady_clock::now();
+    const double tau   = hyperbolic->tau_max(U);
+    // the viscosity computed here is reused by the first stage: count it as stepping time
+    advance_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!(tau > 0) || !std::isfinite(tau))
       {
         if (tau == std::numeric_limits<double>::max())
@@ -245,10 +298,8 @@ namespace tsunamix::swe
       U.q[c] = backup.q[c];
     U.ledger = backup.ledger;
     hyperbolic->invalidate_cache();
-    const auto saved_h = backup.h; // the recursion overwrites backup
     advance_recursive(0.5 * dt, depth + 1);
     advance_recursive(0.5 * dt, depth + 1);
-    (void)saved_h;
   }
 
 
@@ -259,6 +310,8 @@ namespace tsunamix::swe
     if (dt > 0)
       advance_recursive(dt, 0);
     ++counters.steps;
+    checkpoint_meta[0] = U.ledger.outflow;
+    checkpoint_meta[1] = U.ledger.inflow;
     advance_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -467,41 +520,51 @@ namespace tsunamix::swe
   template <int dim>
   void SweSolver<dim>::save_checkpoint(std::ostream &out) const
   {
-    // collective: rank 0 gathers (global index, h, q) of every owned DoF
-    const auto &g = offline.graph;
-    std::vector<double> mine;
-    mine.reserve(g.n_owned * (2 + dim));
-    for (unsigned i = 0; i < g.n_owned; ++i)
-      {
-        mine.push_back(double(g.global_index[i]));
-        mine.push_back(U.h[i]);
-        for (int c = 0; c < dim; ++c)
-          mine.push_back(U.q[c][i]);
-      }
-    int              n = int(mine.size());
-    std::vector<int> counts(n_ranks), displs(n_ranks, 0);
-    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-    std::vector<double> all;
-    if (rank == 0)
-      {
-        for (int r = 1; r < n_ranks; ++r)
-          displs[r] = displs[r - 1] + counts[r - 1];
-        all.resize(displs.back() + counts.back());
-      }
-    MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-                MPI_DOUBLE, 0, comm);
-    double ledger[2] = {U.ledger.outflow, U.ledger.inflow};
-    MPI_Allreduce(MPI_IN_PLACE, ledger, 2, MPI_DOUBLE, MPI_SUM, comm);
+    // Not collective: rank 0 reads every rank's owned part through the
+    // one-sided windows (passive target). The other ranks are blocked in the
+    // driver's next collective meanwhile, so their state does not change.
     if (rank != 0)
       return;
+    const auto         &g        = offline.graph;
     const std::uint64_t n_global = g.n_global_dofs;
     std::vector<double> h(n_global), q(n_global * dim);
-    for (std::size_t k = 0; k < all.size(); k += 2 + dim)
+    double              ledger[2] = {0, 0};
+    std::vector<double> buf, idx, meta(3);
+    for (int r = 0; r < n_ranks; ++r)
       {
-        const auto gi = std::uint64_t(all[k]);
-        h[gi]         = all[k + 1];
+        const unsigned n = owned_per_rank[r];
+        idx.resize(n);
+        buf.resize(std::size_t(n) * (1 + dim));
+        const double *own[3 + dim] = {checkpoint_meta.data(), global_index_double.data(),
+                                      U.h.data()};
         for (int c = 0; c < dim; ++c)
-          q[gi * dim + c] = all[k + 2 + c];
+          own[3 + c] = U.q[c].data();
+        int which = 0;
+        auto get = [&](MPI_Win w, double *dst, int count) {
+          const double *src = own[which++];
+          if (r == 0)
+            {
+              std::copy(src, src + count, dst);
+              return;
+            }
+          MPI_Win_lock(MPI_LOCK_SHARED, r, 0, w);
+          MPI_Get(dst, count, MPI_DOUBLE, r, 0, count, MPI_DOUBLE, w);
+          MPI_Win_unlock(r, w);
+        };
+        auto win = [&](int k) { return windows.empty() ? MPI_WIN_NULL : windows[k]; };
+        get(win(0), meta.data(), 2);
+        get(win(1), idx.data(), int(n));
+        for (int c = 0; c < 1 + dim; ++c)
+          get(win(2 + c), buf.data() + std::size_t(c) * n, int(n));
+        ledger[0] += meta[0];
+        ledger[1] += meta[1];
+        for (unsigned k = 0; k < n; ++k)
+          {
+            const auto gi = std::uint64_t(idx[k]);
+            h[gi]         = buf[k];
+            for (int c = 0; c < dim; ++c)
+              q[gi * dim + c] = buf[std::size_t(1 + c) * n + k];
+          }
       }
     binary::put(out, swe_magic);
     binary::put(out, std::int32_t(dim));
@@ -558,6 +621,8 @@ namespace tsunamix::swe
           U.q[c][i] = q[gi * dim + c];
       }
     U.ledger = Ledger{rank == 0 ? ledger[0] : 0.0, rank == 0 ? ledger[1] : 0.0};
+    checkpoint_meta[0] = U.ledger.outflow;
+    checkpoint_meta[1] = U.ledger.inflow;
     hyperbolic->invalidate_cache();
   }
 
