@@ -584,7 +584,10 @@ namespace tsunamix::swe
   template <int dim>
   void SweSolver<dim>::load_checkpoint(std::istream &in)
   {
-    // every rank reads the whole stream (the driver reads the file on every rank)
+    // every rank reads the whole stream (the driver reads the file on every rank);
+    // the driver resumes without prepare(): build mesh and graph first (collective)
+    if (!hyperbolic)
+      prepare();
     std::uint64_t magic = 0;
     std::int32_t  d = 0, ranks = 0;
     binary::get(in, magic);

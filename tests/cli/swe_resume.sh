@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# SWE --resume on 2 MPI ranks: a run killed (SIGKILL) after a checkpoint and
+# resumed ends with the same gauges.csv and mass balance as an uninterrupted run.
+set -u
+exe=$1; src=$2
+w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
+cd "$w"
+fails=0
+args=( "$src/cases/swe/stoker_1d.prm" -s "SWE/Cell size=0.01" -s "End time=5" -s "Output/Field interval=1" -s "Output/Checkpoint interval=0.3" )
+mpirun --oversubscribe -np 2 "$exe" run "${args[@]}" -o full > full.log 2>&1 || { echo "FAIL full run"; tail full.log; exit 1; }
+mpirun --oversubscribe -np 2 "$exe" run "${args[@]}" -o cut > cut.log 2>&1 &
+pid=$!
+for i in $(seq 1 200); do   # wait for the second checkpoint, then kill
+  sleep 0.1
+  [ -f cut/checkpoint/state.bin ] && [ $(( $(date +%s) - $(stat -c %Y cut/checkpoint/state.bin) )) -ge 0 ] && [ $i -gt 15 ] && break
+done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+if [ ! -f cut/checkpoint/state.bin ]; then echo "SKIP: the run ended before a checkpoint"; exit 0; fi
+mpirun --oversubscribe -np 2 "$exe" run --resume cut/checkpoint > resume.log 2>&1 || { echo "FAIL resume"; tail -20 resume.log; exit 1; }
+python3 - <<'PY' || fails=$((fails+1))
+import csv, json
+a = list(csv.reader(open("full/gauges.csv"))); b = list(csv.reader(open("cut/gauges.csv")))
+ok = a[0] == b[0] and len(a) == len(b)
+worst = max(abs(float(x) - float(y)) for ra, rb in zip(a[1:], b[1:]) for x, y in zip(ra, rb)) if ok else 1
+ma = json.load(open("full/summary.json"))["mass"]; mb = json.load(open("cut/summary.json"))["mass"]
+dm = abs(ma["final"] - mb["final"]) / ma["initial"]
+ok = ok and worst <= 1e-12 and dm < 1e-12
+print(("ok  " if ok else "FAIL"), "resumed vs uninterrupted: rows %d/%d, max |diff| %.2e, mass diff %.2e" % (len(a), len(b), worst, dm))
+raise SystemExit(0 if ok else 1)
+PY
+echo "$fails failures"
+[ $fails -eq 0 ]
