@@ -127,8 +127,9 @@ namespace tsunamix::sph
             const double pw = std::max(0.0, (sp - g * sr) / sw);
             P.p[i]          = pw;
             P.rho[i]        = eos_.density(pw);
+            const double sign = prm.no_slip_walls ? -1.0 : 1.0;
             for (int d = 0; d < dim; ++d)
-              P.v[d][i] = -sv[d] / sw;
+              P.v[d][i] = sign * sv[d] / sw;
           }
         else
           {
