@@ -77,6 +77,10 @@ namespace tsunamix
                         "Layers of wall particles; 0 = enough to cover the kernel support.");
       prm.declare_entry("Wall height ratio", "2.0", Double(1, 10),
                         "Height of the reservoir back wall and closed channel end, / d0.");
+      prm.declare_entry("Wall condition", "no-slip", Selection("no-slip|free-slip"),
+                        "no-slip: wall particles carry the mirrored fluid velocity (Adami et "
+                        "al. 2012); free-slip: they carry the fluid's own velocity, so walls "
+                        "exert no shear (frictionless bed, as Ritter's theory assumes).");
       prm.declare_entry("Threads", "0", Integer(0, 1024),
                         "Threads per rank; 0 = OMP_NUM_THREADS or every core.");
       prm.leave_subsection();
@@ -293,6 +297,7 @@ namespace tsunamix
     s.wall_layers          = prm.get_integer("Wall layers");
     s.wall_height_ratio    = prm.get_double("Wall height ratio");
     s.threads              = prm.get_integer("Threads");
+    s.no_slip_walls        = prm.get("Wall condition") == "no-slip";
     prm.leave_subsection();
 
     parse_swe_parameters(prm, p.swe);

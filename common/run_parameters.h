@@ -47,6 +47,7 @@ namespace tsunamix
     double neighbour_skin_ratio   = 0.15;  ///< Verlet skin / (2 l)
     int    wall_layers            = 0;     ///< 0 = enough to cover the kernel support
     double wall_height_ratio      = 2.0;   ///< end/back wall height / d0
+    bool   no_slip_walls          = true;  ///< false: free-slip (mirror-free ghost velocity)
     int    threads                = 0;     ///< 0 = OMP_NUM_THREADS or every core
   };
 
