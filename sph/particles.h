@@ -9,6 +9,7 @@
  */
 #include <array>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace tsunamix::sph
@@ -79,6 +80,35 @@ namespace tsunamix::sph
       n_fluid_neighbours.push_back(0);
       kind.push_back(k);
       id.push_back(id.size());
+    }
+
+    /// Call @p f on every per-particle array (the one list of fields, used by
+    /// permute(), checkpoints and anything else that must see them all).
+    template <typename F>
+    void for_each_field(F &&f)
+    {
+      for (int d = 0; d < dim; ++d)
+        {
+          f(x[d]);
+          f(v[d]);
+          f(a[d]);
+          f(v_half[d]);
+        }
+      f(rho);
+      f(rho_half);
+      f(drho);
+      f(p);
+      f(mass);
+      f(nu_les);
+      f(n_fluid_neighbours);
+      f(kind);
+      f(id);
+    }
+    template <typename F>
+    void for_each_field(F &&f) const
+    {
+      const_cast<ParticleSet *>(this)->for_each_field(
+        [&](auto &field) { f(static_cast<const std::remove_reference_t<decltype(field)> &>(field)); });
     }
 
     /// Reorder so that new[i] = old[order[i]] (order may drop entries).

@@ -78,6 +78,20 @@ namespace tsunamix::sph
         }
     }
 
+    /// V_j W(|point - r_j|): the kernel weight of particle j at a probe point.
+    double weight(const Vec<dim> &point, const std::size_t j) const
+    {
+      const auto &P  = system.particles();
+      double      r2 = 0;
+      for (int d = 0; d < dim; ++d)
+        {
+          const double dd = point[d] - P.x[d][j];
+          r2 += dd * dd;
+        }
+      const auto &K = system.kernel();
+      return r2 < K.support_squared ? P.mass[j] / P.rho[j] * K.value(std::sqrt(r2)) : 0.0;
+    }
+
     double depth_at(const double x) const
     {
       const auto  &P    = system.particles();
@@ -104,16 +118,7 @@ namespace tsunamix::sph
         point[dim - 1] = z;
         double c       = 0;
         for (const auto j : near)
-          {
-            double r2 = 0;
-            for (int d = 0; d < dim; ++d)
-              {
-                const double dd = point[d] - P.x[d][j];
-                r2 += dd * dd;
-              }
-            if (r2 < K.support_squared)
-              c += P.mass[j] / P.rho[j] * K.value(std::sqrt(r2));
-          }
+          c += weight(point, j);
         return c;
       };
       const double step = dx / 8;
@@ -181,18 +186,9 @@ namespace tsunamix::sph
           double su = 0, sw = 0;
           for (const auto j : near)
             {
-              double r2 = 0;
-              for (int d = 0; d < dim; ++d)
-                {
-                  const double dd = point[d] - P.x[d][j];
-                  r2 += dd * dd;
-                }
-              if (r2 < K.support_squared)
-                {
-                  const double w = P.mass[j] / P.rho[j] * K.value(std::sqrt(r2));
-                  su += w * P.v[0][j];
-                  sw += w;
-                }
+              const double w = weight(point, j);
+              su += w * P.v[0][j];
+              sw += w;
             }
           if (sw > 0.2)
             profile.push_back({z, su / sw});

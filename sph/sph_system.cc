@@ -429,22 +429,7 @@ namespace tsunamix::sph
     put(o, a_max);
     put(o, nu_max);
     put(o, times);
-    for (int d = 0; d < dim; ++d)
-      {
-        put_vector(o, P.x[d]);
-        put_vector(o, P.v[d]);
-        put_vector(o, P.a[d]);
-        put_vector(o, P.v_half[d]);
-      }
-    put_vector(o, P.rho);
-    put_vector(o, P.rho_half);
-    put_vector(o, P.drho);
-    put_vector(o, P.p);
-    put_vector(o, P.mass);
-    put_vector(o, P.nu_les);
-    put_vector(o, P.n_fluid_neighbours);
-    put_vector(o, P.kind);
-    put_vector(o, P.id);
+    P.for_each_field([&](const auto &field) { put_vector(o, field); });
     list.save(o);
   }
 
@@ -460,22 +445,7 @@ namespace tsunamix::sph
     get(in, a_max);
     get(in, nu_max);
     get(in, times);
-    for (int d = 0; d < dim; ++d)
-      {
-        get_vector(in, P.x[d]);
-        get_vector(in, P.v[d]);
-        get_vector(in, P.a[d]);
-        get_vector(in, P.v_half[d]);
-      }
-    get_vector(in, P.rho);
-    get_vector(in, P.rho_half);
-    get_vector(in, P.drho);
-    get_vector(in, P.p);
-    get_vector(in, P.mass);
-    get_vector(in, P.nu_les);
-    get_vector(in, P.n_fluid_neighbours);
-    get_vector(in, P.kind);
-    get_vector(in, P.id);
+    P.for_each_field([&](auto &field) { get_vector(in, field); });
     list.load(in);
     const std::size_t n = P.size();
     for (int d = 0; d < dim; ++d)
