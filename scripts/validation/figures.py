@@ -1,0 +1,441 @@
+"""Figures of the validation report, numbered after the seed paper's figures they reproduce.
+
+Every function takes the dict {run key: measure.RunData} and the output
+folder, writes one PNG and returns its file name (None when there is nothing
+to draw). Colours: SPH blue (the paper's blue symbols), SWE orange, theory
+black, friction red, experiment grey/black symbols.
+"""
+
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from validation import measure  # noqa: E402
+from validation import plan  # noqa: E402
+from validation import reference as ref  # noqa: E402
+
+STYLE = {"sph": dict(color="tab:blue", label="tsunamix SPH"),
+         "swe": dict(color="tab:orange", label="tsunamix SWE")}
+FRICTION = 0.02
+DPI = 110
+
+
+def _ok(runs, key):
+    data = runs.get(key)
+    return data if data is not None and data.ok else None
+
+
+def _save(fig, out_dir, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, name), dpi=DPI)
+    plt.close(fig)
+    return name
+
+
+def _dry_tests():
+    return [t for t in plan.TESTS if plan.TESTS[t]["h0"] == 0.0]
+
+
+def _wet_tests():
+    return [t for t in plan.TESTS if plan.TESTS[t]["h0"] > 0.0]
+
+
+def profiles(runs, out_dir, wet):
+    """Figs. 4 (dry) and 8 (wet): longitudinal profile when the front reaches US7."""
+    tests = _wet_tests() if wet else _dry_tests()
+    fig, axes = plt.subplots(len(tests), 1, figsize=(9.0, 3.0 * len(tests)), squeeze=False)
+    drew = False
+    for ax, test in zip(axes[:, 0], tests):
+        d0, h0 = plan.TESTS[test]["d0"], plan.TESTS[test]["h0"]
+        for mode in ("sph", "swe"):
+            data = _ok(runs, "%s-t%d" % (mode, test))
+            if data is None or data.profile() is None or data.profile_time is None:
+                continue
+            drew = True
+            x, h = data.profile()
+            t = data.profile_time
+            style = STYLE[mode]
+            ax.plot(x, h, "-", color=style["color"], lw=1.4,
+                    label="%s, t = %.2f s (dx = %.3g m)" % (style["label"], t, data.run.meta["dx"]))
+            xe = np.linspace(max(-c0t(d0, t), x.min()), 14.0, 1500)
+            ax.plot(xe, ref.stoker_profile(xe, t, d0, h0)[0], "--", color=style["color"], lw=0.9,
+                    alpha=0.9, label="%s at %.2f s" % ("Stoker (1957)" if wet else "Ritter (1892)", t))
+            if wet and mode == "sph":
+                ax.plot(xe, ref.stoker_profile(xe, t, d0, 0.0)[0], ":", color="0.4", lw=0.9,
+                        label="Ritter (1892), dry bed, at %.2f s" % t)
+            if not wet and mode == "sph":
+                ax.plot(xe, ref.chanson_profile(xe, t, d0, FRICTION), ":", color="tab:red", lw=1.1,
+                        label="friction front (Chanson), f = %g, at %.2f s" % (FRICTION, t))
+            lo, _hi = measure.reference_range(data, t)
+            if mode == "sph" and lo > x.min() + 1e-6:
+                ax.axvspan(x.min(), lo, color="0.92", zorder=0)
+                ax.text(x.min() + 0.1, 0.93 * d0, "reflection from\nshort reservoir", fontsize=7,
+                        va="top", color="0.4")
+        if wet:
+            h2 = ref.stoker_states(d0, h0)[0]
+            ax.axhline(h2, color="k", lw=0.6, ls="-.", label="Stoker plateau h2 = %.3f m" % h2)
+        for _name, xg in plan.GAUGES:
+            ax.axvline(xg, color="0.85", lw=0.6, zorder=0)
+        ax.set_xlim(-10.5, 14.2)
+        ax.set_ylim(0.0, 1.05 * d0)
+        ax.set_ylabel("h (m)")
+        ax.set_title("Test %d: %s bed, d0 = %.2f m%s" % (test, "wet" if wet else "dry", d0,
+                                                         ", h0 = %.2f m" % h0 if wet else ""),
+                     fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6.5, loc="upper right")
+    axes[-1, 0].set_xlabel("x (m) from the dam (gauges US1-US7 marked)")
+    if not drew:
+        plt.close(fig)
+        return None
+    return _save(fig, out_dir, "fig8_wet_profiles.png" if wet else "fig4_dry_profiles.png")
+
+
+def c0t(d0, t):
+    return ref.c0_of(d0) * t
+
+
+def dry_celerity(runs, out_dir):
+    """Fig. 5: average front celerity eq. (10) relative to x = 2.0 m, per gauge, dry bed."""
+    tests = _dry_tests()
+    fig, axes = plt.subplots(1, len(tests), figsize=(4.0 * len(tests), 4.0), squeeze=False)
+    drew = False
+    x_ref = plan.GAUGES[0][1]
+    xs = np.array([x for _n, x in plan.GAUGES[1:]])
+    for ax, test in zip(axes[0], tests):
+        d0 = plan.TESTS[test]["d0"]
+        c0 = ref.c0_of(d0)
+        ax.axhline(2 * c0, color="k", lw=1.0, label="2 c0 (Ritter front, h = 0)")
+        ax.axhline(2 * c0 - 3 * math.sqrt(ref.G * plan.THRESHOLD), color="k", ls="--", lw=1.0,
+                   label="Ritter at the 1 cm threshold")
+        t_ref = ref.chanson_arrival(x_ref, d0, FRICTION, plan.THRESHOLD)
+        fr = [(x - x_ref) / (ref.chanson_arrival(x, d0, FRICTION, plan.THRESHOLD) - t_ref) for x in xs]
+        ax.plot(xs, fr, ":", color="tab:red", lw=1.4, label="friction front, f = %g (Chanson)" % FRICTION)
+        for key, marker, label_extra in (("sph-t%d", "D", ""), ("swe-t%d", "o", ""),
+                                         ("swe-t%d-f002", "s", ", f = 0.02")):
+            data = _ok(runs, key % test)
+            if data is None:
+                continue
+            cel = data.celerities()
+            ys = [cel.get(n) for n, _x in plan.GAUGES[1:]]
+            ys = [np.nan if y is None else y for y in ys]
+            style = STYLE[data.mode]
+            ax.plot(xs, ys, marker, ls="none", color=style["color"], mfc="none" if label_extra else None,
+                    label=style["label"] + label_extra)
+            drew = True
+        ax.set_title("Test %d: d0 = %.2f m" % (test, d0), fontsize=9)
+        ax.set_xlabel("gauge x (m); U relative to x = 2.0 m")
+        ax.set_ylim(0.0, 2.2 * c0)
+        ax.grid(alpha=0.3)
+    axes[0, 0].set_ylabel("average front celerity U, eq. (10) (m/s)")
+    axes[0, -1].legend(fontsize=7, loc="lower right")
+    if not drew:
+        plt.close(fig)
+        return None
+    return _save(fig, out_dir, "fig5_dry_celerity.png")
+
+
+def dry_fronts(runs, out_dir):
+    """Front position against time, dry bed: 2 c0 t, friction front, SPH and SWE fronts."""
+    tests = _dry_tests()
+    fig, axes = plt.subplots(1, len(tests), figsize=(4.0 * len(tests), 3.8), squeeze=False)
+    drew = False
+    for ax, test in zip(axes[0], tests):
+        d0 = plan.TESTS[test]["d0"]
+        te = np.linspace(0, 14.0 / (1.2 * ref.c0_of(d0)), 300)
+        ax.plot(te, 2 * ref.c0_of(d0) * te, "k-", lw=1.0, label="Ritter 2 c0 t")
+        ax.plot(te, ref.chanson_front(te, d0, FRICTION), ":", color="tab:red", lw=1.4,
+                label="friction front, f = %g" % FRICTION)
+        for key in ("sph-t%d", "swe-t%d", "swe-t%d-f002"):
+            data = _ok(runs, key % test)
+            if data is None or data.front() is None:
+                continue
+            t, x = data.front()
+            style = STYLE[data.mode]
+            ax.plot(t, x, "-" if "f002" not in key else "--", color=style["color"], lw=1.2,
+                    label=style["label"] + (", f = 0.02" if "f002" in key else ""))
+            arr = data.arrivals()
+            for name, xg in plan.GAUGES:
+                if arr.get(name) is not None and "f002" not in key:
+                    ax.plot(arr[name], xg, "x", color=style["color"], ms=4)
+            drew = True
+        ax.set_ylim(0, 14.5)
+        ax.set_xlim(0, te[-1])
+        ax.set_title("Test %d: d0 = %.2f m (x: gauge arrivals)" % (test, d0), fontsize=9)
+        ax.set_xlabel("t (s)")
+        ax.grid(alpha=0.3)
+    axes[0, 0].set_ylabel("front position x (m)")
+    axes[0, 0].legend(fontsize=7, loc="upper left")
+    if not drew:
+        plt.close(fig)
+        return None
+    return _save(fig, out_dir, "fronts_dry.png")
+
+
+def wet_celerity(runs, out_dir):
+    """Fig. 9: bore celerity (eq. 10, US1 -> US7) against h0, with Stoker (eq. 11) and Montes (eq. 12)."""
+    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    h0s = np.linspace(0.002, 0.12, 200)
+    colours = {0.40: "tab:green", 0.63: "tab:purple", 0.82: "tab:brown"}
+    drew = False
+    for d0, colour in colours.items():
+        ax.plot(h0s, [ref.stoker_states(d0, h)[2] for h in h0s], "-", color=colour, lw=1.0,
+                label="Stoker eq. (11), d0 = %.2f m" % d0)
+        ax.plot(h0s, [ref.montes_celerity(d0, h) for h in h0s], "--", color=colour, lw=0.9,
+                label="Montes/Chanson eq. (12), d0 = %.2f m" % d0)
+        test = {0.40: 4, 0.63: 5, 0.82: 6}[d0]
+        for mode, marker in (("sph", "s"), ("swe", "o")):
+            pts = []
+            for h0 in plan.FIG9_H0:
+                key = "%s-t%d" % (mode, test) if h0 == 0.05 else "%s-t%d-f9-h%03d" % (mode, test, round(h0 * 1000))
+                data = _ok(runs, key)
+                if data is None:
+                    continue
+                u = data.celerities().get(plan.GAUGES[-1][0])
+                if u is not None:
+                    pts.append((h0, u))
+            if pts:
+                drew = True
+                ax.plot(*zip(*pts), marker, color=colour, mfc="none" if mode == "swe" else colour,
+                        ms=7 if mode == "sph" else 9, mec=STYLE[mode]["color"] if mode == "sph" else colour)
+        # h0 -> 0: the dry-bed runs (eq. 10 at the 1 cm threshold; Stoker tends to 2 c0).
+        dry_test = {0.40: 1, 0.63: 2, 0.82: 3}[d0]
+        for mode, marker in (("sph", "s"), ("swe", "o")):
+            data = _ok(runs, "%s-t%d" % (mode, dry_test))
+            u = data.celerities().get(plan.GAUGES[-1][0]) if data is not None else None
+            if u is not None:
+                ax.plot([0.0], [u], marker, color=colour, mfc="none" if mode == "swe" else colour,
+                        ms=7 if mode == "sph" else 9, clip_on=False)
+    ax.plot([], [], "s", color="0.3", label="tsunamix SPH (filled squares)")
+    ax.plot([], [], "o", color="0.3", mfc="none", label="tsunamix SWE (open circles)")
+    ax.set_xlabel("initial still water depth h0 (m); at h0 = 0: the dry-bed tests 1-3")
+    ax.set_ylabel("bore celerity U (m/s), eq. (10) US1 -> US7")
+    ax.set_xlim(0, 0.12)
+    ax.set_ylim(1.0, None)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=6.5, ncol=2, loc="upper right")
+    if not drew:
+        plt.close(fig)
+        return None
+    return _save(fig, out_dir, "fig9_wet_celerity.png")
+
+
+def velocity(runs, out_dir, test):
+    """Figs. 6 (test 3, t = 9.1 s) and 10 (test 6, t = 9.6 s): u(z) at US7."""
+    t = plan.VELOCITY_TIME[test]
+    d0, h0 = plan.TESTS[test]["d0"], plan.TESTS[test]["h0"]
+    x = plan.GAUGES[-1][1]
+    h_ref, u_ref = (float(v) for v in ref.stoker_profile(x, t, d0, h0))
+    fig, ax = plt.subplots(figsize=(5.5, 5.0))
+    z = np.linspace(0, h_ref, 100)
+    ax.plot(ref.power_law_profile(z, h_ref, u_ref), z, "k--", lw=1.0,
+            label="1/7 power law, depth mean = theory")
+    ax.plot([u_ref, u_ref], [0, h_ref], "k-", lw=1.6,
+            label="%s depth-averaged u = %.2f m/s, h = %.3f m" % ("Stoker" if h0 else "Ritter", u_ref, h_ref))
+    drew = False
+    for mode in ("sph", "swe"):
+        data = _ok(runs, "%s-t%d" % (mode, test))
+        if data is None:
+            continue
+        vm = measure.velocity_metrics(data, t)
+        if vm is None:
+            continue
+        drew = True
+        style = STYLE[mode]
+        if vm["z"] is not None:
+            ax.plot(vm["u"], vm["z"], "D", color=style["color"], ms=4,
+                    label="%s u(z) at t = %.2f s (mean %.2f m/s)" % (style["label"], vm["t"], vm["mean"]))
+        else:
+            ax.plot([vm["mean"]] * 2, [0, vm["depth"]], "-", color=style["color"], lw=1.6,
+                    label="%s depth-averaged u = %.2f m/s, h = %.3f m" % (style["label"], vm["mean"], vm["depth"]))
+    ax.set_xlabel("u (m/s)")
+    ax.set_ylabel("z (m) above the bed")
+    ax.set_xlim(0, 1.6 * u_ref)
+    ax.set_ylim(0, 1.6 * h_ref)
+    ax.set_title("Test %d at US7 (x = %.2f m), t = %.1f s" % (test, x, t), fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=6.5, loc="upper left")
+    if not drew:
+        plt.close(fig)
+        return None
+    return _save(fig, out_dir, "fig%d_velocity_test%d.png" % (6 if test == 3 else 10, test))
+
+
+def gauges(runs, out_dir, test):
+    """Depth time series at the seven gauges: SPH, SWE, Ritter/Stoker (and the friction front)."""
+    d0, h0 = plan.TESTS[test]["d0"], plan.TESTS[test]["h0"]
+    fig, axes = plt.subplots(4, 2, figsize=(10.0, 8.5), sharex=True)
+    axes = axes.ravel()
+    t_end = 0.0
+    drew = False
+    for mode in ("sph", "swe"):
+        data = _ok(runs, "%s-t%d" % (mode, test))
+        if data is None:
+            continue
+        times, series = data.gauges()
+        if times is None:
+            continue
+        if mode == "sph":
+            t_end = max(t_end, float(times[-1]))
+        else:
+            t_end = max(t_end, min(float(times[-1]), 10.0))
+        for k, (name, _x) in enumerate(plan.GAUGES):
+            if name in series:
+                axes[k].plot(times, series[name], "-", color=STYLE[mode]["color"], lw=1.1,
+                             label=STYLE[mode]["label"])
+                drew = True
+    if not drew:
+        plt.close(fig)
+        return None
+    te = np.linspace(0, t_end, 1000)
+    for k, (name, x) in enumerate(plan.GAUGES):
+        ax = axes[k]
+        ax.plot(te, ref.stoker_profile(x, te, d0, h0)[0], "k--", lw=0.9,
+                label="Stoker (1957)" if h0 else "Ritter (1892)")
+        if h0 == 0.0:
+            ax.plot(te, ref.chanson_profile(x, te, d0, FRICTION), ":", color="tab:red", lw=1.0,
+                    label="friction front, f = %g" % FRICTION)
+        ax.axhline(h0 + plan.THRESHOLD, color="0.7", lw=0.5)
+        ax.set_title("%s, x = %.2f m" % (name, x), fontsize=8.5)
+        ax.set_ylabel("h (m)")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    axes[-1].axis("off")
+    axes[-1].text(0.05, 0.5, "Test %d: d0 = %.2f m, h0 = %.2f m\nthin grey line: arrival threshold\n"
+                  "h0 + 1 cm (seed paper)" % (test, d0, h0), fontsize=9, transform=axes[-1].transAxes)
+    for ax in axes[-3:-1]:
+        ax.set_xlabel("t (s)")
+    return _save(fig, out_dir, "gauges_test%d.png" % test)
+
+
+def convergence(runs, out_dir, conv_rows):
+    """RMS distance to Ritter (test 1 profile) against resolution, SPH and SWE."""
+    fig, ax = plt.subplots(figsize=(6.0, 4.5))
+    drew = False
+    for mode in ("sph", "swe"):
+        pts = sorted((r["dx"], r["rms"]) for r in conv_rows if r["mode"] == mode and r["rms"] is not None)
+        if len(pts) < 1:
+            continue
+        drew = True
+        dx, rms = zip(*pts)
+        ax.loglog(dx, rms, "D-" if mode == "sph" else "o-", color=STYLE[mode]["color"],
+                  label=STYLE[mode]["label"])
+        if len(pts) >= 2:
+            order = math.log(rms[-1] / rms[0]) / math.log(dx[-1] / dx[0])
+            ax.text(dx[-1], rms[-1], "  observed order %.2f" % order, fontsize=7,
+                    color=STYLE[mode]["color"])
+    if not drew:
+        plt.close(fig)
+        return None
+    ax.set_xlabel("particle spacing / cell size (m)")
+    ax.set_ylabel("RMS(h - h_Ritter) (m), test 1")
+    ax.set_title("Test 1 (d0 = 0.40 m): profile at the arrival at US7 against Ritter", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return _save(fig, out_dir, "convergence_test1.png")
+
+
+def martin_moyce(runs, out_dir, mm):
+    """Martin & Moyce (1952), n^2 = 2: front Z(T) and residual column height H(tau)."""
+    a = plan.MM_A
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11.0, 4.3))
+    ax1.plot(mm["table_front"][:, 0], mm["table_front"][:, 1], "ks", ms=5, mfc="none",
+             label="Martin & Moyce 1952, table (a = 2.25 in)")
+    ax1.plot(mm["fig3_small"][:, 0], mm["fig3_small"][:, 1], "k^", ms=4, mfc="none",
+             label="M&M Fig. 3, a = 1.125 in")
+    ax1.plot(mm["fig3_large"][:, 0], mm["fig3_large"][:, 1], "kv", ms=4, mfc="none",
+             label="M&M Fig. 3, a = 2.25 in")
+    T = np.linspace(0, 9.5, 50)
+    ax1.plot(T, 1 + 2 * T, "k:", lw=0.8, label="Ritter 2 c0 t (Z = 1 + 2T)")
+    ax2.plot(mm["table_height"][:, 0], mm["table_height"][:, 1], "ks", ms=5, mfc="none",
+             label="Martin & Moyce 1952, table")
+    drew = False
+    for mode in ("sph", "swe"):
+        data = _ok(runs, "%s-martin-moyce" % mode)
+        if data is None:
+            continue
+        drew = True
+        style = STYLE[mode]
+        front = data.front()
+        if front is not None:
+            t, x = front
+            ax1.plot(t * math.sqrt(2 * ref.G / a), (x + a) / a, "-", color=style["color"],
+                     label="%s (dx = %.2g a)" % (style["label"], data.run.meta["dx"] / a))
+        times, series = data.gauges()
+        if times is not None and "WALL" in series:
+            ax2.plot(times * math.sqrt(ref.G / a), series["WALL"] / (2 * a), "-", color=style["color"],
+                     label=style["label"] + " (at 0.25 a from the wall)")
+    if not drew:
+        plt.close(fig)
+        return None
+    ax1.set_xlim(0, 9.5)
+    ax1.set_ylim(0, 15)
+    ax1.set_xlabel("T = t sqrt(2 g / a)")
+    ax1.set_ylabel("Z = z / a (front from the back wall)")
+    ax1.grid(alpha=0.3)
+    ax1.legend(fontsize=7)
+    ax2.set_xlim(0, 8)
+    ax2.set_ylim(0, 1.05)
+    ax2.set_xlabel("tau = t sqrt(g / a)")
+    ax2.set_ylabel("H = residual column height / (2a)")
+    ax2.grid(alpha=0.3)
+    ax2.legend(fontsize=7)
+    return _save(fig, out_dir, "martin_moyce.png")
+
+
+def janosi(runs, out_dir, jan):
+    """SPHERIC Test 5 (Janosi et al. 2004): free surface at the eight photographed times."""
+    fig, axes = plt.subplots(4, 2, figsize=(11.0, 9.5), sharex=True, sharey=True)
+    axes = axes.ravel()
+    drew = False
+    d0, h0 = 0.15, 0.038
+    for k, (t, pts) in enumerate(zip(jan["times"], jan["profiles"])):
+        ax = axes[k]
+        ax.plot(pts[:, 0], pts[:, 1], "k.", ms=3, label="experiment (digitised)")
+        xe = np.linspace(0.30, 1.10, 400)
+        ax.plot(xe * 100, ref.stoker_profile(xe - 0.38, t, d0, h0)[0] * 100, "k--", lw=0.8,
+                label="Stoker (1957)")
+        for mode in ("sph", "swe"):
+            data = _ok(runs, "%s-janosi" % mode)
+            if data is None:
+                continue
+            prof = janosi_profile(data, t)
+            if prof is None:
+                continue
+            drew = True
+            ax.plot(prof[0] * 100, prof[1] * 100, "-", color=STYLE[mode]["color"], lw=1.2,
+                    label=STYLE[mode]["label"])
+        ax.set_title("t = %.3f s" % t, fontsize=8.5)
+        ax.grid(alpha=0.3)
+        ax.set_xlim(30, 110)
+        ax.set_ylim(0, 16)
+    if not drew:
+        plt.close(fig)
+        return None
+    axes[0].legend(fontsize=7)
+    for ax in axes[-2:]:
+        ax.set_xlabel("x (cm) from the back wall (gate at 38 cm)")
+    for ax in axes[::2]:
+        ax.set_ylabel("y (cm)")
+    return _save(fig, out_dir, "janosi_test5_profiles.png")
+
+
+def janosi_profile(data, t):
+    """(x from the back wall (m), depth (m)) along the gauge line at the sample nearest to t."""
+    times, series = data.gauges()
+    if times is None:
+        return None
+    i = int(np.argmin(np.abs(times - t)))
+    if abs(times[i] - t) > 1e-3:
+        return None
+    pos = data.gauge_positions()
+    names = [n for n in series if n in pos]
+    x = np.array([pos[n] for n in names]) + data.reservoir
+    h = np.array([series[n][i] for n in names])
+    order = np.argsort(x)
+    return x[order], h[order]

@@ -1,0 +1,272 @@
+"""Measurements on a tsunamix run directory, as the seed paper defines them.
+
+* longitudinal profile when the front reaches US7 (profile.csv at
+  summary.json "profile_time"; Figs. 4 and 8) and its RMS distance to Ritter
+  (dry) or Stoker (wet) over the part of the channel the reference is valid
+  in (see `profile_error`);
+* gauge arrival times (depth > h0 + 1 cm) and the average front celerity
+  eq. (10) relative to US1 at x = 2.0 m (Figs. 5 and 9), from summary.json;
+* the plateau depth behind a bore: mean depth over US2..US4 (10.1-13.1 m)
+  at the profile time (Fig. 8's h2);
+* vertical velocity profiles at US7 (velocity_US7.csv, Figs. 6 and 10) and,
+  for the SWE, the depth-averaged velocity from the HDF5 fields.
+"""
+
+import csv
+import json
+import math
+import os
+import re
+
+import numpy as np
+
+from validation import reference as ref
+
+
+def _load_json(path):
+    try:
+        with open(path, encoding="utf-8") as stream:
+            return json.load(stream)
+    except (OSError, ValueError):
+        return None
+
+
+def read_table(path):
+    """(header, 2D array) of a CSV with a header line; None when missing or empty."""
+    if not os.path.isfile(path):
+        return None
+    with open(path, newline="", encoding="utf-8", errors="replace") as stream:
+        rows = [row for row in csv.reader(stream) if row and not row[0].startswith("#")]
+    if len(rows) < 2:
+        return None
+    header = [h.strip() for h in rows[0]]
+    data = []
+    for row in rows[1:]:
+        try:
+            data.append([float(v) if v.strip() not in ("", "null", "nan") else math.nan
+                         for v in row[:len(header)]])
+        except ValueError:
+            continue
+    if not data:
+        return None
+    width = len(header)
+    return header, np.array([r + [math.nan] * (width - len(r)) for r in data], float)
+
+
+class RunData:
+    """Everything the report reads from one run directory."""
+
+    def __init__(self, directory, run=None):
+        self.dir = directory
+        self.run = run
+        self.record = _load_json(os.path.join(directory, "validate.json")) or {}
+        self.summary = _load_json(os.path.join(directory, "summary.json")) or {}
+        self.prm = {}
+        prm_path = os.path.join(directory, "run.prm")
+        if os.path.isfile(prm_path):
+            self.prm = ref.plot_run.parse_prm(prm_path)
+        self._gauges = None
+        self._profile = None
+
+    @property
+    def ok(self):
+        return self.record.get("status") == "ok" and bool(self.summary)
+
+    @property
+    def status(self):
+        return self.record.get("status", "not run")
+
+    def prm_float(self, path, default=None):
+        return ref.plot_run.prm_float(self.prm, path, default)
+
+    @property
+    def d0(self):
+        return self.prm_float("Dam break/Impoundment depth")
+
+    @property
+    def h0(self):
+        return self.prm_float("Dam break/Still water depth", 0.0)
+
+    @property
+    def reservoir(self):
+        return self.prm_float("Dam break/Reservoir length")
+
+    @property
+    def channel(self):
+        return self.prm_float("Dam break/Channel length")
+
+    @property
+    def mode(self):
+        return self.summary.get("mode", self.run.mode if self.run else "?")
+
+    def gauge_positions(self):
+        names = ref.plot_run.prm_list(self.prm, "Gauges/Names")
+        positions = [float(v) for v in ref.plot_run.prm_list(self.prm, "Gauges/Positions")]
+        return dict(zip(names, positions))
+
+    def gauges(self):
+        """(t, {name: depth array})."""
+        if self._gauges is None:
+            table = read_table(os.path.join(self.dir, "gauges.csv"))
+            if table is None:
+                self._gauges = (None, {})
+            else:
+                header, data = table
+                self._gauges = (data[:, 0], {n: data[:, i + 1] for i, n in enumerate(header[1:])})
+        return self._gauges
+
+    def gauge_at(self, name, t):
+        """Depth at a gauge at the sample nearest to t (None if no sample within 1e-6 s... or 0.6 interval)."""
+        times, series = self.gauges()
+        if times is None or name not in series:
+            return None
+        i = int(np.argmin(np.abs(times - t)))
+        return float(series[name][i]), float(times[i])
+
+    def profile(self):
+        """(x, h) of profile.csv, or None."""
+        if self._profile is None:
+            table = read_table(os.path.join(self.dir, "profile.csv"))
+            self._profile = (table[1][:, 0], table[1][:, 1]) if table else False
+        return self._profile or None
+
+    @property
+    def profile_time(self):
+        value = self.summary.get("profile_time")
+        return float(value) if isinstance(value, (int, float)) else None
+
+    def front(self):
+        table = read_table(os.path.join(self.dir, "front.csv"))
+        return (table[1][:, 0], table[1][:, 1]) if table else None
+
+    def arrivals(self):
+        return {k: v for k, v in (self.summary.get("arrival_times") or {}).items()}
+
+    def celerities(self):
+        return {k: v for k, v in (self.summary.get("front_celerity") or {}).items()}
+
+    def velocity_profile(self, gauge, t):
+        """(z, u) of velocity_<gauge>.csv at the sample time nearest to t, and that time."""
+        table = read_table(os.path.join(self.dir, "velocity_%s.csv" % gauge))
+        if table is None:
+            return None
+        data = table[1]
+        times = np.unique(data[:, 0])
+        if times.size == 0:
+            return None
+        tk = times[int(np.argmin(np.abs(times - t)))]
+        if abs(tk - t) > 0.051:
+            return None
+        rows = data[np.abs(data[:, 0] - tk) < 1e-9]
+        rows = rows[np.argsort(rows[:, 1])]
+        return rows[:, 1], rows[:, 2], float(tk)
+
+    def swe_field(self, t):
+        """(x, h, u) of the SWE HDF5 field nearest to t (1D), or None."""
+        xdmf = os.path.join(self.dir, "fields", "swe.xdmf")
+        if not os.path.isfile(xdmf):
+            return None
+        try:
+            import h5py
+        except ImportError:
+            return None
+        text = open(xdmf, encoding="utf-8").read()
+        frames = re.findall(r'<Time Value="([^"]+)"/>.*?(swe_\d+\.h5):/xy', text, re.S)
+        if not frames:
+            return None
+        times = np.array([float(v) for v, _ in frames])
+        k = int(np.argmin(np.abs(times - t)))
+        if abs(times[k] - t) > 0.051:
+            return None
+        with h5py.File(os.path.join(self.dir, "fields", frames[k][1]), "r") as h5:
+            x = np.array(h5["xy"])[:, 0]
+            return x, np.array(h5["depth"]), np.array(h5["velocity"]), float(times[k])
+
+    def mass_imbalance(self):
+        mass = self.summary.get("mass") or {}
+        try:
+            initial = float(mass["initial"])
+            return (float(mass["final"]) + float(mass.get("outflow", 0.0)) -
+                    float(mass.get("inflow", 0.0)) - initial) / initial
+        except (KeyError, TypeError, ValueError, ZeroDivisionError):
+            return None
+
+    def cost(self):
+        s = self.summary
+        return dict(wall=s.get("wall_seconds"), particles=s.get("particles"), cells=s.get("cells"),
+                    steps=s.get("steps"), throughput=s.get("particle_steps_per_second"))
+
+
+# --------------------------------------------------------------------------- metrics
+
+def reference_range(data, t):
+    """x-range where the ideal solution applies at time t and the run has data.
+
+    Lower end: the head of the negative wave, -c0 t, or, with a short
+    reservoir, the head of its reflection from the back wall (behind which
+    the run's flow is no longer the infinite-reservoir one). Upper end, dry
+    bed: 1.5 c0 t (beyond, Ritter's tip is a depth < d0/36 that no method
+    resolves, docs/analytic.md); wet bed: the channel end.
+    """
+    d0, h0 = data.d0, data.h0
+    c0 = ref.c0_of(d0)
+    lo = max(-c0 * t, ref.reflected_wave_position(t, d0, h0, data.reservoir))
+    hi = data.channel if h0 > 0.0 else min(1.5 * c0 * t, data.channel)
+    return lo, hi
+
+
+def profile_error(data):
+    """RMS of h - h_ref (m) over reference_range at profile_time, and that range."""
+    prof = data.profile()
+    t = data.profile_time
+    if prof is None or t is None or data.d0 is None:
+        return None
+    x, h = prof
+    lo, hi = reference_range(data, t)
+    mask = (x >= lo) & (x <= hi) & np.isfinite(h)
+    if mask.sum() < 3:
+        return None
+    href = ref.stoker_profile(x[mask], t, data.d0, data.h0)[0]
+    return dict(rms=float(np.sqrt(np.mean((h[mask] - href) ** 2))), lo=lo, hi=hi, t=t,
+                l1=float(np.mean(np.abs(h[mask] - href))))
+
+
+def depth_at(data, x0):
+    prof = data.profile()
+    if prof is None:
+        return None
+    x, h = prof
+    return float(np.interp(x0, x, h))
+
+
+def plateau_depth(data, x_lo=10.10, x_hi=13.10):
+    """Mean depth over US2..US4 at the profile time (the bore's plateau h2 in Stoker's solution)."""
+    prof = data.profile()
+    if prof is None:
+        return None
+    x, h = prof
+    mask = (x >= x_lo) & (x <= x_hi)
+    return float(np.mean(h[mask])) if mask.any() else None
+
+
+def velocity_metrics(data, t, gauge="US7"):
+    """Depth-averaged u, the profile, the depth at the gauge; SWE from fields."""
+    x_gauge = data.gauge_positions().get(gauge)
+    if data.mode == "swe":
+        field = data.swe_field(t)
+        if field is None or x_gauge is None:
+            return None
+        x, h, u, tk = field
+        return dict(t=tk, mean=float(np.interp(x_gauge, x, u)), depth=float(np.interp(x_gauge, x, h)),
+                    z=None, u=None)
+    prof = data.velocity_profile(gauge, t)
+    if prof is None:
+        return None
+    z, u, tk = prof
+    depth = data.gauge_at(gauge, tk)
+    finite = np.isfinite(u)
+    z, u = z[finite], u[finite]
+    if z.size == 0:
+        return None
+    return dict(t=tk, mean=float(np.mean(u)), depth=depth[0] if depth else None, z=z, u=u,
+                bottom=float(u[0]), top=float(u[-1]), umax=float(np.max(u)))

@@ -1,0 +1,298 @@
+"""The runs of the validation suite, per resolution.
+
+Every run is a case file (cases/dam_break/test*.prm or cases/validation/*.prm)
+plus `-s` overrides, so that any run of the report can be repeated by hand
+with the command that runs.md / the run's validate.json records.
+
+Resolution levels (scripts/validate --resolution):
+
+  coarse  SPH dry beds: 20 particles over d0 (dx = d0/20; 0.02 m for d0 = 0.40).
+          SPH wet beds: dx = h0/2 = 0.025 m (the lattice holds round(h0/dx)
+          layers of still water, so dx must divide h0: 2 layers).
+          Speed of sound 10 x 2 sqrt(g d0); reservoir shortened to 8-10 m
+          (see RESERVOIR). SWE: 1D, cells of 0.02 m, the paper's 50 m reservoir.
+  medium  twice finer in SPH (40 particles over d0; dx = 0.0125 m wet) and SWE.
+  paper   the seed paper's Table 1: dx = 0.005 m, c0 = 125 m/s, 50 m reservoir
+          (a cluster job: about 10^5 core-seconds per test).
+"""
+
+import math
+
+G = 9.81
+GAUGES = [("US1", 2.0), ("US2", 10.10), ("US3", 12.10), ("US4", 13.10), ("US5", 13.35),
+          ("US6", 13.60), ("US7", 13.85)]
+THRESHOLD = 0.01  # m, Gauges/Arrival threshold (the seed's definition)
+
+# Seed paper Table 2.
+TESTS = {
+    1: dict(d0=0.40, h0=0.00, case="cases/dam_break/test1_dry_d040.prm"),
+    2: dict(d0=0.63, h0=0.00, case="cases/dam_break/test2_dry_d063.prm"),
+    3: dict(d0=0.82, h0=0.00, case="cases/dam_break/test3_dry_d082.prm"),
+    4: dict(d0=0.40, h0=0.05, case="cases/dam_break/test4_wet_d040.prm"),
+    5: dict(d0=0.63, h0=0.05, case="cases/dam_break/test5_wet_d063.prm"),
+    6: dict(d0=0.82, h0=0.05, case="cases/dam_break/test6_wet_d082.prm"),
+}
+# Vertical velocity profiles at US7 (seed Figs. 6 and 10).
+VELOCITY_TIME = {3: 9.1, 6: 9.6}
+# Fig. 9: still water depths of the experiment.
+FIG9_H0 = [0.01, 0.03, 0.05, 0.10]
+
+# SPH reservoir length (m) at coarse/medium. Checked with the SWE solver
+# (cheap, scripts/validate runs the check as the "swe-tN-Lshort" runs): with
+# 8 m the reflection of the negative wave from the back wall has not reached
+# the channel (x >= 0) when the front reaches US7; tests 3 and 6 need 10 m so
+# that it has not reached US7 at t = 9.1 / 9.6 s either. 4 m is enough for the
+# arrival times alone (used for the extra Fig. 9 runs).
+RESERVOIR = {1: 8.0, 2: 8.0, 3: 10.0, 4: 8.0, 5: 8.0, 6: 10.0}
+RESERVOIR_CELERITY_ONLY = 4.0
+
+MM_A = 0.05715  # Martin & Moyce column width a (2.25 in), m
+
+RESOLUTIONS = {
+    "coarse": dict(dry_layers=20, wet_dx=0.025, swe_cell=0.02,
+                   conv_sph_layers=[10, 15], conv_swe_cells=[0.08, 0.04, 0.01],
+                   # (d0, h0, dx): SPH runs of Fig. 9 besides h0 = 0.05 (dx divides h0)
+                   fig9_sph=[(0.40, 0.10, 0.025), (0.63, 0.10, 0.025), (0.82, 0.10, 0.025),
+                             (0.40, 0.03, 0.015)],
+                   mm_dx=MM_A / 20, mm_cell=MM_A / 40, jan_dx=0.0075, jan_cell=0.0025,
+                   paper=False),
+    "medium": dict(dry_layers=40, wet_dx=0.0125, swe_cell=0.01,
+                   conv_sph_layers=[10, 15, 20, 30], conv_swe_cells=[0.08, 0.04, 0.02, 0.005],
+                   fig9_sph=[(0.40, 0.10, 0.025), (0.40, 0.03, 0.015), (0.82, 0.10, 0.025)],
+                   mm_dx=MM_A / 40, mm_cell=MM_A / 80, jan_dx=0.00375, jan_cell=0.00125,
+                   paper=False),
+    "paper": dict(dry_layers=None, wet_dx=0.005, swe_cell=0.005,
+                  conv_sph_layers=[20, 40], conv_swe_cells=[0.08, 0.04, 0.02, 0.01],
+                  fig9_sph=[(d0, h0, 0.005) for d0 in (0.40, 0.63, 0.82) for h0 in (0.01, 0.03, 0.10)],
+                  mm_dx=MM_A / 80, mm_cell=MM_A / 160, jan_dx=0.0025, jan_cell=0.000625,
+                  paper=True),
+}
+
+
+class Run:
+    """One tsunamix run: case file + overrides, and what the report needs to know about it."""
+
+    def __init__(self, key, mode, case, overrides, meta, extend=False):
+        self.key = key
+        self.mode = mode
+        self.case = case
+        self.overrides = list(overrides)  # [(path, value)], applied in order
+        self.meta = dict(meta)
+        self.extend = extend  # resume with a later end time until the last gauge is reached
+
+    def override(self, path, default=None):
+        for name, value in reversed(self.overrides):
+            if name == path:
+                return value
+        return default
+
+    @property
+    def end_time(self):
+        return float(self.override("End time"))
+
+    def effective_overrides(self):
+        """The overrides with one entry per parameter (the last value given wins)."""
+        last = {}
+        for name, value in self.overrides:
+            last[name] = str(value)
+        seen, out = set(), []
+        for name, _ in self.overrides:
+            if name not in seen:
+                seen.add(name)
+                out.append((name, last[name]))
+        return out
+
+    def spec(self):
+        return {"key": self.key, "mode": self.mode, "case": self.case,
+                "overrides": [[k, v] for k, v in self.effective_overrides()]}
+
+    def cost_estimate(self):
+        """Rough relative cost (particle- or cell-steps) to order the queue: dearest first."""
+        return float(self.meta.get("cost", 1.0))
+
+
+def c0_of(d0):
+    return math.sqrt(G * d0)
+
+
+def sound_speed(d0, paper):
+    """Numerical speed of sound: the paper's 125 m/s, else 10 x 2 sqrt(g d0) rounded up."""
+    return 125.0 if paper else float(math.ceil(10.0 * 2.0 * c0_of(d0)))
+
+
+def stoker_celerity(d0, h0):
+    from validation.reference import stoker_states
+    return stoker_states(d0, h0)[2]
+
+
+def sph_end_time(d0, h0, x_last, extra=0.0):
+    """End time just past the expected arrival at the last gauge (runs are extended if short).
+
+    Dry bed: the coarse SPH front decelerates to about half of 2 c0 on average
+    over the 14 m (measured: test 1 at 20 particles over d0 reached US3 at
+    5.6 s); wet bed: the bore runs at Stoker's U.
+    """
+    if h0 > 0.0:
+        return round(1.08 * x_last / stoker_celerity(d0, h0) + 0.3 + extra, 2)
+    speed = 0.5 * 2.0 * c0_of(d0)
+    return round(1.05 * x_last / speed + 0.3 + extra, 2)
+
+
+def lattice_dx(length, target):
+    """Largest spacing <= target that divides `length` into whole layers."""
+    return length / math.ceil(length / target - 1e-9)
+
+
+def common_sph(dx, c0, reservoir, end):
+    return [("SPH/Particle spacing", "%.10g" % dx), ("SPH/Speed of sound", "%g" % c0),
+            ("Dam break/Reservoir length", "%g" % reservoir), ("End time", "%g" % end),
+            ("Output/Field interval", "0"), ("Output/Checkpoint interval", "0")]
+
+
+def table2_sph(test, res, dx=None, tag=""):
+    spec = TESTS[test]
+    d0, h0 = spec["d0"], spec["h0"]
+    paper = res["paper"]
+    if dx is None:
+        if paper:
+            dx = 0.005
+        elif h0 > 0.0:
+            dx = res["wet_dx"]
+        else:
+            dx = d0 / res["dry_layers"]
+    reservoir = 50.0 if paper else RESERVOIR[test]
+    end = sph_end_time(d0, h0, GAUGES[-1][1])
+    if test in VELOCITY_TIME:
+        end = max(end, VELOCITY_TIME[test] + 0.05)
+    if paper:
+        end = 10.0
+    c0 = sound_speed(d0, paper)
+    over = common_sph(dx, c0, reservoir, end) + [("Gauges/Velocity profile interval", "0.1")]
+    n_fluid = (round(d0 / dx) * round(reservoir / dx) + round(h0 / dx) * round(14.0 / dx))
+    steps = end / (0.2 * 2.1 * dx / (c0 + 2.0 * c0_of(d0)))
+    meta = dict(test=test, d0=d0, h0=h0, dx=dx, reservoir=reservoir, group="table2",
+                cost=n_fluid * steps, layers=round(d0 / dx), still_layers=round(h0 / dx))
+    key = "sph-t%d%s" % (test, tag)
+    return Run(key, "sph", spec["case"], over, meta, extend=True)
+
+
+def table2_swe(test, res, cell=None, reservoir=50.0, friction=0.0, tag=""):
+    spec = TESTS[test]
+    d0, h0 = spec["d0"], spec["h0"]
+    cell = cell or res["swe_cell"]
+    end = VELOCITY_TIME.get(test, 0.0) + 0.2
+    end = max(end, 1.3 * GAUGES[-1][1] / (stoker_celerity(d0, h0) if h0 > 0 else
+                                          (2.0 * c0_of(d0) - 3.0 * math.sqrt(G * THRESHOLD))))
+    if friction > 0.0:
+        end = max(end, 9.0)
+    over = [("Mode", "swe"), ("Dimension", "1"), ("SWE/Cell size", "%g" % cell),
+            ("SWE/Darcy friction factor", "%g" % friction),
+            ("Dam break/Reservoir length", "%g" % reservoir), ("End time", "%g" % round(end, 1)),
+            ("Output/Field interval", "0.1" if test in VELOCITY_TIME else "0"),
+            ("Output/Checkpoint interval", "0")]
+    meta = dict(test=test, d0=d0, h0=h0, dx=cell, reservoir=reservoir, friction=friction,
+                group="table2", cost=(reservoir + 14.0) / cell * end / (0.5 * cell / 6.0))
+    return Run("swe-t%d%s" % (test, tag), "swe", spec["case"], over, meta, extend=True)
+
+
+def wet_celerity_run(mode, d0, h0, res, dx=None):
+    """Extra wet-bed run of Fig. 9 (arrival times only: short reservoir in SPH)."""
+    test = {0.40: 4, 0.63: 5, 0.82: 6}[d0]
+    tag = "-f9-h%03d" % round(h0 * 1000)
+    if mode == "swe":
+        run = table2_swe(test, res, tag=tag)
+        run.overrides += [("Dam break/Still water depth", "%g" % h0), ("Output/Field interval", "0"),
+                          ("End time", "%g" % round(1.3 * 13.85 / stoker_celerity(d0, h0), 1))]
+    else:
+        run = table2_sph(test, res, dx=dx, tag=tag)
+        reservoir = 50.0 if res["paper"] else RESERVOIR_CELERITY_ONLY
+        run.overrides += [("Dam break/Still water depth", "%g" % h0),
+                          ("Dam break/Reservoir length", "%g" % reservoir),
+                          ("Gauges/Velocity profile interval", "0"),
+                          ("End time", "%g" % sph_end_time(d0, h0, GAUGES[-1][1]))]
+        run.meta["reservoir"] = reservoir
+        n_fluid = round(d0 / dx) * round(reservoir / dx) + round(h0 / dx) * round(14.0 / dx)
+        run.meta["cost"] = n_fluid * run.end_time / (0.2 * 2.1 * dx / (sound_speed(d0, res["paper"]) + 6))
+    run.meta.update(h0=h0, group="fig9")
+    return run
+
+
+def build(resolution, modes):
+    """All runs of one resolution for the modes asked for ('sph', 'swe')."""
+    res = RESOLUTIONS[resolution]
+    runs = []
+    if "swe" in modes:
+        for test in TESTS:
+            runs.append(table2_swe(test, res))
+            # The SPH runs' shortened reservoir, to show what it changes.
+            runs.append(table2_swe(test, res, reservoir=(50.0 if res["paper"] else RESERVOIR[test]),
+                                   tag="-Lshort"))
+            runs[-1].meta["group"] = "reservoir"
+            if TESTS[test]["h0"] == 0.0:
+                # Bed friction of the flume, f = 0.02 (seed: "f approximately 0.02").
+                runs.append(table2_swe(test, res, friction=0.02, tag="-f002"))
+                runs[-1].meta["group"] = "friction"
+        for cell in res["conv_swe_cells"]:
+            run = table2_swe(1, res, cell=cell, tag="-dx%g" % cell)
+            run.overrides.append(("Output/Field interval", "0"))
+            run.meta["group"] = "convergence"
+            runs.append(run)
+        for d0 in (0.40, 0.63, 0.82):
+            for h0 in FIG9_H0:
+                if h0 != 0.05:
+                    runs.append(wet_celerity_run("swe", d0, h0, res))
+        runs.append(martin_moyce("swe", res))
+        runs.append(janosi("swe", res))
+    if "sph" in modes:
+        for test in TESTS:
+            runs.append(table2_sph(test, res))
+        if res["dry_layers"]:
+            layers = res["conv_sph_layers"]
+        else:
+            layers = res["conv_sph_layers"]
+        for n in layers:
+            if not res["paper"] and n == res["dry_layers"]:
+                continue
+            run = table2_sph(1, res, dx=TESTS[1]["d0"] / n, tag="-n%d" % n)
+            run.meta["group"] = "convergence"
+            runs.append(run)
+        for d0, h0, dx in res["fig9_sph"]:
+            runs.append(wet_celerity_run("sph", d0, h0, res, dx=dx))
+        runs.append(martin_moyce("sph", res))
+        runs.append(janosi("sph", res))
+    return runs
+
+
+def martin_moyce(mode, res):
+    case = "cases/validation/martin_moyce_n2.prm"
+    if mode == "swe":
+        over = [("Mode", "swe"), ("Dimension", "1"), ("SWE/Cell size", "%.10g" % res["mm_cell"]),
+                ("Output/Checkpoint interval", "0"), ("End time", "0.6")]
+        dx = res["mm_cell"]
+        cost = 1.5 / dx * 0.6 / (0.5 * dx / 3.0)
+    else:
+        dx = res["mm_dx"]
+        over = [("SPH/Particle spacing", "%.10g" % dx), ("Output/Checkpoint interval", "0"),
+                ("End time", "0.6")]
+        cost = 2 * (MM_A / dx) ** 2 * 0.6 / (0.2 * 2.1 * dx / 27.0)
+    return Run("%s-martin-moyce" % mode, mode, case, over,
+               dict(group="martin_moyce", dx=dx, a=MM_A, cost=cost))
+
+
+def janosi(mode, res):
+    case = "cases/validation/spheric_test5_janosi.prm"
+    if mode == "swe":
+        dx = res["jan_cell"]
+        over = [("Mode", "swe"), ("Dimension", "1"), ("SWE/Cell size", "%.10g" % dx),
+                ("Output/Checkpoint interval", "0"), ("End time", "0.6")]
+        cost = 1.9 / dx * 0.6 / (0.5 * dx / 2.0)
+        h0 = 0.038
+    else:
+        dx = res["jan_dx"]
+        over = [("SPH/Particle spacing", "%.10g" % dx), ("Output/Checkpoint interval", "0"),
+                ("End time", "0.6")]
+        cost = (0.38 * 0.15 + 1.5 * 0.038) / dx ** 2 * 0.6 / (0.2 * 2.1 * dx / 27.0)
+        h0 = round(0.038 / dx) * dx
+    return Run("%s-janosi" % mode, mode, case, over,
+               dict(group="janosi", dx=dx, d0=round(0.15 / dx) * dx if mode == "sph" else 0.15,
+                    h0=h0, cost=cost))
