@@ -99,20 +99,24 @@ namespace tsunamix::swe
     if (h_bound <= std::min(h_L, h_R)) // two rarefactions: the speeds are exact
       return std::max(std::max(-(u_L - c_L), 0.0), std::max(u_R + c_R, 0.0));
 
-    // thin-side bound (Z = shallower side, O = the other one)
+    // thin-side bound (Z = shallower side, O = the other one); it only pays
+    // (and is only needed) when h_rr is far above the shallower depth
     const bool left_thin = h_L <= h_R;
     const double h_Z = left_thin ? h_L : h_R;
-    const double c_O = left_thin ? c_R : c_L;
-    const double a = std::sqrt(gravity / (2.0 * h_Z));
-    const double rhs = a * h_Z + 2.0 * c_O + du; // a s^2 + 2 sqrt(g) s = rhs, s = sqrt(h)
-    if (rhs > 0.0)
+    if (h_bound > 4.0 * h_Z)
       {
-        const double sg = std::sqrt(gravity);
-        const double s = (std::sqrt(gravity + a * rhs) - sg) / a;
-        h_bound = std::min(h_bound, s * s);
+        const double c_O = left_thin ? c_R : c_L;
+        const double a   = std::sqrt(gravity / (2.0 * h_Z));
+        const double rhs = a * h_Z + 2.0 * c_O + du; // a s^2 + 2 sqrt(g) s = rhs, s = sqrt(h)
+        if (rhs > 0.0)
+          {
+            const double sg = std::sqrt(gravity);
+            const double s  = (std::sqrt(gravity + a * rhs) - sg) / a;
+            h_bound         = std::min(h_bound, s * s);
+          }
+        else
+          h_bound = 0.0; // phi(0) >= 0 region: both waves are rarefactions
       }
-    else
-      h_bound = 0.0; // phi(0) >= 0 region: both waves are rarefactions
 
     const double x_L = std::max(h_bound - h_L, 0.0) / h_L;
     const double x_R = std::max(h_bound - h_R, 0.0) / h_R;
