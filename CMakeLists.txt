@@ -91,7 +91,9 @@ target_compile_definitions(tsunamix_common PUBLIC TSUNAMIX_VERSION="${TSUNAMIX_G
 file(GLOB TSUNAMIX_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sph/*.cc)
 add_library(tsunamix_sph STATIC ${TSUNAMIX_SPH_SOURCES})
 target_compile_options(tsunamix_sph PRIVATE ${TSUNAMIX_HOT_FLAGS})
-target_link_libraries(tsunamix_sph PUBLIC tsunamix_common OpenMP::OpenMP_CXX)
+target_link_libraries(tsunamix_sph PUBLIC tsunamix_common OpenMP::OpenMP_CXX ${Zoltan_LIBRARIES})
+target_include_directories(tsunamix_sph SYSTEM PRIVATE ${Zoltan_INCLUDE_DIRS})
+target_link_directories(tsunamix_sph PUBLIC ${Zoltan_LIBRARY_DIRS})
 
 # swe/: the deal.II shallow-water solver.
 file(GLOB TSUNAMIX_SWE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/swe/*.cc)

@@ -26,3 +26,18 @@ foreach(script ${CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES LABELS quick TIMEOUT 900
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+
+# mpi/*.cc: GoogleTest tests run under mpirun at 1, 2 and 3 ranks (odd count
+# oversubscribed on 2 cores).
+file(GLOB MPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cc)
+if(MPI_SOURCES)
+  add_executable(mpi_tests ${MPI_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cc)
+  target_link_libraries(mpi_tests PRIVATE tsunamix_sph GTest::gtest)
+  target_compile_options(mpi_tests PRIVATE -O2)
+  foreach(np 1 2 3)
+    add_test(NAME mpi.np${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
+      -np ${np} $<TARGET_FILE:mpi_tests>)
+    set_tests_properties(mpi.np${np} PROPERTIES LABELS quick TIMEOUT 300
+      ENVIRONMENT "OMP_NUM_THREADS=1")
+  endforeach()
+endif()

@@ -1,0 +1,189 @@
+#include "sph/decomposition.h"
+
+#include <zoltan.h>
+
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace tsunamix::sph
+{
+  namespace
+  {
+    struct QueryData
+    {
+      const std::vector<std::array<double, 3>> *x;
+      const std::vector<float>                 *w;
+      const std::vector<std::uint64_t>         *id;
+      int                                       dim;
+    };
+
+    int n_objects(void *data, int *ierr)
+    {
+      *ierr = ZOLTAN_OK;
+      return static_cast<int>(static_cast<QueryData *>(data)->x->size());
+    }
+
+    void object_list(void *data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int wdim,
+                     float *weights, int *ierr)
+    {
+      const auto &q = *static_cast<QueryData *>(data);
+      for (std::size_t i = 0; i < q.x->size(); ++i)
+        {
+          gids[i] = static_cast<ZOLTAN_ID_TYPE>((*q.id)[i]);
+          lids[i] = static_cast<ZOLTAN_ID_TYPE>(i);
+          if (wdim > 0)
+            weights[i] = (*q.w)[i];
+        }
+      *ierr = ZOLTAN_OK;
+    }
+
+    int n_geometry(void *data, int *ierr)
+    {
+      *ierr = ZOLTAN_OK;
+      return static_cast<QueryData *>(data)->dim;
+    }
+
+    void geometry(void *data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids, int n_dim,
+                  double *out, int *ierr)
+    {
+      const auto &q = *static_cast<QueryData *>(data);
+      for (int k = 0; k < n; ++k)
+        for (int d = 0; d < n_dim; ++d)
+          out[k * n_dim + d] = (*q.x)[lids[k]][d];
+      *ierr = ZOLTAN_OK;
+    }
+
+    void check(const int rc, const char *what)
+    {
+      if (rc != ZOLTAN_OK && rc != ZOLTAN_WARN)
+        throw std::runtime_error(std::string("Zoltan: ") + what + " failed");
+    }
+  } // namespace
+
+  Decomposition::Decomposition(MPI_Comm c, const int d, const double tolerance)
+    : comm(c)
+    , dim(d)
+  {
+    MPI_Comm_rank(comm, &my_rank);
+    MPI_Comm_size(comm, &size);
+    float version = 0;
+    check(Zoltan_Initialize(0, nullptr, &version), "Zoltan_Initialize");
+    zz = Zoltan_Create(comm);
+    Zoltan_Set_Param(zz, "DEBUG_LEVEL", "0");
+    Zoltan_Set_Param(zz, "LB_METHOD", "RCB");
+    Zoltan_Set_Param(zz, "NUM_GID_ENTRIES", "1");
+    Zoltan_Set_Param(zz, "NUM_LID_ENTRIES", "1");
+    Zoltan_Set_Param(zz, "OBJ_WEIGHT_DIM", "1");
+    Zoltan_Set_Param(zz, "RETURN_LISTS", "EXPORT");
+    Zoltan_Set_Param(zz, "KEEP_CUTS", "1"); // for box and point queries
+    Zoltan_Set_Param(zz, "RCB_REUSE", "1"); // incremental: start from the last cuts
+    Zoltan_Set_Param(zz, "IMBALANCE_TOL", std::to_string(tolerance).c_str());
+  }
+
+  Decomposition::~Decomposition()
+  {
+    Zoltan_Destroy(&zz);
+  }
+
+  std::vector<int> Decomposition::partition(const std::vector<std::array<double, 3>> &x,
+                                            const std::vector<float> &w,
+                                            const std::vector<std::uint64_t> &id)
+  {
+    QueryData q{&x, &w, &id, dim};
+    Zoltan_Set_Num_Obj_Fn(zz, n_objects, &q);
+    Zoltan_Set_Obj_List_Fn(zz, object_list, &q);
+    Zoltan_Set_Num_Geom_Fn(zz, n_geometry, &q);
+    Zoltan_Set_Geom_Multi_Fn(zz, geometry, &q);
+    int           changes = 0, n_gid = 0, n_lid = 0, n_import = 0, n_export = 0;
+    ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr,
+                  export_lids = nullptr;
+    int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr,
+        *export_parts = nullptr;
+    check(Zoltan_LB_Partition(zz, &changes, &n_gid, &n_lid, &n_import, &import_gids,
+                              &import_lids, &import_procs, &import_parts, &n_export,
+                              &export_gids, &export_lids, &export_procs, &export_parts),
+          "Zoltan_LB_Partition");
+    std::vector<int> destination(x.size(), my_rank);
+    for (int k = 0; k < n_export; ++k)
+      destination[export_lids[k]] = export_procs[k];
+    Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
+    Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
+    return destination;
+  }
+
+  std::vector<int> Decomposition::ranks_overlapping(const std::array<double, 3> &lo,
+                                                    const std::array<double, 3> &hi) const
+  {
+    std::vector<int> procs(size);
+    int              n = 0;
+    check(Zoltan_LB_Box_Assign(zz, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], procs.data(), &n),
+          "Zoltan_LB_Box_Assign");
+    procs.resize(n);
+    return procs;
+  }
+
+  int Decomposition::owner(const std::array<double, 3> &x) const
+  {
+    double p[3] = {x[0], x[1], x[2]};
+    int    proc = -1;
+    check(Zoltan_LB_Point_Assign(zz, p, &proc), "Zoltan_LB_Point_Assign");
+    return proc;
+  }
+
+  template <int dim>
+  void migrate(ParticleSet<dim> &P, const std::vector<int> &destination, MPI_Comm comm)
+  {
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    const std::size_t n = P.size();
+    std::vector<int>  send_count(size, 0), recv_count(size, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      ++send_count[destination[i]];
+    MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, comm);
+    std::vector<int> send_offset(size + 1, 0), recv_offset(size + 1, 0);
+    for (int r = 0; r < size; ++r)
+      {
+        send_offset[r + 1] = send_offset[r] + send_count[r];
+        recv_offset[r + 1] = recv_offset[r] + recv_count[r];
+      }
+    // stable order by destination
+    std::vector<std::uint32_t> order(n);
+    {
+      std::vector<int> fill(send_offset.begin(), send_offset.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+        order[fill[destination[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    const std::size_t n_new = recv_offset[size];
+    P.for_each_field([&](auto &field) {
+      using T = typename std::remove_reference_t<decltype(field)>::value_type;
+      std::vector<T> send(n), recv(n_new);
+      for (std::size_t k = 0; k < n; ++k)
+        send[k] = field[order[k]];
+      std::vector<int> sc(size), so(size), rc(size), ro(size);
+      for (int r = 0; r < size; ++r)
+        {
+          sc[r] = send_count[r] * static_cast<int>(sizeof(T));
+          so[r] = send_offset[r] * static_cast<int>(sizeof(T));
+          rc[r] = recv_count[r] * static_cast<int>(sizeof(T));
+          ro[r] = recv_offset[r] * static_cast<int>(sizeof(T));
+        }
+      MPI_Alltoallv(send.data(), sc.data(), so.data(), MPI_BYTE, recv.data(), rc.data(),
+                    ro.data(), MPI_BYTE, comm);
+      field.swap(recv);
+    });
+  }
+
+  double imbalance(const double local_work, MPI_Comm comm)
+  {
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    double max = 0, sum = 0;
+    MPI_Allreduce(&local_work, &max, 1, MPI_DOUBLE, MPI_MAX, comm);
+    MPI_Allreduce(&local_work, &sum, 1, MPI_DOUBLE, MPI_SUM, comm);
+    return sum > 0 ? max / (sum / size) : 1.0;
+  }
+
+  template void migrate<2>(ParticleSet<2> &, const std::vector<int> &, MPI_Comm);
+  template void migrate<3>(ParticleSet<3> &, const std::vector<int> &, MPI_Comm);
+} // namespace tsunamix::sph
