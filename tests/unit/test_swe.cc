@@ -382,3 +382,36 @@ TEST(SweInput, RejectsBadParameters)
   auto s          = swe::make_solver(p, MPI_COMM_WORLD);
   EXPECT_THROW(s->prepare(), InputError) << "missing mesh file";
 }
+
+
+// ---- 2D Gmsh mesh: boundary tags 1 = left, 2 = right, others = wall --------
+TEST(SweGeometry, GmshMesh)
+{
+  // [-1, 1] x [0, 0.5] as two quads, Gmsh 2.2 ASCII
+  const std::string file = "swe_test_mesh.msh";
+  {
+    std::ofstream m(file);
+    m << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n6\n"
+         "1 -1 0 0\n2 0 0 0\n3 1 0 0\n4 -1 0.5 0\n5 0 0.5 0\n6 1 0.5 0\n$EndNodes\n"
+         "$Elements\n8\n"
+         "1 1 2 1 1 1 4\n"  // left: physical 1
+         "2 1 2 2 2 3 6\n"  // right: physical 2
+         "3 1 2 3 3 1 2\n4 1 2 3 3 2 3\n5 1 2 3 3 4 5\n6 1 2 3 3 5 6\n" // walls
+         "7 3 2 10 10 1 2 5 4\n8 3 2 10 10 2 3 6 5\n$EndElements\n";
+  }
+  auto p                  = swe_parameters(2, 1.0, 1.0, 0.2, 0.05, 0.05);
+  p.swe.mesh_file         = file;
+  p.swe.right_boundary    = "outflow";
+  swe::SweSolver<2> s(p, MPI_COMM_WORLD);
+  s.prepare();
+  int n_out = 0, n_wall = 0;
+  for (const auto &b : s.graph().boundary)
+    (b.kind == swe::BoundaryKind::outflow ? n_out : n_wall) += 1;
+  EXPECT_GT(n_out, 0);
+  EXPECT_GT(n_wall, 0);
+  EXPECT_LE(std::sqrt(1.0 * 0.5 / s.graph().n_global_cells), 0.0505) << "refined to the cell size";
+  run_to(s, 1.0);
+  EXPECT_LT(mass_error(s), 1e-12);
+  EXPECT_GT(s.mass_balance().outflow, 0.0);
+  std::remove(file.c_str());
+}
