@@ -96,7 +96,9 @@ namespace tsunamix
     prm.declare_entry("Cell size", "0.05", Double(0), "m.");
     prm.declare_entry("Darcy friction factor", "0", Double(0, 1),
                       "f in S_f = f u|u| / (8 g h); 0 = frictionless (flume: about 0.02).");
-    prm.declare_entry("CFL number", "0.5", Double(0, 1), "");
+    prm.declare_entry("CFL number", "0.9", Double(0, 1),
+                      "tau = CFL * tau_max, tau_max the invariant-domain bound of one Euler step "
+                      "(positivity holds for CFL <= 1).");
     prm.declare_entry("Dry depth", "1e-6", Double(0), "m: wet/dry cutoff.");
     prm.declare_entry("Polynomial degree", "1", Integer(1, 2), "");
     prm.declare_entry("Second order", "true", Bool(), "Convex-limited high-order update.");
@@ -108,6 +110,18 @@ namespace tsunamix
                       "t0:Q0, t1:Q1, ... discharge, m^3/s (per unit width in 1D).");
     prm.declare_entry("Mesh file", "", Anything(), "Gmsh mesh for 2D; empty = channel of width W.");
     prm.declare_entry("Bathymetry", "flat", Anything(), "flat | bump");
+    prm.declare_entry("Bump height", "0.1", Double(0),
+                      "m: Bathymetry = bump is z = H max(0, 1 - ((x - xc)/w)^2).");
+    prm.declare_entry("Bump center", "-1", Double(), "m: xc of the bump.");
+    prm.declare_entry("Bump half width", "1", Double(0), "m: w of the bump.");
+    prm.declare_entry("Initial state", "dam break", Selection("dam break|lake at rest"),
+                      "dam break: level d0 for x < 0, h0 for x > 0; lake at rest: level d0 "
+                      "everywhere (well-balancing check).");
+    prm.declare_entry("State depth", "0", Double(0),
+                      "m: depth imposed on boundaries of type state (until a coupling sets it).");
+    prm.declare_entry("State velocity", "0", Double(), "m/s: x-velocity imposed there.");
+    prm.declare_entry("Smoothness power", "1", Double(0),
+                      "p of the high-order viscosity indicator alpha^p (docs/swe.md).");
     prm.leave_subsection();
   }
 
@@ -125,6 +139,13 @@ namespace tsunamix
     swe.inflow_hydrograph     = prm.get("Inflow hydrograph");
     swe.mesh_file             = prm.get("Mesh file");
     swe.bathymetry            = prm.get("Bathymetry");
+    swe.bump_height           = prm.get_double("Bump height");
+    swe.bump_center           = prm.get_double("Bump center");
+    swe.bump_half_width       = prm.get_double("Bump half width");
+    swe.initial_state         = prm.get("Initial state");
+    swe.state_depth           = prm.get_double("State depth");
+    swe.state_velocity        = prm.get_double("State velocity");
+    swe.smoothness_power      = prm.get_double("Smoothness power");
     prm.leave_subsection();
   }
 

@@ -56,7 +56,7 @@ namespace tsunamix
   {
     double cell_size             = 0.05; ///< m
     double darcy_friction_factor = 0.0;  ///< f; 0 = frictionless
-    double cfl_number            = 0.5;
+    double cfl_number            = 0.9;  ///< tau = CFL tau_max (low-order IDP bound)
     double dry_depth             = 1e-6; ///< m: wet/dry cutoff
     int    polynomial_degree     = 1;
     bool   second_order          = true;
