@@ -101,7 +101,8 @@ if(TSUNAMIX_SWE_SOURCES AND TSUNAMIX_WITH_SWE)
   add_library(tsunamix_swe STATIC ${TSUNAMIX_SWE_SOURCES})
   target_link_libraries(tsunamix_swe PUBLIC tsunamix_common)
   tsunamix_use_dealii(tsunamix_swe)
-  target_compile_options(tsunamix_swe PRIVATE -Wno-deprecated-declarations)
+  # our hot flags after deal.II's -O2 (the later -O wins)
+  target_compile_options(tsunamix_swe PRIVATE -Wno-deprecated-declarations ${TSUNAMIX_HOT_FLAGS})
 endif()
 
 # app/: command line, deal.II ParameterHandler, run driver, output directory.

@@ -229,14 +229,19 @@ namespace tsunamix
     constexpr std::uint64_t checkpoint_magic = 0x5453554e414d4958ull; // "TSUNAMIX"
 
     /// Atomic checkpoint: write state.bin.tmp, flush, rename over state.bin.
-    void write_checkpoint(const fs::path &dir, const DriverState &state, const Solver &solver)
+    /// Collective: every rank serialises (a distributed solver may gather its
+    /// state to rank 0 inside save_checkpoint); rank 0 writes the file.
+    void write_checkpoint(const fs::path &dir, const DriverState &state, const Solver &solver,
+                          const bool root)
     {
-      fs::create_directories(dir);
       std::ostringstream payload;
       const std::string  header = state.to_json().dump();
       binary::put(payload, std::uint64_t(header.size()));
       payload << header;
       solver.save_checkpoint(payload);
+      if (!root)
+        return;
+      fs::create_directories(dir);
       const std::string data = payload.str();
       const fs::path    tmp  = dir / "state.bin.tmp";
       {
@@ -358,6 +363,12 @@ namespace tsunamix
                            "with -o, or pass --overwrite to replace it");
         if (refuse == 2)
           throw InputError("output path '" + out_dir.string() + "' exists and is not a directory");
+      }
+    // The solver first: an input error it finds (boundary type, mesh file, ...)
+    // must leave no output directory behind.
+    auto solver = make_solver(prm, n_ranks);
+    if (!resuming)
+      {
         if (root)
           {
             if (opt.overwrite && fs::exists(out_dir))
@@ -384,7 +395,6 @@ namespace tsunamix
                " | end time " + std::to_string(prm.end_time) + " s | output " + out_dir.string());
     }
 
-    auto solver = make_solver(prm, n_ranks);
     if (prm.sph.threads > 0)
       omp_set_num_threads(prm.sph.threads);
 
@@ -506,13 +516,7 @@ namespace tsunamix
 
     auto checkpoint = [&]() {
       record_sizes();
-      if (root || prm.mode == "swe")
-        {
-          // each rank of a distributed solver writes its own part under rank 0's name
-          // only when the solver is replicated; SPH is single-rank here.
-          if (root)
-            write_checkpoint(ckpt_dir, state, *solver);
-        }
+      write_checkpoint(ckpt_dir, state, *solver, root);
     };
 
     if (!resuming)
