@@ -16,7 +16,7 @@ target_compile_definitions(unit_tests PRIVATE
   TSUNAMIX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUNAMIX_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 tsunamix_use_dealii(unit_tests)
 gtest_discover_tests(unit_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_WAIT_POLICY=PASSIVE")
 
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${CLI_TESTS})
@@ -24,7 +24,7 @@ foreach(script ${CLI_TESTS})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:tsunamix> ${CMAKE_SOURCE_DIR}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS quick TIMEOUT 900
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_WAIT_POLICY=PASSIVE")
 endforeach()
 
 # mpi/*.cc: GoogleTest tests run under mpirun at 1, 2 and 3 ranks (odd count
@@ -38,6 +38,6 @@ if(MPI_SOURCES)
     add_test(NAME mpi.np${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
       -np ${np} $<TARGET_FILE:mpi_tests>)
     set_tests_properties(mpi.np${np} PROPERTIES LABELS quick TIMEOUT 300
-      ENVIRONMENT "OMP_NUM_THREADS=1")
+      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
   endforeach()
 endif()
