@@ -31,7 +31,8 @@ def _ok(runs, key):
 
 
 def _save(fig, out_dir, name):
-    fig.tight_layout()
+    if not fig.legends:
+        fig.tight_layout()
     fig.savefig(os.path.join(out_dir, name), dpi=DPI)
     plt.close(fig)
     return name
@@ -116,28 +117,49 @@ def dry_celerity(runs, out_dir):
         t_ref = ref.chanson_arrival(x_ref, d0, FRICTION, plan.THRESHOLD)
         fr = [(x - x_ref) / (ref.chanson_arrival(x, d0, FRICTION, plan.THRESHOLD) - t_ref) for x in xs]
         ax.plot(xs, fr, ":", color="tab:red", lw=1.4, label="friction front, f = %g (Chanson)" % FRICTION)
-        for key, marker, label_extra in (("sph-t%d", "D", ""), ("swe-t%d", "o", ""),
-                                         ("swe-t%d-f002", "s", ", f = 0.02")):
+        for key, marker, label_extra in (("sph-t%d", "D", ""), ("sph-t%d-freeslip", "d", ", free-slip bed"),
+                                         ("swe-t%d", "o", ""), ("swe-t%d-f002", "s", ", f = 0.02")):
             data = _ok(runs, key % test)
             if data is None:
                 continue
-            cel = data.celerities()
+            cel = data.sustained_celerities()
             ys = [cel.get(n) for n, _x in plan.GAUGES[1:]]
             ys = [np.nan if y is None else y for y in ys]
             style = STYLE[data.mode]
             ax.plot(xs, ys, marker, ls="none", color=style["color"], mfc="none" if label_extra else None,
                     label=style["label"] + label_extra)
+            raw = data.celerities()
+            yr = [raw.get(n) for n, _x in plan.GAUGES[1:]]
+            yr = np.array([np.nan if y is None else y for y in yr])
+            ys_arr = np.array(ys, float)
+            diff = np.abs(yr - ys_arr)
+            if ((np.isfinite(diff).any() and np.nanmax(diff) > 0.02) or
+                    (np.isfinite(yr) != np.isfinite(ys_arr)).any()):
+                ax.plot(xs, yr, "+", ls="none", color=style["color"], ms=6,
+                        label=style["label"] + label_extra + ", first crossings")
             drew = True
         ax.set_title("Test %d: d0 = %.2f m" % (test, d0), fontsize=9)
         ax.set_xlabel("gauge x (m); U relative to x = 2.0 m")
         ax.set_ylim(0.0, 2.2 * c0)
         ax.grid(alpha=0.3)
     axes[0, 0].set_ylabel("average front celerity U, eq. (10) (m/s)")
-    axes[0, -1].legend(fontsize=7, loc="lower right")
     if not drew:
         plt.close(fig)
         return None
+    _figure_legend(fig, axes[0])
     return _save(fig, out_dir, "fig5_dry_celerity.png")
+
+
+def _figure_legend(fig, axes, ncol=4):
+    """One legend below the panels with every label used in any of them."""
+    handles, labels = [], []
+    for ax in axes:
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            if l not in labels:
+                handles.append(h)
+                labels.append(l)
+    fig.tight_layout(rect=(0, 0.06 * (1 + (len(labels) - 1) // ncol), 1, 1))
+    fig.legend(handles, labels, loc="lower center", ncol=ncol, fontsize=7.5, frameon=False)
 
 
 def dry_fronts(runs, out_dir):
@@ -147,33 +169,39 @@ def dry_fronts(runs, out_dir):
     drew = False
     for ax, test in zip(axes[0], tests):
         d0 = plan.TESTS[test]["d0"]
-        te = np.linspace(0, 14.0 / (1.2 * ref.c0_of(d0)), 300)
+        t_max = 14.0 / (1.2 * ref.c0_of(d0))
+        for key in ("sph-t%d", "sph-t%d-freeslip"):
+            data = _ok(runs, key % test)
+            if data is not None and data.sustained_arrivals().get(plan.GAUGES[-1][0]):
+                t_max = max(t_max, data.sustained_arrivals()[plan.GAUGES[-1][0]] + 0.3)
+        te = np.linspace(0, t_max, 300)
         ax.plot(te, 2 * ref.c0_of(d0) * te, "k-", lw=1.0, label="Ritter 2 c0 t")
         ax.plot(te, ref.chanson_front(te, d0, FRICTION), ":", color="tab:red", lw=1.4,
                 label="friction front, f = %g" % FRICTION)
-        for key in ("sph-t%d", "swe-t%d", "swe-t%d-f002"):
+        for key, extra in (("sph-t%d", ""), ("sph-t%d-freeslip", ", free-slip bed"), ("swe-t%d", ""),
+                           ("swe-t%d-f002", ", f = 0.02")):
             data = _ok(runs, key % test)
             if data is None or data.front() is None:
                 continue
             t, x = data.front()
             style = STYLE[data.mode]
-            ax.plot(t, x, "-" if "f002" not in key else "--", color=style["color"], lw=1.2,
-                    label=style["label"] + (", f = 0.02" if "f002" in key else ""))
-            arr = data.arrivals()
+            ax.plot(t, x, "--" if extra else "-", color=style["color"], lw=1.2,
+                    label=style["label"] + extra)
+            arr = data.sustained_arrivals()
             for name, xg in plan.GAUGES:
-                if arr.get(name) is not None and "f002" not in key:
+                if arr.get(name) is not None and not extra:
                     ax.plot(arr[name], xg, "x", color=style["color"], ms=4)
             drew = True
         ax.set_ylim(0, 14.5)
         ax.set_xlim(0, te[-1])
-        ax.set_title("Test %d: d0 = %.2f m (x: gauge arrivals)" % (test, d0), fontsize=9)
+        ax.set_title("Test %d: d0 = %.2f m (x: sustained gauge arrivals)" % (test, d0), fontsize=9)
         ax.set_xlabel("t (s)")
         ax.grid(alpha=0.3)
     axes[0, 0].set_ylabel("front position x (m)")
-    axes[0, 0].legend(fontsize=7, loc="upper left")
     if not drew:
         plt.close(fig)
         return None
+    _figure_legend(fig, axes[0])
     return _save(fig, out_dir, "fronts_dry.png")
 
 
@@ -196,7 +224,7 @@ def wet_celerity(runs, out_dir):
                 data = _ok(runs, key)
                 if data is None:
                     continue
-                u = data.celerities().get(plan.GAUGES[-1][0])
+                u = data.sustained_celerities().get(plan.GAUGES[-1][0])
                 if u is not None:
                     pts.append((h0, u))
             if pts:
@@ -207,7 +235,7 @@ def wet_celerity(runs, out_dir):
         dry_test = {0.40: 1, 0.63: 2, 0.82: 3}[d0]
         for mode, marker in (("sph", "s"), ("swe", "o")):
             data = _ok(runs, "%s-t%d" % (mode, dry_test))
-            u = data.celerities().get(plan.GAUGES[-1][0]) if data is not None else None
+            u = data.sustained_celerities().get(plan.GAUGES[-1][0]) if data is not None else None
             if u is not None:
                 ax.plot([0.0], [u], marker, color=colour, mfc="none" if mode == "swe" else colour,
                         ms=7 if mode == "sph" else 9, clip_on=False)
@@ -310,6 +338,7 @@ def gauges(runs, out_dir, test):
                   "h0 + 1 cm (seed paper)" % (test, d0, h0), fontsize=9, transform=axes[-1].transAxes)
     for ax in axes[-3:-1]:
         ax.set_xlabel("t (s)")
+        ax.tick_params(labelbottom=True)
     return _save(fig, out_dir, "gauges_test%d.png" % test)
 
 

@@ -145,6 +145,44 @@ class RunData:
     def celerities(self):
         return {k: v for k, v in (self.summary.get("front_celerity") or {}).items()}
 
+    def sustained_arrivals(self, hold=0.1):
+        """Arrival times with the depth above h0 + threshold for at least `hold` seconds after.
+
+        The seed's (and CONTRACT's) arrival is the first crossing. In coarse
+        SPH a few isolated particles can run ahead of a dry-bed front and lift
+        a gauge over 1 cm for one sample; requiring the depth to stay above the
+        threshold for 0.1 s (about one sample of the flume's 12.5 Hz sensors)
+        gives the arrival of the water body. Identical to the first crossing
+        wherever the depth rises monotonically (SWE, wet-bed bores).
+        """
+        times, series = self.gauges()
+        out = {}
+        if times is None:
+            return out
+        level = self.h0 + self.prm_float("Gauges/Arrival threshold", 0.01)
+        dt = float(np.median(np.diff(times))) if times.size > 1 else 0.0
+        n_hold = max(1, int(round(hold / dt))) if dt > 0 else 1
+        for name, h in series.items():
+            above = h > level
+            out[name] = None
+            for i in range(1, len(h)):
+                if above[i] and not above[i - 1] and above[i:i + n_hold].all() and i + n_hold <= len(h):
+                    # interpolate the crossing between samples i-1 and i
+                    f = (level - h[i - 1]) / (h[i] - h[i - 1]) if h[i] != h[i - 1] else 0.0
+                    out[name] = float(times[i - 1] + f * (times[i] - times[i - 1]))
+                    break
+        return out
+
+    def sustained_celerities(self, hold=0.1):
+        """Eq. (10) relative to the first gauge with sustained_arrivals."""
+        arr = self.sustained_arrivals(hold)
+        pos = self.gauge_positions()
+        names = list(pos)
+        if not names or arr.get(names[0]) is None:
+            return {}
+        first = names[0]
+        return {n: ref.celerity_eq10(pos[n], pos[first], arr.get(n), arr[first]) for n in names[1:]}
+
     def velocity_profile(self, gauge, t):
         """(z, u) of velocity_<gauge>.csv at the sample time nearest to t, and that time."""
         table = read_table(os.path.join(self.dir, "velocity_%s.csv" % gauge))
@@ -206,12 +244,13 @@ def reference_range(data, t):
     reservoir, the head of its reflection from the back wall (behind which
     the run's flow is no longer the infinite-reservoir one). Upper end, dry
     bed: 1.5 c0 t (beyond, Ritter's tip is a depth < d0/36 that no method
-    resolves, docs/analytic.md); wet bed: the channel end.
+    resolves, docs/analytic.md); wet bed: the paper's channel, 14 m (the wet
+    runs' channel is longer, plan.WET_CHANNEL).
     """
     d0, h0 = data.d0, data.h0
     c0 = ref.c0_of(d0)
     lo = max(-c0 * t, ref.reflected_wave_position(t, d0, h0, data.reservoir))
-    hi = data.channel if h0 > 0.0 else min(1.5 * c0 * t, data.channel)
+    hi = min(data.channel, 14.0) if h0 > 0.0 else min(1.5 * c0 * t, data.channel)
     return lo, hi
 
 

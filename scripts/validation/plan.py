@@ -46,6 +46,15 @@ FIG9_H0 = [0.01, 0.03, 0.05, 0.10]
 RESERVOIR = {1: 8.0, 2: 8.0, 3: 10.0, 4: 8.0, 5: 8.0, 6: 10.0}
 RESERVOIR_CELERITY_ONLY = 4.0
 
+# Wet beds: the channel is extended from 14 m to 24 m (gauges unchanged). With
+# `Channel end = open` SPH removes the particles past the end, a free overfall:
+# the still water drains and a negative wave runs upstream at sqrt(g h0)
+# (0.7 m/s), which at 14 m lowered h0 at US4-US7 by half before the bore came
+# (first coarse runs). At 24 m it reaches US7 after 14 s, past every end time.
+# The seed's SPH channel was 64 m long for the same reason; its flume held the
+# still water with a downstream weir.
+WET_CHANNEL = 24.0
+
 MM_A = 0.05715  # Martin & Moyce column width a (2.25 in), m
 
 RESOLUTIONS = {
@@ -168,7 +177,9 @@ def table2_sph(test, res, dx=None, tag=""):
         end = 10.0
     c0 = sound_speed(d0, paper)
     over = common_sph(dx, c0, reservoir, end) + [("Gauges/Velocity profile interval", "0.1")]
-    n_fluid = (round(d0 / dx) * round(reservoir / dx) + round(h0 / dx) * round(14.0 / dx))
+    if h0 > 0.0:
+        over.append(("Dam break/Channel length", "%g" % WET_CHANNEL))
+    n_fluid = (round(d0 / dx) * round(reservoir / dx) + round(h0 / dx) * round(WET_CHANNEL / dx))
     steps = end / (0.2 * 2.1 * dx / (c0 + 2.0 * c0_of(d0)))
     meta = dict(test=test, d0=d0, h0=h0, dx=dx, reservoir=reservoir, group="table2",
                 cost=n_fluid * steps, layers=round(d0 / dx), still_layers=round(h0 / dx))
@@ -190,6 +201,8 @@ def table2_swe(test, res, cell=None, reservoir=50.0, friction=0.0, tag=""):
             ("Dam break/Reservoir length", "%g" % reservoir), ("End time", "%g" % round(end, 1)),
             ("Output/Field interval", "0.1" if test in VELOCITY_TIME else "0"),
             ("Output/Checkpoint interval", "0")]
+    if h0 > 0.0:
+        over.append(("Dam break/Channel length", "%g" % WET_CHANNEL))
     meta = dict(test=test, d0=d0, h0=h0, dx=cell, reservoir=reservoir, friction=friction,
                 group="table2", cost=(reservoir + 14.0) / cell * end / (0.5 * cell / 6.0))
     return Run("swe-t%d%s" % (test, tag), "swe", spec["case"], over, meta, extend=True)
@@ -211,7 +224,7 @@ def wet_celerity_run(mode, d0, h0, res, dx=None):
                           ("Gauges/Velocity profile interval", "0"),
                           ("End time", "%g" % sph_end_time(d0, h0, GAUGES[-1][1]))]
         run.meta["reservoir"] = reservoir
-        n_fluid = round(d0 / dx) * round(reservoir / dx) + round(h0 / dx) * round(14.0 / dx)
+        n_fluid = round(d0 / dx) * round(reservoir / dx) + round(h0 / dx) * round(WET_CHANNEL / dx)
         run.meta["cost"] = n_fluid * run.end_time / (0.2 * 2.1 * dx / (sound_speed(d0, res["paper"]) + 6))
     run.meta.update(h0=h0, group="fig9")
     return run
@@ -258,6 +271,18 @@ def build(resolution, modes):
             runs.append(run)
         for d0, h0, dx in res["fig9_sph"]:
             runs.append(wet_celerity_run("sph", d0, h0, res, dx=dx))
+        # Test 6 on the case's own 14 m open channel: the still water drains over the end
+        # (see WET_CHANNEL); kept to show the effect.
+        run = table2_sph(6, res, tag="-ch14")
+        run.overrides.append(("Dam break/Channel length", "14"))
+        run.meta["group"] = "channel"
+        runs.append(run)
+        # Test 1 with free-slip walls (SPH/Wall condition, no wall shear): how much of the dry
+        # front's lag is the no-slip bed.
+        run = table2_sph(1, res, tag="-freeslip")
+        run.overrides.append(("SPH/Wall condition", "free-slip"))
+        run.meta["group"] = "wall"
+        runs.append(run)
         runs.append(martin_moyce("sph", res))
         runs.append(janosi("sph", res))
     return runs

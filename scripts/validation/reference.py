@@ -104,3 +104,27 @@ def power_law_profile(z, depth, mean_velocity, exponent=1.0 / 7.0):
     return np.where((z >= 0) & (z <= depth),
                     (1.0 + exponent) * mean_velocity * np.clip(z / depth, 0.0, 1.0) ** exponent,
                     np.nan)
+
+
+def equivalent_friction(d0, x1, x2, t1, t2, threshold, g=G):
+    """Darcy f for which the Whitham/Chanson front has the mean celerity (x2 - x1)/(t2 - t1).
+
+    The friction front's eq. (10) celerity falls monotonically with f, so
+    bisect on log f in [1e-4, 1]. None if the celerity is above the
+    frictionless value (f < 1e-4) or below f = 1.
+    """
+    target = (x2 - x1) / (t2 - t1)
+
+    def celerity(f):
+        return (x2 - x1) / (chanson_arrival(x2, d0, f, threshold, g) - chanson_arrival(x1, d0, f, threshold, g))
+
+    lo, hi = math.log(1e-4), math.log(1.0)
+    if celerity(math.exp(lo)) < target or celerity(math.exp(hi)) > target:
+        return None
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        if celerity(math.exp(mid)) > target:
+            lo = mid
+        else:
+            hi = mid
+    return math.exp(0.5 * (lo + hi))

@@ -39,12 +39,14 @@ def _load(path):
 
 
 def _last_gauge_arrival(directory):
-    summary = _load(os.path.join(directory, "summary.json")) or {}
-    arrivals = summary.get("arrival_times") or {}
+    """Sustained arrival (measure.RunData.sustained_arrivals) at the last gauge, or None."""
+    from validation import measure
+    data = measure.RunData(directory)
+    arrivals = data.sustained_arrivals()
     if not arrivals:
-        return None, summary
+        return None, data.summary
     last = list(arrivals)[-1]
-    return arrivals.get(last), summary
+    return arrivals.get(last), data.summary
 
 
 def _command(exe, run, directory, nice):
