@@ -14,7 +14,8 @@
  *   4. fluid pass: momentum eq. (3) with gravity, continuity eq. (4) with
  *      delta-SPH density diffusion, and the velocity gradient that gives the
  *      Smagorinsky viscosity eqs. (6)-(7) used by the next evaluation
- * One evaluation per time step for either integrator.
+ * One evaluation per time step with the leapfrog, two with symplectic Euler
+ * (it needs the density rate at the updated velocity; docs/theory.md).
  */
 #include <iosfwd>
 #include <limits>
