@@ -10,6 +10,7 @@ import math
 import os
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -356,16 +357,25 @@ def convergence(runs, out_dir, conv_rows):
                   label=STYLE[mode]["label"])
         if len(pts) >= 2:
             order = math.log(rms[-1] / rms[0]) / math.log(dx[-1] / dx[0])
-            ax.text(dx[-1], rms[-1], "  observed order %.2f" % order, fontsize=7,
-                    color=STYLE[mode]["color"])
+            ax.text(dx[0] * 1.06, rms[0], "observed order %.2f" % order, fontsize=7,
+                    color=STYLE[mode]["color"], ha="left", va="top")
+    free = _ok(runs, "sph-t1-freeslip")
+    if free is not None:
+        err = measure.profile_error(free)
+        if err is not None:
+            ax.loglog([free.run.meta["dx"]], [err["rms"]], "d", color=STYLE["sph"]["color"], mfc="none",
+                      ms=8, label="tsunamix SPH, free-slip bed")
     if not drew:
         plt.close(fig)
         return None
     ax.set_xlabel("particle spacing / cell size (m)")
+    ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.set_xticks([0.01, 0.02, 0.04, 0.08])
     ax.set_ylabel("RMS(h - h_Ritter) (m), test 1")
     ax.set_title("Test 1 (d0 = 0.40 m): profile at the arrival at US7 against Ritter", fontsize=9)
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="center right")
     return _save(fig, out_dir, "convergence_test1.png")
 
 

@@ -655,10 +655,13 @@ class Report:
                          "of %.4f m instead of %.4f m." % (
                              cel, pct(cel, references(1)["u_us7"]), pct(base["u_us7"], references(1)["u_us7"]),
                              err["rms"] if err else float("nan"), base["rms"] or float("nan")))
+            outside = [t for t, m, r, _f in dry if not (r["friction_u"] <= m["u_us7"] <= r["two_c0"])]
             text += (" The seed reports measured and SPH fronts slower than 2 c0 as well, and calls its "
-                     "SPH celerity 'precise' by comparison with design formulas; against theory the "
-                     "coarse tsunamix SPH front is outside the band [friction front, 2 c0] for "
-                     "d0 = 0.40 m, so the dry-bed celerity target is not met there.")
+                     "SPH celerity 'precise' by comparison with design formulas.")
+            if outside:
+                text += (" Against theory the coarse tsunamix SPH front is below the band [friction "
+                         "front, 2 c0] in test%s %s, so the dry-bed celerity target is not met there." % (
+                             "s" if len(outside) > 1 else "", ", ".join(str(t) for t in outside)))
             out.append(text)
         early = [t for t in (1, 2, 3) if (self.metrics(t)["sph"] or {}).get("early")]
         if early:
@@ -778,9 +781,9 @@ class Report:
                 out.append(
                     "**SPHERIC Test 5.** The SPH bore is %.0f–%.0f cm ahead of the photographed one "
                     "(Stoker: %.0f–%.0f cm ahead), about %.2f s of gate opening at the bore speed: the "
-                    "experiment's gate is lifted in a finite time. The SPH reproduces the plunging "
-                    "jet and the hump behind the bore qualitatively; a gauge line sees one surface "
-                    "per x, so the overturning part of the photographs cannot be matched point by point." % (
+                    "experiment's gate is lifted in a finite time. The SPH surface has a hump behind "
+                    "the bore front as the photographs have; a gauge line sees one surface per x, so "
+                    "the overturning jet of the photographs cannot be matched point by point." % (
                         min(lags), max(lags), min(stoker_lead), max(stoker_lead),
                         np.mean(lags) / 100.0 / self.jan["U"]))
         return out
@@ -860,7 +863,10 @@ class Report:
                 fmt(wall, 0), (d.status if d is not None else "not run") +
                 (" (reused)" if rec.get("reused") else "")))
         w("")
-        w("Total wall time of these runs: %.0f s (%.1f min)." % (total, total / 60.0))
+        w("Total wall time of these runs: %.0f s (%.1f min). The dearest are the two d0 = 0.82 m "
+          "tests (t = 9.1 / 9.6 s for the velocity profiles, hence a 10 m reservoir) and the "
+          "h0 = 0.03 m run (dx = 0.015 m); `--only KEY,...` runs a subset, `--list` names them." % (
+              total, total / 60.0))
         w("")
         w("Commands: each run's `validate.json` (in `out/validation/%s/<run>/`) records the exact "
           "`tsunamix run` command line(s)." % self.resolution)
