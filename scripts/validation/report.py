@@ -74,7 +74,7 @@ def table2_metrics(data, test):
     """Every number of the per-test table for one run (None where not measurable)."""
     if data is None or not data.ok:
         return None
-    d0, h0 = plan.TESTS[test]["d0"], plan.TESTS[test]["h0"]
+    h0 = plan.TESTS[test]["h0"]
     raw_arr = data.arrivals()
     raw_cel = data.celerities()
     arr = data.sustained_arrivals()
