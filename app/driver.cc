@@ -291,16 +291,10 @@ namespace tsunamix
       solver.load_checkpoint(payload);
     }
 
-    std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int n_ranks)
+    std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int /*n_ranks*/)
     {
       if (prm.mode == "sph")
-        {
-          if (n_ranks > 1)
-            throw InputError("Mode = sph runs on one MPI rank in this version (it is "
-                             "thread-parallel inside the rank); start it without mpirun or "
-                             "with -np 1");
-          return sph::make_solver(prm);
-        }
+        return sph::make_solver(prm); // MPI_COMM_WORLD, any number of ranks
       if (prm.mode == "swe")
         {
 #ifdef TSUNAMIX_SWE_AVAILABLE
@@ -679,6 +673,15 @@ namespace tsunamix
                     {"version", TSUNAMIX_VERSION}};
     if (root)
       std::ofstream(out_dir / "summary.json") << summary.dump(2) << "\n";
+    {
+      // ranks, threads, load balance and time per stage, also in log.txt
+      const json &st = summary["solver"];
+      for (const char *key : {"stage_seconds", "load_imbalance", "halo"})
+        if (st.contains(key))
+          {
+            log.line(std::string(key) + ": " + st[key].dump());
+          }
+    }
 
     std::ostringstream s;
     s << std::setprecision(4) << "done: " << w.steps << " steps in " << loop_seconds << " s";

@@ -2,6 +2,7 @@
 
 #include <zoltan.h>
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -130,6 +131,155 @@ namespace tsunamix::sph
     check(Zoltan_LB_Point_Assign(zz, p, &proc), "Zoltan_LB_Point_Assign");
     return proc;
   }
+
+  std::pair<std::array<double, 3>, std::array<double, 3>> Decomposition::box(const int r) const
+  {
+    std::array<double, 3> lo, hi;
+    int                   nd = 0;
+    check(Zoltan_RCB_Box(zz, r, &nd, &lo[0], &lo[1], &lo[2], &hi[0], &hi[1], &hi[2]),
+          "Zoltan_RCB_Box");
+    return {lo, hi};
+  }
+
+  namespace
+  {
+    /// Byte counts/offsets per rank for an Alltoallv of @p per_rank items of T.
+    template <typename T>
+    void byte_layout(const std::vector<int> &count, std::vector<int> &c, std::vector<int> &o)
+    {
+      c.resize(count.size());
+      o.resize(count.size());
+      int off = 0;
+      for (std::size_t r = 0; r < count.size(); ++r)
+        {
+          c[r] = count[r] * static_cast<int>(sizeof(T));
+          o[r] = off;
+          off += c[r];
+        }
+    }
+  } // namespace
+
+  void Halo::setup(std::vector<std::vector<std::uint32_t>> s, MPI_Comm c)
+  {
+    comm = c;
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    send = std::move(s);
+    send.resize(size);
+    std::vector<int> sc(size), rc(size);
+    for (int r = 0; r < size; ++r)
+      sc[r] = static_cast<int>(send[r].size());
+    MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, comm);
+    recv.assign(size, {});
+    for (int r = 0; r < size; ++r)
+      recv[r].resize(rc[r]); // indices filled by append_ghosts
+  }
+
+  template <int dim>
+  void Halo::append_ghosts(ParticleSet<dim> &P)
+  {
+    const int         size    = static_cast<int>(send.size());
+    const std::size_t n_owned = P.size();
+    std::vector<int>  sc(size), rc(size);
+    std::size_t       n_send = 0, n_recv = 0;
+    for (int r = 0; r < size; ++r)
+      {
+        sc[r] = static_cast<int>(send[r].size());
+        rc[r] = static_cast<int>(recv[r].size());
+        n_send += sc[r];
+        n_recv += rc[r];
+      }
+    std::size_t next = n_owned;
+    for (int r = 0; r < size; ++r)
+      for (auto &i : recv[r])
+        i = static_cast<std::uint32_t>(next++);
+    P.for_each_field([&](auto &field) {
+      using T = typename std::remove_reference_t<decltype(field)>::value_type;
+      std::vector<T> out;
+      out.reserve(n_send);
+      for (int r = 0; r < size; ++r)
+        for (const auto i : send[r])
+          out.push_back(field[i]);
+      field.resize(n_owned + n_recv);
+      std::vector<int> bc, bo, rcb, rob;
+      byte_layout<T>(sc, bc, bo);
+      byte_layout<T>(rc, rcb, rob);
+      MPI_Alltoallv(out.data(), bc.data(), bo.data(), MPI_BYTE, field.data() + n_owned,
+                    rcb.data(), rob.data(), MPI_BYTE, comm);
+      bytes_sent += static_cast<double>(n_send * sizeof(T));
+    });
+  }
+
+  void Halo::update(const std::vector<double *> &fields)
+  {
+    const std::size_t nf   = fields.size();
+    const int         size = static_cast<int>(send.size());
+    std::size_t       ns = 0, nr = 0;
+    for (int r = 0; r < size; ++r)
+      {
+        ns += send[r].size();
+        nr += recv[r].size();
+      }
+    send_buffer.resize(ns * nf);
+    recv_buffer.resize(nr * nf);
+    std::vector<MPI_Request> requests;
+    std::size_t              ro = 0;
+    for (int r = 0; r < size; ++r)
+      if (!recv[r].empty())
+        {
+          requests.emplace_back();
+          MPI_Irecv(recv_buffer.data() + ro, static_cast<int>(recv[r].size() * nf), MPI_DOUBLE, r,
+                    77, comm, &requests.back());
+          ro += recv[r].size() * nf;
+        }
+    std::size_t so = 0;
+    for (int r = 0; r < size; ++r)
+      if (!send[r].empty())
+        {
+          double *b = send_buffer.data() + so;
+          for (const auto i : send[r])
+            for (std::size_t f = 0; f < nf; ++f)
+              *b++ = fields[f][i];
+          requests.emplace_back();
+          MPI_Isend(send_buffer.data() + so, static_cast<int>(send[r].size() * nf), MPI_DOUBLE,
+                    r, 77, comm, &requests.back());
+          so += send[r].size() * nf;
+        }
+    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    bytes_sent += static_cast<double>(ns * nf * sizeof(double));
+    const double *b = recv_buffer.data();
+    for (int r = 0; r < size; ++r)
+      for (const auto i : recv[r])
+        for (std::size_t f = 0; f < nf; ++f)
+          fields[f][i] = *b++;
+  }
+
+  std::size_t Halo::n_sent() const
+  {
+    std::size_t n = 0;
+    for (const auto &s : send)
+      n += s.size();
+    return n;
+  }
+
+  std::size_t Halo::n_received() const
+  {
+    std::size_t n = 0;
+    for (const auto &s : recv)
+      n += s.size();
+    return n;
+  }
+
+  int Halo::n_neighbours() const
+  {
+    int n = 0;
+    for (std::size_t r = 0; r < send.size(); ++r)
+      n += (!send[r].empty() || !recv[r].empty());
+    return n;
+  }
+
+  template void Halo::append_ghosts<2>(ParticleSet<2> &);
+  template void Halo::append_ghosts<3>(ParticleSet<3> &);
 
   template <int dim>
   void migrate(ParticleSet<dim> &P, const std::vector<int> &destination, MPI_Comm comm)

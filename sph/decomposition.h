@@ -8,12 +8,15 @@
  * This is the load-balancing layer of MPI-parallel SPH (issue 5): a
  * partition that balances the weights, the boxes of the parts for halo
  * selection (which ranks must see a particle within a distance h), and the
- * exchange that moves every particle to its new owner. SphSystem does not
- * use it yet; see docs/performance.md ("MPI").
+ * exchange that moves every particle to its new owner, and the halo: which
+ * owned particles each rank sends as ghosts, refreshed every step.
+ * Used by SphSystem; see docs/performance.md ("MPI").
  */
 #include <mpi.h>
 
 #include <array>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sph/particles.h"
@@ -45,6 +48,10 @@ namespace tsunamix::sph
     /// Rank whose part contains @p x (after partition()).
     int owner(const std::array<double, 3> &x) const;
 
+    /// Box [lo, hi] of the part of rank @p r (after partition(); unbounded
+    /// sides are +-DBL_MAX).
+    std::pair<std::array<double, 3>, std::array<double, 3>> box(int r) const;
+
     int rank() const { return my_rank; }
     int n_ranks() const { return size; }
 
@@ -58,6 +65,60 @@ namespace tsunamix::sph
   /// arrive are ordered by source rank, then by their order there. Collective.
   template <int dim>
   void migrate(ParticleSet<dim> &particles, const std::vector<int> &destination, MPI_Comm comm);
+
+  /**
+   * Ghost (halo) exchange plan: the owned particles every rank sends to each
+   * other rank, and where the copies it receives are stored (appended after
+   * its owned particles, in source-rank order). Built at every pair-list
+   * rebuild; update() then refreshes chosen fields of the same ghosts every
+   * step with point-to-point messages between neighbouring ranks only.
+   */
+  class Halo
+  {
+  public:
+    /// @p send[r]: local indices to send to rank r (r = own rank: empty).
+    /// Collective (counts are exchanged).
+    void setup(std::vector<std::vector<std::uint32_t>> send, MPI_Comm comm);
+
+    /// Append the full state of the received particles to @p P. Collective.
+    template <int dim>
+    void append_ghosts(ParticleSet<dim> &P);
+
+    /// Copy @p fields[f][i] of every sent particle into its ghosts. Collective
+    /// among neighbouring ranks.
+    void update(const std::vector<double *> &fields);
+
+    /// The same plan restricted to the sent/received particles whose kind
+    /// satisfies @p keep (both sides see the same kinds). Not collective.
+    template <typename Keep>
+    Halo subset(const std::vector<std::uint8_t> &kind, Keep &&keep) const
+    {
+      Halo h;
+      h.comm = comm;
+      h.send.resize(send.size());
+      h.recv.resize(recv.size());
+      for (std::size_t r = 0; r < send.size(); ++r)
+        {
+          for (const auto i : send[r])
+            if (keep(kind[i]))
+              h.send[r].push_back(i);
+          for (const auto i : recv[r])
+            if (keep(kind[i]))
+              h.recv[r].push_back(i);
+        }
+      return h;
+    }
+
+    std::size_t n_sent() const;
+    std::size_t n_received() const;
+    int         n_neighbours() const; ///< ranks this rank sends to or receives from
+    double      bytes_sent = 0;       ///< cumulative, by update() and append_ghosts()
+
+  private:
+    MPI_Comm                                comm = MPI_COMM_NULL;
+    std::vector<std::vector<std::uint32_t>> send, recv;
+    std::vector<double>                     send_buffer, recv_buffer;
+  };
 
   /// max over ranks / mean of @p local_work. Collective.
   double imbalance(double local_work, MPI_Comm comm);

@@ -8,162 +8,215 @@
 
 namespace tsunamix::sph
 {
-  template <int dim>
-  void NeighbourList<dim>::build(ParticleSet<dim> &P, const double list_radius)
+  namespace
   {
-    ++builds;
-    cell_size = list_radius;
-    const std::size_t n_all = P.size();
+    /// Uniform grid of cells over a set of points; x is the slowest index.
+    template <int dim>
+    struct Grid
+    {
+      double                cell = 1;
+      Vec<dim>              origin{};
+      std::array<long, dim> n{};
 
-    // Bounding box of the live particles.
-    Vec<dim> lo, hi;
-    lo.fill(std::numeric_limits<double>::max());
-    hi.fill(std::numeric_limits<double>::lowest());
-    for (std::size_t i = 0; i < n_all; ++i)
-      if (P.kind[i] != gone)
-        for (int d = 0; d < dim; ++d)
-          {
-            lo[d] = std::min(lo[d], P.x[d][i]);
-            hi[d] = std::max(hi[d], P.x[d][i]);
-          }
-    std::size_t n_cells_total = 1;
-    for (int d = 0; d < dim; ++d)
+      std::size_t total() const
       {
-        if (lo[d] > hi[d])
-          lo[d] = hi[d] = 0;
-        origin[d]  = lo[d] - 1e-9;
-        n_cells[d] = static_cast<long>(std::floor((hi[d] - origin[d]) / cell_size)) + 1;
-        n_cells_total *= n_cells[d];
+        std::size_t t = 1;
+        for (int d = 0; d < dim; ++d)
+          t *= n[d];
+        return t;
       }
 
-    // Cell of every live particle; x is the slowest index.
-    std::vector<std::uint32_t> cell(n_all);
-    const std::uint32_t        dead = std::numeric_limits<std::uint32_t>::max();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n_all; ++i)
+      long index(const int d, const double x) const
       {
-        if (P.kind[i] == gone)
+        return std::clamp(static_cast<long>((x - origin[d]) / cell), 0L, n[d] - 1);
+      }
+
+      template <typename Live>
+      void fit(const ParticleSet<dim> &P, const std::size_t count, const double cell_size,
+               Live &&live)
+      {
+        cell = cell_size;
+        Vec<dim> lo, hi;
+        lo.fill(std::numeric_limits<double>::max());
+        hi.fill(std::numeric_limits<double>::lowest());
+        for (std::size_t i = 0; i < count; ++i)
+          if (live(i))
+            for (int d = 0; d < dim; ++d)
+              {
+                lo[d] = std::min(lo[d], P.x_build[d][i]);
+                hi[d] = std::max(hi[d], P.x_build[d][i]);
+              }
+        for (int d = 0; d < dim; ++d)
           {
-            cell[i] = dead;
-            continue;
+            if (lo[d] > hi[d])
+              lo[d] = hi[d] = 0;
+            origin[d] = lo[d] - 1e-9;
+            n[d]      = static_cast<long>(std::floor((hi[d] - origin[d]) / cell)) + 1;
           }
+      }
+
+      std::uint32_t cell_of(const ParticleSet<dim> &P, const std::size_t i) const
+      {
         std::size_t c = 0;
         for (int d = 0; d < dim; ++d)
-          {
-            long k = static_cast<long>((P.x[d][i] - origin[d]) / cell_size);
-            k      = std::clamp(k, 0L, n_cells[d] - 1);
-            c      = c * n_cells[d] + k;
-          }
-        cell[i] = static_cast<std::uint32_t>(c);
+          c = c * n[d] + index(d, P.x_build[d][i]);
+        return static_cast<std::uint32_t>(c);
       }
+    };
 
-    // Counting sort by cell (stable: keeps the previous order inside a cell).
-    cell_start.assign(n_cells_total + 1, 0);
-    for (std::size_t i = 0; i < n_all; ++i)
-      if (cell[i] != dead)
-        ++cell_start[cell[i] + 1];
-    for (std::size_t c = 0; c < n_cells_total; ++c)
-      cell_start[c + 1] += cell_start[c];
-    const std::size_t          n = cell_start[n_cells_total];
-    std::vector<std::uint32_t> order(n);
+    constexpr std::uint32_t dead = std::numeric_limits<std::uint32_t>::max();
+
+    /// Counting sort of particles [0, count) by cell; returns the particle
+    /// order and fills cell_start (particles of cell c: [start[c], start[c+1])).
+    template <int dim, typename Live>
+    std::vector<std::uint32_t> counting_sort(const ParticleSet<dim> &P, const std::size_t count,
+                                             const Grid<dim> &G, Live &&live,
+                                             std::vector<std::uint32_t> &start)
     {
-      std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-      for (std::size_t i = 0; i < n_all; ++i)
+      std::vector<std::uint32_t> cell(count);
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < count; ++i)
+        cell[i] = live(i) ? G.cell_of(P, i) : dead;
+      const std::size_t nc = G.total();
+      start.assign(nc + 1, 0);
+      for (std::size_t i = 0; i < count; ++i)
+        if (cell[i] != dead)
+          ++start[cell[i] + 1];
+      for (std::size_t c = 0; c < nc; ++c)
+        start[c + 1] += start[c];
+      std::vector<std::uint32_t> order(start[nc]);
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < count; ++i)
         if (cell[i] != dead)
           order[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
+      return order;
     }
+  } // namespace
+
+  template <int dim>
+  void NeighbourList<dim>::sort(ParticleSet<dim> &P, const double cell_size, const bool compact)
+  {
+    const std::size_t n_all = P.size();
+    auto live = [&](const std::size_t i) { return !compact || P.kind[i] != gone; };
+    Grid<dim> G;
+    G.fit(P, n_all, cell_size, live);
+    std::vector<std::uint32_t> start;
+    const auto                 order = counting_sort(P, n_all, G, live, start);
     P.permute(order);
+    std::size_t per_column = 1;
+    for (int d = 1; d < dim; ++d)
+      per_column *= G.n[d];
+    column_width  = G.cell;
+    column_origin = G.origin[0];
+    column_start.resize(G.n[0] + 1);
+    for (long c = 0; c <= G.n[0]; ++c)
+      column_start[c] = start[c * per_column];
+  }
 
-    for (int d = 0; d < dim; ++d)
-      x_at_build[d] = P.x[d];
+  template <int dim>
+  void NeighbourList<dim>::build(const ParticleSet<dim> &P, const std::size_t n_owned,
+                                 const double list_radius)
+  {
+    ++builds;
+    const std::size_t n_all = P.size();
+    auto              all   = [](std::size_t) { return true; };
+    Grid<dim>         G;
+    G.fit(P, n_all, list_radius, all);
+    std::vector<std::uint32_t> cell_start;
+    const auto                 in_cell = counting_sort(P, n_all, G, all, cell_start);
 
-    // Pair lists, built in per-thread blocks then concatenated (deterministic).
     const double r2_max    = list_radius * list_radius;
+    const auto  &X         = P.x_build;
     const int    n_threads = omp_get_max_threads();
     std::vector<std::vector<std::uint32_t>> local(n_threads);
-    std::vector<std::uint64_t>              count(n + 1, 0);
+    std::vector<std::uint64_t>              count(n_owned + 1, 0);
 #pragma omp parallel num_threads(n_threads)
     {
       const int         t     = omp_get_thread_num();
       const int         nt    = omp_get_num_threads();
-      const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
+      const std::size_t begin = n_owned * t / nt, end = n_owned * (t + 1) / nt;
       auto             &list  = local[t];
       list.clear();
       list.reserve((end - begin) * (dim == 2 ? 64 : 400));
+      std::vector<std::pair<std::uint64_t, std::uint32_t>> found;
       for (std::size_t i = begin; i < end; ++i)
         {
-          const bool           want_all = P.kind[i] == fluid;
-          std::array<long, dim> ci;
-          for (int d = 0; d < dim; ++d)
-            ci[d] = std::clamp(static_cast<long>((P.x[d][i] - origin[d]) / cell_size), 0L,
-                               n_cells[d] - 1);
-          const std::size_t before = list.size();
-          // Loop over the 3^(dim-1) neighbouring columns; along the fastest
-          // (vertical) index three cells are one contiguous particle range.
-          const long zlo = std::max(ci[dim - 1] - 1, 0L);
-          const long zhi = std::min(ci[dim - 1] + 1, n_cells[dim - 1] - 1);
-          auto       scan = [&](const std::size_t c_base) {
-            const std::uint32_t jb = cell_start[c_base + zlo], je = cell_start[c_base + zhi + 1];
-            for (std::uint32_t j = jb; j < je; ++j)
-              {
-                if (j == i || (!want_all && P.kind[j] != fluid))
-                  continue;
-                double r2 = 0;
-                for (int d = 0; d < dim; ++d)
-                  {
-                    const double dx = P.x[d][i] - P.x[d][j];
-                    r2 += dx * dx;
-                  }
-                if (r2 < r2_max)
-                  list.push_back(j);
-              }
-          };
-          for (long ix = std::max(ci[0] - 1, 0L); ix <= std::min(ci[0] + 1, n_cells[0] - 1); ++ix)
+          found.clear();
+          if (P.kind[i] != gone)
             {
-              if constexpr (dim == 2)
-                scan(static_cast<std::size_t>(ix) * n_cells[1]);
-              else
-                for (long iy = std::max(ci[1] - 1, 0L); iy <= std::min(ci[1] + 1, n_cells[1] - 1);
-                     ++iy)
-                  scan((static_cast<std::size_t>(ix) * n_cells[1] + iy) * n_cells[2]);
+              const bool            is_wall = P.kind[i] == wall;
+              std::array<long, dim> ci;
+              for (int d = 0; d < dim; ++d)
+                ci[d] = G.index(d, X[d][i]);
+              // 3^(dim-1) neighbouring columns; along the fastest (vertical)
+              // index three cells are one contiguous range of in_cell.
+              const long zlo  = std::max(ci[dim - 1] - 1, 0L);
+              const long zhi  = std::min(ci[dim - 1] + 1, G.n[dim - 1] - 1);
+              auto       scan = [&](const std::size_t c_base) {
+                for (std::uint32_t k = cell_start[c_base + zlo]; k < cell_start[c_base + zhi + 1];
+                     ++k)
+                  {
+                    const std::uint32_t j = in_cell[k];
+                    if (j == i || (is_wall && P.kind[j] == wall))
+                      continue;
+                    double r2 = 0;
+                    for (int d = 0; d < dim; ++d)
+                      {
+                        const double dd = X[d][i] - X[d][j];
+                        r2 += dd * dd;
+                      }
+                    if (r2 < r2_max)
+                      found.emplace_back(P.id[j], j);
+                  }
+              };
+              for (long ix = std::max(ci[0] - 1, 0L); ix <= std::min(ci[0] + 1, G.n[0] - 1); ++ix)
+                {
+                  if constexpr (dim == 2)
+                    scan(static_cast<std::size_t>(ix) * G.n[1]);
+                  else
+                    for (long iy = std::max(ci[1] - 1, 0L); iy <= std::min(ci[1] + 1, G.n[1] - 1);
+                         ++iy)
+                      scan((static_cast<std::size_t>(ix) * G.n[1] + iy) * G.n[2]);
+                }
+              // global id order: the sums do not depend on storage or rank layout
+              std::sort(found.begin(), found.end());
             }
-          count[i + 1] = list.size() - before;
+          for (const auto &f : found)
+            list.push_back(f.second);
+          count[i + 1] = found.size();
         }
     }
-    offsets.resize(n + 1);
+    offsets.resize(n_owned + 1);
     offsets[0] = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n_owned; ++i)
       offsets[i + 1] = offsets[i] + count[i + 1];
-    neighbours.resize(offsets[n]);
+    neighbours.resize(offsets[n_owned]);
 #pragma omp parallel num_threads(n_threads)
     {
       const int         t     = omp_get_thread_num();
       const int         nt    = omp_get_num_threads();
-      const std::size_t begin = n * t / nt;
-      if (t < static_cast<int>(local.size()) && !local[t].empty())
+      const std::size_t begin = n_owned * t / nt;
+      if (!local[t].empty())
         std::copy(local[t].begin(), local[t].end(), neighbours.begin() + offsets[begin]);
-      (void)nt;
     }
   }
 
   template <int dim>
-  bool NeighbourList<dim>::needs_rebuild(const ParticleSet<dim> &P, const double skin) const
+  bool NeighbourList<dim>::moved_beyond(const ParticleSet<dim> &P, const std::size_t n_owned,
+                                        const double skin) const
   {
-    if (x_at_build[0].size() != P.size())
-      return true;
     const double limit2 = 0.25 * skin * skin;
-    const std::size_t n = P.size();
-    int               moved = 0;
+    int          moved  = 0;
 #pragma omp parallel for schedule(static) reduction(| : moved)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n_owned; ++i)
       {
         if (P.kind[i] != fluid)
           continue;
         double r2 = 0;
         for (int d = 0; d < dim; ++d)
           {
-            const double dx = P.x[d][i] - x_at_build[d][i];
-            r2 += dx * dx;
+            const double dd = P.x[d][i] - P.x_build[d][i];
+            r2 += dd * dd;
           }
         moved |= (r2 > limit2);
       }
@@ -174,58 +227,16 @@ namespace tsunamix::sph
   std::pair<std::size_t, std::size_t> NeighbourList<dim>::x_range(const double x_low,
                                                                   const double x_high) const
   {
-    if (cell_start.empty())
+    if (column_start.size() < 2)
       return {0, 0};
-    long a = static_cast<long>(std::floor((x_low - origin[0]) / cell_size)) - 1;
-    long b = static_cast<long>(std::floor((x_high - origin[0]) / cell_size)) + 1;
-    a      = std::clamp(a, 0L, n_cells[0] - 1);
-    b      = std::clamp(b, 0L, n_cells[0] - 1);
-    std::size_t per_column = 1;
-    for (int d = 1; d < dim; ++d)
-      per_column *= n_cells[d];
-    return {cell_start[a * per_column], cell_start[(b + 1) * per_column]};
+    const long n = static_cast<long>(column_start.size()) - 1;
+    long       a = static_cast<long>(std::floor((x_low - column_origin) / column_width)) - 1;
+    long       b = static_cast<long>(std::floor((x_high - column_origin) / column_width)) + 1;
+    a            = std::clamp(a, 0L, n - 1);
+    b            = std::clamp(b, 0L, n - 1);
+    return {column_start[a], column_start[b + 1]};
   }
 
   template class NeighbourList<2>;
   template class NeighbourList<3>;
-} // namespace tsunamix::sph
-
-#include "common/binary_io.h"
-
-namespace tsunamix::sph
-{
-  template <int dim>
-  void NeighbourList<dim>::save(std::ostream &o) const
-  {
-    using namespace binary;
-    put(o, cell_size);
-    put(o, origin);
-    put(o, n_cells);
-    put(o, builds);
-    put_vector(o, cell_start);
-    put_vector(o, offsets);
-    put_vector(o, neighbours);
-    for (int d = 0; d < dim; ++d)
-      put_vector(o, x_at_build[d]);
-  }
-
-  template <int dim>
-  void NeighbourList<dim>::load(std::istream &in)
-  {
-    using namespace binary;
-    get(in, cell_size);
-    get(in, origin);
-    get(in, n_cells);
-    get(in, builds);
-    get_vector(in, cell_start);
-    get_vector(in, offsets);
-    get_vector(in, neighbours);
-    for (int d = 0; d < dim; ++d)
-      get_vector(in, x_at_build[d]);
-  }
-
-  template void NeighbourList<2>::save(std::ostream &) const;
-  template void NeighbourList<3>::save(std::ostream &) const;
-  template void NeighbourList<2>::load(std::istream &);
-  template void NeighbourList<3>::load(std::istream &);
 } // namespace tsunamix::sph

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,34 +12,65 @@ namespace tsunamix::sph
 {
   namespace
   {
+    /// One float dataset of @p global_rows x @p cols; this rank writes its
+    /// @p rows rows at @p offset (collective transfer).
     void write_dataset(const hid_t file, const char *name, const std::vector<float> &data,
-                       const hsize_t rows, const hsize_t cols)
+                       const hsize_t rows, const hsize_t offset, const hsize_t global_rows,
+                       const hsize_t cols)
     {
-      hsize_t     dims[2] = {rows, cols};
-      const hid_t space   = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
-      const hid_t set     = H5Dcreate2(file, name, H5T_IEEE_F32LE, space, H5P_DEFAULT,
-                                       H5P_DEFAULT, H5P_DEFAULT);
+      const int   rank_n   = cols == 1 ? 1 : 2;
+      hsize_t     gdims[2] = {global_rows, cols};
+      const hid_t fspace   = H5Screate_simple(rank_n, gdims, nullptr);
+      const hid_t set      = H5Dcreate2(file, name, H5T_IEEE_F32LE, fspace, H5P_DEFAULT,
+                                        H5P_DEFAULT, H5P_DEFAULT);
       if (set < 0)
         throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
+      hsize_t     ldims[2] = {std::max<hsize_t>(rows, 1), cols};
+      const hid_t mspace   = H5Screate_simple(rank_n, ldims, nullptr);
       if (rows > 0)
-        H5Dwrite(set, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+        {
+          hsize_t start[2] = {offset, 0}, count[2] = {rows, cols};
+          H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+        }
+      else
+        {
+          H5Sselect_none(fspace);
+          H5Sselect_none(mspace);
+        }
+      const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
+#ifdef H5_HAVE_PARALLEL
+      H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
+#endif
+      const float dummy = 0;
+      const herr_t rc = H5Dwrite(set, H5T_NATIVE_FLOAT, mspace, fspace, xfer,
+                                 rows > 0 ? data.data() : &dummy);
+      H5Pclose(xfer);
+      H5Sclose(mspace);
       H5Dclose(set);
-      H5Sclose(space);
+      H5Sclose(fspace);
+      if (rc < 0)
+        throw std::runtime_error(std::string("HDF5: cannot write dataset ") + name);
     }
   } // namespace
 
   template <int dim>
   void ParticleFieldWriter::write(const std::string &directory, const double time,
-                                  const ParticleSet<dim> &P)
+                                  const ParticleSet<dim> &P, const std::size_t n_owned,
+                                  MPI_Comm comm)
   {
-    std::filesystem::create_directories(directory);
+    int rank = 0, size = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &size);
+    if (rank == 0)
+      std::filesystem::create_directories(directory);
+    MPI_Barrier(comm);
     char name[64];
     std::snprintf(name, sizeof(name), "particles_%06zu.h5", series.size());
     const std::string path = directory + "/" + name;
 
     std::vector<std::size_t> live;
-    live.reserve(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i)
+    live.reserve(n_owned);
+    for (std::size_t i = 0; i < n_owned; ++i)
       if (P.kind[i] != gone)
         live.push_back(i);
     const std::size_t  n = live.size();
@@ -59,20 +91,35 @@ namespace tsunamix::sph
         id[k]          = static_cast<float>(P.id[i]);
         nu[k]          = static_cast<float>(P.nu_les[i]);
       }
-    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    unsigned long long local = n, offset = 0, total = 0;
+    MPI_Exscan(&local, &offset, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+    if (rank == 0)
+      offset = 0;
+    MPI_Allreduce(&local, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+
+    const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+#ifdef H5_HAVE_PARALLEL
+    H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
+#else
+    if (size > 1)
+      throw std::runtime_error("HDF5 is not the MPI-parallel build: install libhdf5-openmpi-dev");
+#endif
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+    H5Pclose(access);
     if (file < 0)
       throw std::runtime_error("HDF5: cannot create " + path);
-    write_dataset(file, "/position", pos, n, 3);
-    write_dataset(file, "/velocity", vel, n, 3);
-    write_dataset(file, "/density", rho, n, 1);
-    write_dataset(file, "/pressure", p, n, 1);
-    write_dataset(file, "/kind", kind, n, 1);
-    write_dataset(file, "/id", id, n, 1);
-    write_dataset(file, "/eddy_viscosity", nu, n, 1);
+    write_dataset(file, "/position", pos, n, offset, total, 3);
+    write_dataset(file, "/velocity", vel, n, offset, total, 3);
+    write_dataset(file, "/density", rho, n, offset, total, 1);
+    write_dataset(file, "/pressure", p, n, offset, total, 1);
+    write_dataset(file, "/kind", kind, n, offset, total, 1);
+    write_dataset(file, "/id", id, n, offset, total, 1);
+    write_dataset(file, "/eddy_viscosity", nu, n, offset, total, 1);
     H5Fclose(file);
 
-    series.push_back({time, name, n});
-    write_xdmf(directory);
+    series.push_back({time, name, static_cast<std::size_t>(total)});
+    if (rank == 0)
+      write_xdmf(directory);
   }
 
   void ParticleFieldWriter::write_xdmf(const std::string &directory) const
@@ -125,6 +172,8 @@ namespace tsunamix::sph
     std::filesystem::rename(tmp, path);
   }
 
-  template void ParticleFieldWriter::write<2>(const std::string &, double, const ParticleSet<2> &);
-  template void ParticleFieldWriter::write<3>(const std::string &, double, const ParticleSet<3> &);
+  template void ParticleFieldWriter::write<2>(const std::string &, double, const ParticleSet<2> &,
+                                             std::size_t, MPI_Comm);
+  template void ParticleFieldWriter::write<3>(const std::string &, double, const ParticleSet<3> &,
+                                             std::size_t, MPI_Comm);
 } // namespace tsunamix::sph

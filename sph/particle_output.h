@@ -2,10 +2,14 @@
 /**
  * @file particle_output.h
  * Particle snapshots for ParaView: one HDF5 file per snapshot
- * (fields/particles_NNNNNN.h5) and one XDMF 3 file (fields/particles.xmf)
+ * (fields/particles_NNNNNN.h5), written collectively by all MPI ranks with
+ * MPI-IO (every rank writes its owned particles as one hyperslab, in rank
+ * order), and one XDMF 3 file (fields/particles.xmf, written by rank 0)
  * holding the temporal collection of Polyvertex grids that point into them.
  * 2D runs are written in the x-z plane of 3D space (y = 0).
  */
+#include <mpi.h>
+
 #include <string>
 #include <vector>
 
@@ -23,9 +27,11 @@ namespace tsunamix::sph
       std::size_t n;
     };
 
-    /// Write the live particles of @p P at @p time into @p directory.
+    /// Write the live particles among [0, @p n_owned) of @p P on every rank
+    /// of @p comm at @p time into @p directory. Collective.
     template <int dim>
-    void write(const std::string &directory, double time, const ParticleSet<dim> &P);
+    void write(const std::string &directory, double time, const ParticleSet<dim> &P,
+               std::size_t n_owned, MPI_Comm comm);
 
     const std::vector<Entry> &entries() const { return series; }
     void set_entries(std::vector<Entry> e) { series = std::move(e); }

@@ -28,6 +28,7 @@ namespace tsunamix::sph
     std::array<std::vector<double>, dim> v;      ///< velocity (walls: ghost velocity), m/s
     std::array<std::vector<double>, dim> a;      ///< acceleration at the last evaluation
     std::array<std::vector<double>, dim> v_half; ///< leapfrog half-step velocity
+    std::array<std::vector<double>, dim> x_build; ///< position at the last pair-list build
     std::vector<double>        rho;              ///< density, kg/m^3
     std::vector<double>        rho_half;         ///< leapfrog half-step density
     std::vector<double>        drho;             ///< d rho / dt at the last evaluation
@@ -42,22 +43,7 @@ namespace tsunamix::sph
 
     void resize(const std::size_t n)
     {
-      for (int d = 0; d < dim; ++d)
-        {
-          x[d].resize(n);
-          v[d].resize(n);
-          a[d].resize(n);
-          v_half[d].resize(n);
-        }
-      rho.resize(n);
-      rho_half.resize(n);
-      drho.resize(n);
-      p.resize(n);
-      mass.resize(n);
-      nu_les.resize(n);
-      n_fluid_neighbours.resize(n);
-      kind.resize(n);
-      id.resize(n);
+      for_each_field([n](auto &field) { field.resize(n); });
     }
 
     /// Append one particle at rest.
@@ -70,6 +56,7 @@ namespace tsunamix::sph
           v[d].push_back(0.0);
           a[d].push_back(0.0);
           v_half[d].push_back(0.0);
+          x_build[d].push_back(position[d]);
         }
       rho.push_back(density);
       rho_half.push_back(density);
@@ -93,6 +80,7 @@ namespace tsunamix::sph
           f(v[d]);
           f(a[d]);
           f(v_half[d]);
+          f(x_build[d]);
         }
       f(rho);
       f(rho_half);

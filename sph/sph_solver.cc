@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mpi.h>
 #include <istream>
 #include <ostream>
 
@@ -61,53 +62,117 @@ namespace tsunamix::sph
       counters.interactions   = static_cast<double>(system.interactions);
     }
 
-    /// Candidates near a vertical line through (x, y_centre).
-    template <typename F>
-    void for_particles_near(const double x, const double radius, F &&f) const
+    /// What a probe needs of one particle near its vertical line.
+    struct Near
     {
-      const auto  &P     = system.particles();
-      const auto   range = system.neighbour_list().x_range(x - radius, x + radius);
-      const double yc    = 0.5 * prm.dam_break.channel_width;
-      for (std::size_t j = range.first; j < range.second; ++j)
+      std::uint64_t id;
+      double        x[dim];
+      double        volume; ///< m / rho
+      double        u;      ///< horizontal velocity
+      std::uint8_t  kind;
+    };
+
+    /// Every rank's owned live particles within the kernel support of one
+    /// of the vertical lines at @p xs (centre line in 3D), gathered on every
+    /// rank and sorted by (x, id): the probes see the same particles in the
+    /// same order on any number of ranks. Collective.
+    std::vector<Near> gather_near(std::vector<double> xs, const bool fluid_only) const
+    {
+      const auto  &P    = system.particles();
+      const double supp = system.kernel().support;
+      const double yc   = 0.5 * prm.dam_break.channel_width;
+      std::sort(xs.begin(), xs.end());
+      std::vector<Near> mine;
+      if (!xs.empty())
         {
-          if (P.kind[j] == gone || std::abs(P.x[0][j] - x) >= radius)
-            continue;
-          if (dim == 3 && std::abs(P.x[1][j] - yc) >= radius)
-            continue;
-          f(j);
+          const auto range = system.neighbour_list().x_range(xs.front() - supp, xs.back() + supp);
+          for (std::size_t j = range.first; j < std::min(range.second, system.n_owned()); ++j)
+            {
+              if (P.kind[j] == gone || (fluid_only && P.kind[j] != fluid))
+                continue;
+              if (dim == 3 && std::abs(P.x[1][j] - yc) >= supp)
+                continue;
+              const double xj = P.x[0][j];
+              const auto   it = std::lower_bound(xs.begin(), xs.end(), xj - supp);
+              if (it == xs.end() || *it > xj + supp)
+                continue;
+              Near q;
+              q.id = P.id[j];
+              for (int d = 0; d < dim; ++d)
+                q.x[d] = P.x[d][j];
+              q.volume = P.mass[j] / P.rho[j];
+              q.u      = P.v[0][j];
+              q.kind   = P.kind[j];
+              mine.push_back(q);
+            }
         }
+      std::vector<Near> all;
+      const MPI_Comm    comm = system.communicator();
+      const int         size = system.n_ranks();
+      if (size == 1)
+        all = std::move(mine);
+      else
+        {
+          int              n = static_cast<int>(mine.size() * sizeof(Near));
+          std::vector<int> counts(size), offsets(size, 0);
+          MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+          for (int r = 1; r < size; ++r)
+            offsets[r] = offsets[r - 1] + counts[r - 1];
+          all.resize((offsets[size - 1] + counts[size - 1]) / sizeof(Near));
+          MPI_Allgatherv(mine.data(), n, MPI_BYTE, all.data(), counts.data(), offsets.data(),
+                         MPI_BYTE, comm);
+        }
+      std::sort(all.begin(), all.end(), [](const Near &a, const Near &b) {
+        return a.x[0] < b.x[0] || (a.x[0] == b.x[0] && a.id < b.id);
+      });
+      return all;
     }
 
-    /// V_j W(|point - r_j|): the kernel weight of particle j at a probe point.
-    double weight(const Vec<dim> &point, const std::size_t j) const
+    /// The gathered particles within the support of the line at @p x.
+    static std::pair<std::size_t, std::size_t> line_range(const std::vector<Near> &near,
+                                                          const double x, const double supp)
     {
-      const auto &P  = system.particles();
-      double      r2 = 0;
+      auto lo = std::lower_bound(near.begin(), near.end(), x - supp,
+                                 [](const Near &a, const double v) { return a.x[0] < v; });
+      auto hi = std::upper_bound(near.begin(), near.end(), x + supp,
+                                 [](const double v, const Near &a) { return v < a.x[0]; });
+      return {static_cast<std::size_t>(lo - near.begin()),
+              static_cast<std::size_t>(hi - near.begin())};
+    }
+
+    /// V_j W(|point - r_j|): the kernel weight of particle q at a probe point.
+    double weight(const Vec<dim> &point, const Near &q) const
+    {
+      double r2 = 0;
       for (int d = 0; d < dim; ++d)
         {
-          const double dd = point[d] - P.x[d][j];
+          const double dd = point[d] - q.x[d];
           r2 += dd * dd;
         }
       const auto &K = system.kernel();
-      return r2 < K.support_squared ? P.mass[j] / P.rho[j] * K.value(std::sqrt(r2)) : 0.0;
+      return r2 < K.support_squared ? q.volume * K.value(std::sqrt(r2)) : 0.0;
     }
 
-    double depth_at(const double x) const
+    double depth_at(const double x, const std::vector<Near> &gathered) const
     {
-      const auto  &P    = system.particles();
       const auto  &K    = system.kernel();
       const double supp = K.support;
-      std::vector<std::size_t> near;
-      double                   z_top = -1e300;
-      bool                     any_fluid = false;
-      for_particles_near(x, supp, [&](const std::size_t j) {
-        near.push_back(j);
-        if (P.kind[j] == fluid)
-          {
-            any_fluid = true;
-            z_top     = std::max(z_top, P.x[dim - 1][j]);
-          }
-      });
+      const auto [b, e] = line_range(gathered, x, supp);
+      std::vector<const Near *> near;
+      double                    z_top     = -1e300;
+      bool                      any_fluid = false;
+      for (std::size_t k = b; k < e; ++k)
+        {
+          const Near &q = gathered[k];
+          if (std::abs(q.x[0] - x) >= supp)
+            continue;
+          near.push_back(&q);
+          if (q.kind == fluid)
+            {
+              any_fluid = true;
+              z_top     = std::max(z_top, q.x[dim - 1]);
+            }
+        }
       if (!any_fluid)
         return 0.0;
       Vec<dim> point{};
@@ -117,12 +182,12 @@ namespace tsunamix::sph
       auto colour = [&](const double z) {
         point[dim - 1] = z;
         double c       = 0;
-        for (const auto j : near)
-          c += weight(point, j);
+        for (const Near *q : near)
+          c += weight(point, *q);
         return c;
       };
-      const double step = dx / 8;
-      double       z    = z_top + supp;
+      const double step    = dx / 8;
+      double       z       = z_top + supp;
       double       c_above = colour(z);
       while (z > 0)
         {
@@ -144,10 +209,13 @@ namespace tsunamix::sph
 
     std::vector<double> depths(const std::vector<double> &xs) const override
     {
+      const double start    = omp_get_wtime();
+      const auto   gathered = gather_near(xs, false);
       std::vector<double> h(xs.size());
 #pragma omp parallel for schedule(dynamic, 1)
       for (std::size_t k = 0; k < xs.size(); ++k)
-        h[k] = depth_at(xs[k]);
+        h[k] = depth_at(xs[k], gathered);
+      probe_seconds += omp_get_wtime() - start;
       return h;
     }
 
@@ -155,27 +223,28 @@ namespace tsunamix::sph
     {
       const auto &P     = system.particles();
       double      front = -prm.dam_break.reservoir_length;
-      const std::size_t n = P.size();
+      const std::size_t n = system.n_owned();
 #pragma omp parallel for reduction(max : front)
       for (std::size_t i = 0; i < n; ++i)
         if (P.kind[i] == fluid && P.n_fluid_neighbours[i] >= 3)
           front = std::max(front, P.x[0][i]);
+      MPI_Allreduce(MPI_IN_PLACE, &front, 1, MPI_DOUBLE, MPI_MAX, system.communicator());
       return front;
     }
 
     std::vector<std::array<double, 2>> velocity_profile(const double x) const override
     {
-      const auto  &P = system.particles();
-      const auto  &K = system.kernel();
-      const double h = depth_at(x);
+      const auto  &K        = system.kernel();
+      const auto   gathered = gather_near({x}, false);
+      const double h        = depth_at(x, gathered);
       std::vector<std::array<double, 2>> profile;
       if (h < dx)
         return profile;
-      std::vector<std::size_t> near;
-      for_particles_near(x, K.support, [&](const std::size_t j) {
-        if (P.kind[j] == fluid)
-          near.push_back(j);
-      });
+      std::vector<const Near *> near;
+      const auto [b, e] = line_range(gathered, x, K.support);
+      for (std::size_t k = b; k < e; ++k)
+        if (gathered[k].kind == fluid)
+          near.push_back(&gathered[k]);
       for (double z = 0.5 * dx; z < h; z += dx)
         {
           Vec<dim> point{};
@@ -184,10 +253,10 @@ namespace tsunamix::sph
           if constexpr (dim == 3)
             point[1] = 0.5 * prm.dam_break.channel_width;
           double su = 0, sw = 0;
-          for (const auto j : near)
+          for (const Near *q : near)
             {
-              const double w = weight(point, j);
-              su += w * P.v[0][j];
+              const double w = weight(point, *q);
+              su += w * q->u;
               sw += w;
             }
           if (sw > 0.2)
@@ -202,9 +271,10 @@ namespace tsunamix::sph
       m.initial = initial_mass;
       const auto &P = system.particles();
       double      s = 0;
-      for (std::size_t i = 0; i < P.size(); ++i)
+      for (std::size_t i = 0; i < system.n_owned(); ++i)
         if (P.kind[i] == fluid)
           s += P.mass[i];
+      MPI_Allreduce(MPI_IN_PLACE, &s, 1, MPI_DOUBLE, MPI_SUM, system.communicator());
       m.current = s;
       m.outflow = system.outflow_mass;
       return m;
@@ -213,14 +283,25 @@ namespace tsunamix::sph
     void write_fields(const std::string &fields_dir) override
     {
       const double start = omp_get_wtime();
-      writer.write<dim>(fields_dir, t, system.particles());
+      writer.write<dim>(fields_dir, t, system.particles(), system.n_owned(),
+                        system.communicator());
       system.times.output += omp_get_wtime() - start;
+    }
+
+    unsigned long long global_count(const ParticleKind k) const
+    {
+      const auto        &P = system.particles();
+      unsigned long long n = 0;
+      for (std::size_t i = 0; i < system.n_owned(); ++i)
+        n += P.kind[i] == k;
+      MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, system.communicator());
+      return n;
     }
 
     nlohmann::json sizes() const override
     {
       return {{"particles", n_fluid_initial},
-              {"particles_final", system.particles().count(fluid)},
+              {"particles_final", global_count(fluid)},
               {"wall_particles", n_wall},
               {"cells", 0}};
     }
@@ -229,16 +310,69 @@ namespace tsunamix::sph
 
     nlohmann::json statistics() const override
     {
-      const auto &T = system.times;
+      const MPI_Comm comm  = system.communicator();
+      const int      ranks = system.n_ranks();
+      auto           T     = system.times;
+      T.probes             = probe_seconds;
+      // per stage: the slowest rank's time and the mean over ranks
+      constexpr int      n_stages = 8;
+      const char        *names[n_stages] = {"neighbour_search", "balance", "exchange", "wall",
+                                            "fluid", "integrate", "probes", "output"};
+      double             v[n_stages] = {T.neighbour_search, T.balance, T.exchange, T.wall,
+                                        T.fluid, T.integrate, T.probes, T.output};
+      double             vmax[n_stages], vsum[n_stages];
+      MPI_Allreduce(v, vmax, n_stages, MPI_DOUBLE, MPI_MAX, comm);
+      MPI_Allreduce(v, vsum, n_stages, MPI_DOUBLE, MPI_SUM, comm);
+      nlohmann::json stage_max, stage_mean;
+      for (int k = 0; k < n_stages; ++k)
+        {
+          stage_max[names[k]]  = vmax[k];
+          stage_mean[names[k]] = vsum[k] / ranks;
+        }
+      // measured compute imbalance: max/mean of the time in the pair passes
+      const double compute = T.wall + T.fluid + T.neighbour_search;
+      double       cmax = 0, csum = 0;
+      MPI_Allreduce(&compute, &cmax, 1, MPI_DOUBLE, MPI_MAX, comm);
+      MPI_Allreduce(&compute, &csum, 1, MPI_DOUBLE, MPI_SUM, comm);
+      // load-imbalance history (pair-count work, max/mean), at most 200 entries
+      const auto    &H = system.balance_history;
+      double         hmax = 0, hsum = 0;
+      nlohmann::json history = nlohmann::json::array();
+      const std::size_t every = std::max<std::size_t>(1, (H.size() + 199) / 200);
+      for (std::size_t k = 0; k < H.size(); ++k)
+        {
+          hmax = std::max(hmax, H[k].imbalance);
+          hsum += H[k].imbalance;
+          if (k % every == 0 || k + 1 == H.size())
+            history.push_back({H[k].build, H[k].imbalance, H[k].repartitioned > 0});
+        }
+      double bytes = system.halo_bytes(), ghosts = double(system.n_ghosts());
+      double nbrs = system.n_neighbour_ranks(), ghost_max = ghosts;
+      MPI_Allreduce(MPI_IN_PLACE, &bytes, 1, MPI_DOUBLE, MPI_SUM, comm);
+      MPI_Allreduce(MPI_IN_PLACE, &ghosts, 1, MPI_DOUBLE, MPI_SUM, comm);
+      MPI_Allreduce(MPI_IN_PLACE, &ghost_max, 1, MPI_DOUBLE, MPI_MAX, comm);
+      MPI_Allreduce(MPI_IN_PLACE, &nbrs, 1, MPI_DOUBLE, MPI_MAX, comm);
+      const double steps = std::max<double>(1.0, double(counters.steps));
       return {{"threads", omp_get_max_threads()},
+              {"mpi_ranks", ranks},
               {"smoothing_length", system.kernel().l},
               {"neighbour_list_builds", system.neighbour_list().n_builds()},
-              {"stage_seconds",
-               {{"neighbour_search", T.neighbour_search},
-                {"wall", T.wall},
-                {"fluid", T.fluid},
-                {"integrate", T.integrate},
-                {"output", T.output}}}};
+              {"stage_seconds", stage_max},
+              {"stage_seconds_mean", stage_mean},
+              {"load_imbalance",
+               {{"max", H.empty() ? 1.0 : hmax},
+                {"mean", H.empty() ? 1.0 : hsum / H.size()},
+                {"threshold", system.imbalance_threshold},
+                {"repartitions", system.repartitions},
+                {"compute_time_max_over_mean", csum > 0 ? cmax / (csum / ranks) : 1.0},
+                {"history_build_imbalance_repartitioned", history}}},
+              {"halo",
+               {{"ghosts_final_mean", ghosts / ranks},
+                {"ghosts_final_max", ghost_max},
+                {"neighbour_ranks_max", nbrs},
+                {"bytes_sent_total", bytes},
+                {"bytes_per_step", bytes / steps},
+                {"migrated_particles", system.migrated}}}};
     }
 
     void save_checkpoint(std::ostream &o) const override
@@ -305,6 +439,7 @@ namespace tsunamix::sph
     ParticleFieldWriter writer;
     WorkCounters        counters;
     double              t               = 0;
+    mutable double      probe_seconds   = 0;
     double              initial_mass    = 0;
     std::size_t         n_fluid_initial = 0, n_wall = 0;
   };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "common/errors.h"
 
@@ -20,24 +21,40 @@ namespace tsunamix::sph
   } // namespace
 
   template <int dim>
-  SphSystem<dim>::SphSystem(const SphParameters &parameters, const double particle_spacing)
+  SphSystem<dim>::SphSystem(const SphParameters &parameters, const double particle_spacing,
+                            MPI_Comm c)
     : prm(parameters)
     , dx(particle_spacing)
     , W(parameters.smoothing_length_ratio * particle_spacing)
     , eos_(parameters.reference_density, parameters.speed_of_sound, parameters.gamma)
     , eta2(0.01 * W.l * W.l)
     , skin(parameters.neighbour_skin_ratio * W.support)
+    , comm(c)
   {
     box_low.fill(-std::numeric_limits<double>::infinity());
     box_high.fill(std::numeric_limits<double>::infinity());
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &size);
+    if (size > 1)
+      decomposition = std::make_unique<Decomposition>(comm, dim, 1.02);
   }
 
   template <int dim>
-  void SphSystem<dim>::initialise(ParticleSet<dim> particles)
+  void SphSystem<dim>::initialise(ParticleSet<dim> all, const bool at_build_positions)
   {
-    P = std::move(particles);
-    list.build(P, W.support + skin);
-    evaluate();
+    // every rank starts from a contiguous slice; the rebuild moves the
+    // particles to their Zoltan parts
+    const std::size_t n = all.size(), b = n * rank / size, e = n * (rank + 1) / size;
+    std::vector<std::uint32_t> slice(e - b);
+    std::iota(slice.begin(), slice.end(), static_cast<std::uint32_t>(b));
+    all.permute(slice);
+    P     = std::move(all);
+    owned = P.size();
+    partitioned = false;
+    list.offsets.clear();
+    rebuild(at_build_positions);
+    if (!at_build_positions)
+      evaluate();
   }
 
   template <int dim>
@@ -53,11 +70,191 @@ namespace tsunamix::sph
   }
 
   template <int dim>
+  std::vector<float> SphSystem<dim>::work_weights() const
+  {
+    // work of an owned particle: its pairs (a wall pair costs about a third
+    // of a fluid pair) plus a fixed share for the per-particle updates
+    std::vector<float> w(owned);
+    const bool         have = list.offsets.size() == owned + 1;
+    for (std::size_t i = 0; i < owned; ++i)
+      {
+        const double pairs = have ? double(list.offsets[i + 1] - list.offsets[i]) :
+                                    (P.kind[i] == wall ? 20.0 : 50.0);
+        w[i] = static_cast<float>(P.kind[i] == gone ? 0.0 :
+                                                      2.0 + (P.kind[i] == wall ? 0.3 : 1.0) * pairs);
+      }
+    return w;
+  }
+
+  template <int dim>
+  double SphSystem<dim>::local_work() const
+  {
+    double sum = 0;
+    for (const float w : work_weights())
+      sum += w;
+    return sum;
+  }
+
+  template <int dim>
+  void SphSystem<dim>::distribute_and_list(const bool repartition, const std::vector<float> &weight)
+  {
+    const double R = W.support + skin;
+    auto coords = [&](const std::size_t i) {
+      std::array<double, 3> c{0, 0, 0};
+      for (int d = 0; d < dim; ++d)
+        c[d] = P.x_build[d][i];
+      return c;
+    };
+    if (size > 1)
+      {
+        Timer            t{times.balance};
+        std::vector<int> destination(owned, rank);
+        if (repartition)
+          {
+            std::vector<std::array<double, 3>> xs(owned);
+            for (std::size_t i = 0; i < owned; ++i)
+              xs[i] = coords(i);
+            destination = decomposition->partition(xs, weight, P.id);
+            boxes.resize(size);
+            for (int r = 0; r < size; ++r)
+              boxes[r] = decomposition->box(r);
+            partitioned = true;
+            ++repartitions;
+          }
+        else
+          {
+            const auto &[lo, hi] = boxes[rank];
+            for (std::size_t i = 0; i < owned; ++i)
+              {
+                const auto c  = coords(i);
+                bool       in = true;
+                for (int d = 0; d < dim; ++d)
+                  in = in && c[d] >= lo[d] && c[d] <= hi[d];
+                if (!in)
+                  destination[i] = decomposition->owner(c);
+              }
+          }
+        double moved = 0;
+        for (const int r : destination)
+          moved += (r != rank);
+        MPI_Allreduce(MPI_IN_PLACE, &moved, 1, MPI_DOUBLE, MPI_SUM, comm);
+        migrated += moved;
+        migrate(P, destination, comm);
+        owned = P.size();
+      }
+    {
+      Timer t{times.neighbour_search};
+      list.sort(P, R, false);
+    }
+    // ghosts: every owned particle within R of another rank's part
+    std::vector<std::vector<std::uint32_t>> send(size);
+    if (size > 1)
+      {
+        Timer       t{times.balance};
+        const auto &[mlo, mhi] = boxes[rank];
+        for (std::size_t i = 0; i < owned; ++i)
+          {
+            const auto c        = coords(i);
+            bool       interior = true;
+            for (int d = 0; d < dim; ++d)
+              interior = interior && c[d] - R > mlo[d] && c[d] + R < mhi[d];
+            if (interior)
+              continue;
+            for (int r = 0; r < size; ++r)
+              {
+                if (r == rank)
+                  continue;
+                bool near = true;
+                for (int d = 0; d < dim; ++d)
+                  near = near && c[d] >= boxes[r].first[d] - R && c[d] <= boxes[r].second[d] + R;
+                if (near)
+                  send[r].push_back(static_cast<std::uint32_t>(i));
+              }
+          }
+      }
+    {
+      Timer t{times.exchange};
+      halo.setup(std::move(send), comm);
+      halo.append_ghosts(P);
+      wall_halo = halo.subset(P.kind, [](const std::uint8_t k) { return k == wall; });
+    }
+    Timer t{times.neighbour_search};
+    list.build(P, owned, R);
+  }
+
+  template <int dim>
+  void SphSystem<dim>::rebuild(const bool at_build_positions)
+  {
+    P.resize(owned); // drop the ghosts
+    if (!at_build_positions)
+      {
+        // particles that left since the last build go; the rest start a new list
+        std::vector<std::uint32_t> keep;
+        keep.reserve(owned);
+        for (std::size_t i = 0; i < owned; ++i)
+          if (P.kind[i] != gone)
+            keep.push_back(static_cast<std::uint32_t>(i));
+        if (keep.size() != owned)
+          P.permute(keep);
+        owned = P.size();
+        for (int d = 0; d < dim; ++d)
+          P.x_build[d] = P.x[d];
+      }
+    list.offsets.clear(); // the old lists index the old layout
+    distribute_and_list(size > 1 && !partitioned, work_weights());
+    double imb = imbalance(local_work(), comm);
+    bool   rep = false;
+    if (size > 1 && imb > imbalance_threshold)
+      {
+        // the water moved the work: new Zoltan cuts from the new lists' weights
+        const auto w = work_weights();
+        P.resize(owned);
+        list.offsets.clear();
+        distribute_and_list(true, w);
+        imb = imbalance(local_work(), comm);
+        rep = true;
+      }
+    balance_history.push_back({double(list.n_builds()), imb, rep ? 1.0 : 0.0});
+  }
+
+  template <int dim>
+  void SphSystem<dim>::exchange_ghosts()
+  {
+    Timer                 t{times.exchange};
+    std::vector<double *> f;
+    for (int d = 0; d < dim; ++d)
+      f.push_back(P.x[d].data());
+    for (int d = 0; d < dim; ++d)
+      f.push_back(P.v[d].data());
+    f.push_back(P.rho.data());
+    f.push_back(P.nu_les.data());
+    halo.update(f);
+    // a ghost beyond the open end has left (its owner marked it gone)
+    for (std::size_t i = owned; i < P.size(); ++i)
+      if (P.kind[i] == fluid && P.x[0][i] > outflow_x)
+        P.kind[i] = gone;
+  }
+
+  template <int dim>
   void SphSystem<dim>::rebuild_if_needed()
   {
-    Timer t{times.neighbour_search};
-    if (list.needs_rebuild(P, skin))
-      list.build(P, W.support + skin);
+    int flags[2];
+    {
+      Timer t{times.neighbour_search};
+      flags[0] = list.offsets.size() != owned + 1 || list.moved_beyond(P, owned, skin);
+      flags[1] = escaped;
+    }
+    {
+      Timer t{times.exchange};
+      MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, comm);
+    }
+    if (flags[1])
+      throw NumericalFailure("SPH: fluid particles escaped the domain (through a wall or "
+                             "beyond the walls' extent)");
+    if (flags[0])
+      rebuild(false);
+    else
+      exchange_ghosts();
   }
 
   template <int dim>
@@ -66,13 +263,21 @@ namespace tsunamix::sph
     rebuild_if_needed();
     {
       Timer             t{times.wall};
-      const std::size_t n = P.size();
+      const std::size_t n = P.size(); // owned and ghosts
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i)
         if (P.kind[i] == fluid)
           P.p[i] = eos_.pressure(P.rho[i]);
       wall_pass();
     }
+    if (size > 1)
+      {
+        Timer                 t{times.exchange};
+        std::vector<double *> f{P.p.data(), P.rho.data()};
+        for (int d = 0; d < dim; ++d)
+          f.push_back(P.v[d].data());
+        wall_halo.update(f);
+      }
     {
       Timer t{times.fluid};
       fluid_pass();
@@ -87,7 +292,7 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::wall_pass()
   {
-    const std::size_t n     = P.size();
+    const std::size_t n     = owned;
     const int         vert  = dim - 1;
     const double      g     = prm.gravity;
     const double      supp2 = W.support_squared;
@@ -171,7 +376,7 @@ namespace tsunamix::sph
   void SphSystem<dim>::fluid_pass()
   {
     prepare_pair_data();
-    const std::size_t n       = P.size();
+    const std::size_t n       = owned;
     const int         vert    = dim - 1;
     const double      g       = prm.gravity;
     const double      inv_l   = W.inv_l;
@@ -185,8 +390,7 @@ namespace tsunamix::sph
     const double delta_term =
       prm.density_diffusion ? 2.0 * prm.density_diffusion_delta * W.l * prm.speed_of_sound : 0.0;
     const double hydro = eos_.rho0 * g / (prm.speed_of_sound * prm.speed_of_sound);
-    if (nu_next.size() != n)
-      nu_next.assign(n, 0.0);
+    nu_next.resize(P.size());
 
     const double *const X  = P.x[0].data();
     const double *const Y  = P.x[1].data();
@@ -299,22 +503,33 @@ namespace tsunamix::sph
         bad |= !(std::isfinite(a2) && std::isfinite(drho));
       }
     P.nu_les.swap(nu_next);
-    v_max  = std::sqrt(vmax);
-    a_max  = std::sqrt(amax);
-    nu_max = numax;
-    interactions += n_int;
-    last_fluid_count = n_upd;
-    if (bad)
+    // global maxima for the time step (exact: the same on any rank count)
+    // and global sums of the counters and of the outflow
+    double maxima[4] = {vmax, amax, numax, double(bad)};
+    double sums[3]   = {double(n_int), double(n_upd), outflow_pending};
+    {
+      Timer t{times.exchange};
+      MPI_Allreduce(MPI_IN_PLACE, maxima, 4, MPI_DOUBLE, MPI_MAX, comm);
+      MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm);
+    }
+    outflow_pending = 0;
+    outflow_mass += sums[2];
+    v_max  = std::sqrt(maxima[0]);
+    a_max  = std::sqrt(maxima[1]);
+    nu_max = maxima[2];
+    interactions += static_cast<unsigned long long>(sums[0]);
+    last_fluid_count = static_cast<unsigned long long>(sums[1]);
+    if (maxima[3] > 0)
       throw NumericalFailure("SPH: non-finite acceleration or density rate (NaN/Inf)");
   }
 
   template <int dim>
   void SphSystem<dim>::drift(const double dt, const std::array<std::vector<double>, dim> &vel)
   {
-    const std::size_t n       = P.size();
+    const std::size_t n       = owned;
     double            gone_m  = 0;
-    int               escaped = 0;
-#pragma omp parallel for schedule(static) reduction(+ : gone_m) reduction(| : escaped)
+    int               out     = 0;
+#pragma omp parallel for schedule(static) reduction(+ : gone_m) reduction(| : out)
     for (std::size_t i = 0; i < n; ++i)
       {
         if (P.kind[i] != fluid)
@@ -331,18 +546,16 @@ namespace tsunamix::sph
             gone_m += P.mass[i];
           }
         else if (outside)
-          escaped = 1;
+          out = 1;
       }
-    outflow_mass += gone_m;
-    if (escaped)
-      throw NumericalFailure("SPH: fluid particles escaped the domain (through a wall or "
-                             "beyond the walls' extent)");
+    outflow_pending += gone_m;
+    escaped |= out; // acted on (on every rank) at the next evaluation
   }
 
   template <int dim>
   void SphSystem<dim>::step(const double dt)
   {
-    const std::size_t n = P.size();
+    const std::size_t n = owned;
     if (prm.integrator == TimeIntegrator::symplectic_euler)
       {
         {
@@ -362,7 +575,7 @@ namespace tsunamix::sph
         evaluate();
         {
           Timer        t{times.integrate};
-          const auto   nn = P.size();
+          const auto   nn = owned;
 #pragma omp parallel for schedule(static)
           for (std::size_t i = 0; i < nn; ++i)
             if (P.kind[i] == fluid)
@@ -395,7 +608,7 @@ namespace tsunamix::sph
         {
           Timer        t{times.integrate};
           const double h  = 0.5 * dt;
-          const auto   nn = P.size(); // the evaluation may have compacted
+          const auto   nn = owned; // the evaluation may have compacted or migrated
 #pragma omp parallel for schedule(static)
           for (std::size_t i = 0; i < nn; ++i)
             if (P.kind[i] == fluid)
@@ -429,8 +642,29 @@ namespace tsunamix::sph
     put(o, a_max);
     put(o, nu_max);
     put(o, times);
-    P.for_each_field([&](const auto &field) { put_vector(o, field); });
-    list.save(o);
+    put(o, list.n_builds());
+    put(o, repartitions);
+    put(o, migrated);
+    put_vector(o, balance_history);
+    // the owned particles of every rank, gathered field by field to rank 0
+    int n_local = static_cast<int>(owned);
+    std::vector<int> counts(size);
+    MPI_Gather(&n_local, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+    P.for_each_field([&](const auto &field) {
+      using T = typename std::remove_reference_t<decltype(field)>::value_type;
+      std::vector<int> bc(size), bo(size);
+      int              total = 0;
+      for (int r = 0; r < size; ++r)
+        {
+          bc[r] = counts[r] * static_cast<int>(sizeof(T));
+          bo[r] = total;
+          total += bc[r];
+        }
+      std::vector<T> all(rank == 0 ? total / sizeof(T) : 0);
+      MPI_Gatherv(field.data(), n_local * static_cast<int>(sizeof(T)), MPI_BYTE, all.data(),
+                  bc.data(), bo.data(), MPI_BYTE, 0, comm);
+      put_vector(o, all);
+    });
   }
 
   template <int dim>
@@ -445,14 +679,25 @@ namespace tsunamix::sph
     get(in, a_max);
     get(in, nu_max);
     get(in, times);
-    P.for_each_field([&](auto &field) { get_vector(in, field); });
-    list.load(in);
-    const std::size_t n = P.size();
-    for (int d = 0; d < dim; ++d)
-      if (P.x[d].size() != n || P.v[d].size() != n || P.a[d].size() != n)
-        throw InputError("checkpoint: inconsistent particle arrays");
-    if (P.kind.size() != n || P.mass.size() != n || list.offsets.size() != n + 1)
+    unsigned builds = 0;
+    get(in, builds);
+    get(in, repartitions);
+    get(in, migrated);
+    std::vector<BalanceRecord> history;
+    get_vector(in, history);
+    ParticleSet<dim> all;
+    all.for_each_field([&](auto &field) { get_vector(in, field); });
+    const std::size_t n  = all.size();
+    bool              ok = true;
+    all.for_each_field([&](const auto &field) { ok = ok && field.size() == n; });
+    if (!ok)
       throw InputError("checkpoint: inconsistent particle arrays");
+    if (rank != 0)
+      times = StageTimes{};
+    // the lists come out as at the last build, so the run goes on bit for bit
+    initialise(std::move(all), true);
+    list.set_builds(builds);
+    balance_history = std::move(history);
   }
 
   template void SphSystem<2>::save(std::ostream &) const;

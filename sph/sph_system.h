@@ -3,24 +3,42 @@
  * @file sph_system.h
  * The weakly compressible SPH model of the seed paper (eqs. 1-7) on a set of
  * fluid and wall particles: evaluation of the right-hand sides, time
- * integration, stable time step. Knows nothing of the dam-break geometry,
- * probes or files (those are in SphSolver), nor of MPI.
+ * integration, stable time step, distributed over the ranks of an MPI
+ * communicator. Knows nothing of the dam-break geometry, probes or files
+ * (those are in SphSolver).
  *
- * Order of passes in one evaluation (SWIFT-style, written down):
- *   1. (re)build the pair list if a particle moved more than skin/2
+ * Every rank owns the particles [0, n_owned()) inside its Zoltan RCB part
+ * and holds copies (ghosts) of the other ranks' particles within 2 l + skin
+ * of its part after them. Order of passes in one evaluation:
+ *   1. if some particle (on any rank) moved more than skin/2 since the last
+ *      build: rebuild = migrate to the owners (Zoltan repartition when the
+ *      max/mean work passes the threshold), sort by cell, select and send the
+ *      ghosts, build the pair lists; else halo exchange 1 (x, v, rho, nu_LES
+ *      of every ghost)
  *   2. EOS: fluid pressure from density, eq. (5)
- *   3. wall pass: pressure, density and no-slip ghost velocity of every wall
- *      particle from its fluid neighbours (Adami et al. 2012)
- *   4. fluid pass: momentum eq. (3) with gravity, continuity eq. (4) with
- *      delta-SPH density diffusion, and the velocity gradient that gives the
- *      Smagorinsky viscosity eqs. (6)-(7) used by the next evaluation
+ *   3. wall pass: pressure, density and no-slip ghost velocity of every
+ *      owned wall particle from its fluid neighbours (Adami et al. 2012);
+ *      halo exchange 2 (p, rho, v of the wall ghosts)
+ *   4. fluid pass over the owned fluid: momentum eq. (3) with gravity,
+ *      continuity eq. (4) with delta-SPH density diffusion, and the velocity
+ *      gradient that gives the Smagorinsky viscosity eqs. (6)-(7) used by the
+ *      next evaluation; global max of |v|, |a|, nu for the time step
  * One evaluation per time step with the leapfrog, two with symplectic Euler
  * (it needs the density rate at the updated velocity; docs/theory.md).
+ *
+ * The pair lists are functions of the build positions and sorted by global
+ * particle id (neighbour_list.h), and every global reduction that feeds the
+ * dynamics is a max, so the trajectory is bitwise the same on any number of
+ * ranks and threads, and after a restart on any number of ranks.
  */
+#include <mpi.h>
+
 #include <iosfwd>
 #include <limits>
+#include <memory>
 
 #include "common/run_parameters.h"
+#include "sph/decomposition.h"
 #include "sph/eos.h"
 #include "sph/kernel.h"
 #include "sph/neighbour_list.h"
@@ -31,7 +49,9 @@ namespace tsunamix::sph
   /// Wall-clock seconds per stage, accumulated.
   struct StageTimes
   {
-    double neighbour_search = 0;
+    double neighbour_search = 0; ///< cell sort and pair lists
+    double balance          = 0; ///< Zoltan partition, migration, halo selection
+    double exchange         = 0; ///< halo exchanges and global reductions
     double wall             = 0;
     double fluid            = 0;
     double integrate        = 0;
@@ -43,10 +63,14 @@ namespace tsunamix::sph
   class SphSystem
   {
   public:
-    SphSystem(const SphParameters &parameters, double particle_spacing);
+    SphSystem(const SphParameters &parameters, double particle_spacing,
+              MPI_Comm comm = MPI_COMM_WORLD);
 
-    /// Take ownership of the particles and evaluate the initial right-hand sides.
-    void initialise(ParticleSet<dim> particles);
+    /// Start from @p all (the same global particle set on every rank): each
+    /// rank keeps its part. With @p at_build_positions the pair lists are
+    /// rebuilt from x_build (a restart: the lists come out as they were);
+    /// otherwise x_build = x and the right-hand sides are evaluated.
+    void initialise(ParticleSet<dim> all, bool at_build_positions = false);
 
     /// Stable step from the last evaluation (acoustic, force and viscous limits).
     double stable_time_step() const;
@@ -57,8 +81,12 @@ namespace tsunamix::sph
     /// Right-hand sides at the current state (x, v, rho): fills a, drho, p, nu_les.
     void evaluate();
 
+    /// Owned particles [0, n_owned()), then ghosts.
     ParticleSet<dim>       &particles() { return P; }
     const ParticleSet<dim> &particles() const { return P; }
+    std::size_t             n_owned() const { return owned; }
+    MPI_Comm                communicator() const { return comm; }
+    int                     n_ranks() const { return size; }
     const NeighbourList<dim> &neighbour_list() const { return list; }
     const WendlandKernel<dim> &kernel() const { return W; }
     const TaitEOS             &eos() const { return eos_; }
@@ -68,15 +96,33 @@ namespace tsunamix::sph
     /// Fluid particles outside this box are "escaping" -> NumericalFailure.
     Vec<dim> box_low, box_high;
 
-    double outflow_mass = 0;           ///< kg (2D: kg/m) that left through outflow_x
-    unsigned long long interactions = 0; ///< pairs within 2 l evaluated, total
+    double outflow_mass = 0;             ///< kg (2D: kg/m) that left through outflow_x, all ranks
+    unsigned long long interactions = 0; ///< pairs within 2 l evaluated, total over ranks
     unsigned long long particle_updates = 0;
-    StageTimes times;
+    StageTimes times; ///< this rank's
+
+    /// Repartition when max/mean of the per-rank work passes this.
+    double imbalance_threshold = 1.05;
+    /// Load balance after every pair-list rebuild: (build number, max/mean work, repartitioned).
+    struct BalanceRecord
+    {
+      double build, imbalance, repartitioned;
+    };
+    std::vector<BalanceRecord> balance_history;
+    unsigned                   repartitions = 0;
+    double                     migrated     = 0; ///< particles that changed rank, total
+    double halo_bytes() const { return halo.bytes_sent + wall_halo.bytes_sent; }
+    std::size_t n_ghosts() const { return P.size() - owned; }
+    int         n_neighbour_ranks() const { return halo.n_neighbours(); }
 
     double max_speed() const { return v_max; }
 
-    /// Exact state (particles, pair list, derived maxima) for bitwise restart.
+    /// Exact state for a bitwise restart on any rank count: the owned
+    /// particles of all ranks (with x_build) and the global counters. Collective;
+    /// the stream of rank 0 holds the state.
     void save(std::ostream &out) const;
+    /// Read what save() wrote (every rank reads the whole stream) and
+    /// redistribute. Collective.
     void load(std::istream &in);
 
   private:
@@ -85,6 +131,11 @@ namespace tsunamix::sph
     void prepare_pair_data();
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
     void rebuild_if_needed();
+    void rebuild(bool at_build_positions);
+    void distribute_and_list(bool repartition, const std::vector<float> &weight);
+    void exchange_ghosts();
+    double local_work() const;
+    std::vector<float> work_weights() const;
 
     SphParameters       prm;
     double              dx;
@@ -94,6 +145,16 @@ namespace tsunamix::sph
     double              skin;
     ParticleSet<dim>    P;
     NeighbourList<dim>  list;
+
+    MPI_Comm                       comm;
+    int                            rank = 0, size = 1;
+    std::size_t                    owned = 0;
+    std::unique_ptr<Decomposition> decomposition;
+    bool                           partitioned = false;
+    std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> boxes;
+    Halo                           halo, wall_halo;
+    int                            escaped = 0;
+    double                         outflow_pending = 0;
 
     double v_max = 0, a_max = 0, nu_max = 0;
     std::vector<double> nu_next;

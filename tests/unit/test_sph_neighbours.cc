@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -16,7 +17,8 @@ namespace
   void compare_with_brute_force(ParticleSet<dim> P, const double radius)
   {
     NeighbourList<dim> list;
-    list.build(P, radius);
+    list.sort(P, radius, true);
+    list.build(P, P.size(), radius);
     const std::size_t n = P.size();
     std::size_t       total = 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -26,6 +28,9 @@ namespace
           {
             const bool inserted = fast.insert(P.id[list.neighbours[k]]).second;
             EXPECT_TRUE(inserted) << "duplicate neighbour";
+            // sorted by global id: the sums do not depend on the storage order
+            if (k > list.offsets[i])
+              ASSERT_LT(P.id[list.neighbours[k - 1]], P.id[list.neighbours[k]]);
           }
         for (std::size_t j = 0; j < n; ++j)
           {
@@ -107,7 +112,7 @@ TEST(NeighbourList, CompactsGoneAndKeepsIds)
     if (P.kind[i] != gone)
       ids_before.insert(P.id[i]);
   NeighbourList<2> list;
-  list.build(P, 0.05);
+  list.sort(P, 0.05, true);
   EXPECT_EQ(P.size(), n_live);
   std::set<std::uint64_t> ids_after(P.id.begin(), P.id.end());
   EXPECT_EQ(ids_before, ids_after);
@@ -118,14 +123,58 @@ TEST(NeighbourList, RebuildCriterion)
 {
   auto             P = lattice_particles<2>(20, 0.01);
   NeighbourList<2> list;
-  list.build(P, 0.05);
-  EXPECT_FALSE(list.needs_rebuild(P, 0.01));
+  list.sort(P, 0.05, true);
+  list.build(P, P.size(), 0.05);
+  EXPECT_FALSE(list.moved_beyond(P, P.size(), 0.01));
   // a fluid particle moves by 0.6 * skin/2 ... still fine; by 1.1 * skin/2: rebuild
   std::size_t f = 0;
   while (P.kind[f] != fluid)
     ++f;
   P.x[0][f] += 0.003;
-  EXPECT_FALSE(list.needs_rebuild(P, 0.01));
+  EXPECT_FALSE(list.moved_beyond(P, P.size(), 0.01));
   P.x[0][f] += 0.0025;
-  EXPECT_TRUE(list.needs_rebuild(P, 0.01));
+  EXPECT_TRUE(list.moved_beyond(P, P.size(), 0.01));
+  // ... unless it is not owned (a ghost's owner decides)
+  EXPECT_FALSE(list.moved_beyond(P, f, 0.01));
+}
+
+TEST(NeighbourList, ListsDependOnBuildPositionsOnly)
+{
+  // The same particles stored in another order, with current positions
+  // scrambled: the lists (as id sequences) are identical, because they are
+  // built from x_build and sorted by id.
+  auto P = random_particles<2>(2000, 11);
+  auto Q = P;
+  std::vector<std::uint32_t> order(Q.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = static_cast<std::uint32_t>(order.size() - 1 - i);
+  Q.permute(order);
+  for (std::size_t i = 0; i < Q.size(); ++i)
+    Q.x[0][i] += 0.01 * std::sin(double(i));
+  NeighbourList<2> lp, lq;
+  lp.build(P, P.size(), 0.05);
+  lq.build(Q, Q.size(), 0.05);
+  std::vector<std::vector<std::uint64_t>> a(P.size()), b(Q.size());
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (auto k = lp.offsets[i]; k < lp.offsets[i + 1]; ++k)
+      a[P.id[i]].push_back(P.id[lp.neighbours[k]]);
+  for (std::size_t i = 0; i < Q.size(); ++i)
+    for (auto k = lq.offsets[i]; k < lq.offsets[i + 1]; ++k)
+      b[Q.id[i]].push_back(Q.id[lq.neighbours[k]]);
+  EXPECT_EQ(a, b);
+}
+
+TEST(NeighbourList, GhostsAreNeighboursButHaveNoLists)
+{
+  // particles [0, n_owned) are owned; the rest are ghosts: they appear in
+  // the owned particles' lists and get none of their own
+  auto              P       = random_particles<2>(1500, 5);
+  const std::size_t n_owned = 900;
+  NeighbourList<2>  list;
+  list.build(P, n_owned, 0.08);
+  ASSERT_EQ(list.offsets.size(), n_owned + 1);
+  std::size_t to_ghosts = 0;
+  for (std::size_t k = 0; k < list.neighbours.size(); ++k)
+    to_ghosts += list.neighbours[k] >= n_owned;
+  EXPECT_GT(to_ghosts, 0u);
 }
