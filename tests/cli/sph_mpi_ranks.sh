@@ -1,0 +1,106 @@
+#!/usr/bin/env bash
+# SPH on 1, 2 and 3 MPI ranks (3 oversubscribed on 2 cores):
+#  - gauges, front, profile and velocity profiles are bitwise identical;
+#  - stop + --resume on the same and on another rank count, and SIGKILL +
+#    --resume, end bitwise identical to the uninterrupted run;
+#  - the summary and log report ranks, load imbalance, halo and stage times;
+#  - a numerical failure on 2 ranks exits 3; a corrupt or missing
+#    checkpoint exits 2 with a message.
+set -u
+exe=$(readlink -f "$1"); src=$(readlink -f "$2")
+w=$(mktemp -d); [ -n "${KEEP:-}" ] || trap "rm -rf $w" EXIT; echo "work dir $w"
+cd "$w"
+fails=0
+fail() { echo "FAIL $*"; fails=$((fails+1)); }
+export OMP_NUM_THREADS=1
+mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
+cat > tiny.prm <<'PRM'
+set End time = 0.5
+subsection Dam break
+  set Reservoir length = 0.6
+  set Impoundment depth = 0.15
+  set Channel length = 1.0
+end
+subsection SPH
+  set Particle spacing = 0.01
+  set Speed of sound = 15
+end
+subsection Gauges
+  set Names = A, B, C
+  set Positions = -0.2, 0.3, 0.8
+  set Velocity profile interval = 0.05
+end
+subsection Output
+  set Field interval = 0.25
+end
+PRM
+files="gauges.csv front.csv profile.csv velocity_A.csv velocity_B.csv velocity_C.csv"
+for np in 1 2 3; do
+  mpi $np run tiny.prm -o np$np > np$np.log 2>&1 || fail "np $np run exit $?"
+done
+for np in 2 3; do
+  for f in $files; do cmp -s "np1/$f" "np$np/$f" || fail "np $np: $f differs from 1 rank"; done
+done
+[ $(wc -l < np1/gauges.csv) -gt 40 ] || fail "too few gauge rows"
+/usr/bin/python3 - np3/summary.json <<'PY' || fail "np3 summary.json"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["mpi_ranks"] == 3, s["mpi_ranks"]
+st = s["solver"]
+li = st["load_imbalance"]
+assert 1.0 <= li["max"] < 1.5 and li["history_build_imbalance_repartitioned"], li
+for k in ["neighbour_search", "balance", "exchange", "fluid", "wall", "output"]:
+    assert k in st["stage_seconds"], k
+assert st["halo"]["bytes_per_step"] > 0 and st["halo"]["migrated_particles"] > 0
+m = s["mass"]
+assert abs(m["final"] + m["outflow"] - m["initial"]) < 1e-12 * m["initial"], m
+print("np3: load imbalance max %.3f mean %.3f, %d repartitions, halo %.0f B/step" % (
+    li["max"], li["mean"], li["repartitions"], st["halo"]["bytes_per_step"]))
+PY
+grep -q "load_imbalance:" np3/log.txt || fail "log.txt lacks the load imbalance"
+grep -q "MPI ranks 3" np3/log.txt || fail "log.txt lacks the rank count"
+/usr/bin/python3 "$src/tests/tools/check_xdmf.py" np3/fields/particles.xmf || fail "np3 xdmf"
+ls np3/fields/*.h5 | grep -qv particles_0 && fail "one HDF5 file per snapshot expected"
+
+# stop, then resume on the same (2 -> 2) and on other rank counts (2 -> 3, 3 -> 1)
+for pair in "2 2" "2 3" "3 1"; do
+  set -- $pair
+  d=stop_$1_$2
+  mpi $1 run tiny.prm -o $d --stop-after 250 > $d.log 2>&1; rc=$?
+  [ $rc -eq 130 ] || fail "$d: stop exit $rc (want 130)"
+  mpi $2 run --resume $d/checkpoint > $d.resume.log 2>&1 || fail "$d: resume exit $?"
+  for f in $files; do cmp -s "np1/$f" "$d/$f" || fail "$d: resumed $f differs"; done
+done
+
+# SIGKILL on 2 ranks once a periodic checkpoint exists, resume on 2
+mpi 2 run tiny.prm -o killed -s "Output/Checkpoint interval=0.2" > killed.log 2>&1 &
+pid=$!
+for i in $(seq 1 150); do
+  sleep 0.1
+  if [ -f killed/checkpoint/state.bin ] && grep -q "t = 0\.[1-9]" killed/log.txt killed.log 2>/dev/null; then break; fi
+done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+pkill -9 -f "tsunamix run tiny.prm -o killed" 2>/dev/null
+mpi 2 run --resume killed/checkpoint > killed_resume.log 2>&1 || fail "resume after SIGKILL exit $?"
+for f in $files; do cmp -s "np1/$f" "killed/$f" || fail "after SIGKILL + resume $f differs"; done
+
+# numerical failure on 2 ranks: exit 3, checkpoint kept
+mpi 2 run tiny.prm -o failed -s "SPH/Gravity=1000" > failed.log 2>&1; rc=$?
+[ $rc -eq 3 ] || fail "numerical failure exit $rc (want 3)"
+[ -s failed/checkpoint/state.bin ] || fail "checkpoint not kept after failure"
+
+# corrupt and missing checkpoints: exit 2 with a message
+cp -r np2 corrupt
+head -c 5000 np2/checkpoint/state.bin > corrupt/checkpoint/state.bin
+mpi 2 run --resume corrupt/checkpoint > corrupt.log 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "corrupt checkpoint exit $rc (want 2)"
+grep -q "corrupt" corrupt.log || fail "corrupt checkpoint message"
+mpi 2 run --resume nowhere/checkpoint > missing.log 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "missing run directory exit $rc (want 2)"
+grep -q "not a tsunamix output directory" missing.log || fail "missing run directory message"
+cp -r np2 lost && rm lost/checkpoint/state.bin
+mpi 2 run --resume lost/checkpoint > lost.log 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "missing checkpoint exit $rc (want 2)"
+grep -q "no checkpoint" lost.log || fail "missing checkpoint message"
+echo "$fails failures"
+[ $fails -eq 0 ]
