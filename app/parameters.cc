@@ -83,6 +83,10 @@ namespace tsunamix
                         "exert no shear (frictionless bed, as Ritter's theory assumes).");
       prm.declare_entry("Threads", "0", Integer(0, 1024),
                         "Threads per rank; 0 = OMP_NUM_THREADS or every core.");
+      prm.declare_entry("Load imbalance threshold", "1.05", Double(1.0),
+                        "MPI: repartition the particles (Zoltan RCB on the pair-count work) "
+                        "when max/mean of the per-rank work passes this, checked at every "
+                        "pair-list rebuild.");
       prm.leave_subsection();
     }
 
@@ -318,6 +322,7 @@ namespace tsunamix
     s.wall_layers          = prm.get_integer("Wall layers");
     s.wall_height_ratio    = prm.get_double("Wall height ratio");
     s.threads              = prm.get_integer("Threads");
+    s.imbalance_threshold  = prm.get_double("Load imbalance threshold");
     s.no_slip_walls        = prm.get("Wall condition") == "no-slip";
     prm.leave_subsection();
 

@@ -49,6 +49,7 @@ namespace tsunamix
     double wall_height_ratio      = 2.0;   ///< end/back wall height / d0
     bool   no_slip_walls          = true;  ///< false: free-slip (mirror-free ghost velocity)
     int    threads                = 0;     ///< 0 = OMP_NUM_THREADS or every core
+    double imbalance_threshold    = 1.05;  ///< MPI: repartition when max/mean work passes this
   };
 
   /// Shallow-water solver (CONTRACT §3, "SWE").

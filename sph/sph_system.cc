@@ -31,6 +31,7 @@ namespace tsunamix::sph
     , skin(parameters.neighbour_skin_ratio * W.support)
     , comm(c)
   {
+    imbalance_threshold = parameters.imbalance_threshold;
     box_low.fill(-std::numeric_limits<double>::infinity());
     box_high.fill(std::numeric_limits<double>::infinity());
     MPI_Comm_rank(comm, &rank);
