@@ -56,7 +56,10 @@ def run(name, np_, threads, overrides):
             "load_imbalance_mean": st["load_imbalance"]["mean"],
             "compute_time_max_over_mean": st["load_imbalance"]["compute_time_max_over_mean"],
             "repartitions": st["load_imbalance"]["repartitions"],
-            "imbalance_history": st["load_imbalance"]["history_build_imbalance_repartitioned"],
+            "load_imbalance_measured_max": st["load_imbalance"]["measured_max"],
+            "load_imbalance_measured_mean": st["load_imbalance"]["measured_mean"],
+            "rank_speeds": st["load_imbalance"]["rank_speeds"],
+            "imbalance_history": st["load_imbalance"]["history_build_predicted_measured_repartitioned"],
             "process_seconds": time.time() - t}
 
 

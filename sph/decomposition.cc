@@ -132,6 +132,16 @@ namespace tsunamix::sph
     return proc;
   }
 
+  void Decomposition::set_part_sizes(const std::vector<float> &fractions)
+  {
+    std::vector<int>   ids(fractions.size()), idx(fractions.size(), 0);
+    std::vector<float> f(fractions);
+    std::iota(ids.begin(), ids.end(), 0);
+    check(Zoltan_LB_Set_Part_Sizes(zz, 1, static_cast<int>(f.size()), ids.data(), idx.data(),
+                                   f.data()),
+          "Zoltan_LB_Set_Part_Sizes");
+  }
+
   std::pair<std::array<double, 3>, std::array<double, 3>> Decomposition::box(const int r) const
   {
     std::array<double, 3> lo, hi;

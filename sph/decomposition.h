@@ -41,6 +41,10 @@ namespace tsunamix::sph
                                const std::vector<float> &weight,
                                const std::vector<std::uint64_t> &id);
 
+    /// Fraction of the total weight each rank's part should get (sums to 1),
+    /// used by the next partition(); default: equal.
+    void set_part_sizes(const std::vector<float> &fractions);
+
     /// Ranks whose part intersects the box [lo, hi] (after partition()).
     std::vector<int> ranks_overlapping(const std::array<double, 3> &lo,
                                        const std::array<double, 3> &hi) const;

@@ -336,15 +336,18 @@ namespace tsunamix::sph
       MPI_Allreduce(&compute, &csum, 1, MPI_DOUBLE, MPI_SUM, comm);
       // load-imbalance history (pair-count work, max/mean), at most 200 entries
       const auto    &H = system.balance_history;
-      double         hmax = 0, hsum = 0;
+      double         hmax = 0, hsum = 0, mmax = 0, msum = 0;
       nlohmann::json history = nlohmann::json::array();
       const std::size_t every = std::max<std::size_t>(1, (H.size() + 199) / 200);
       for (std::size_t k = 0; k < H.size(); ++k)
         {
           hmax = std::max(hmax, H[k].imbalance);
           hsum += H[k].imbalance;
+          mmax = std::max(mmax, H[k].measured);
+          msum += H[k].measured;
           if (k % every == 0 || k + 1 == H.size())
-            history.push_back({H[k].build, H[k].imbalance, H[k].repartitioned > 0});
+            history.push_back(
+              {H[k].build, H[k].imbalance, H[k].measured, H[k].repartitioned > 0});
         }
       double bytes = system.halo_bytes(), ghosts = double(system.n_ghosts());
       double nbrs = system.n_neighbour_ranks(), ghost_max = ghosts;
@@ -362,10 +365,13 @@ namespace tsunamix::sph
               {"load_imbalance",
                {{"max", H.empty() ? 1.0 : hmax},
                 {"mean", H.empty() ? 1.0 : hsum / H.size()},
+                {"measured_max", H.empty() ? 1.0 : mmax},
+                {"measured_mean", H.empty() ? 1.0 : msum / H.size()},
+                {"rank_speeds", system.rank_speeds()},
                 {"threshold", system.imbalance_threshold},
                 {"repartitions", system.repartitions},
                 {"compute_time_max_over_mean", csum > 0 ? cmax / (csum / ranks) : 1.0},
-                {"history_build_imbalance_repartitioned", history}}},
+                {"history_build_predicted_measured_repartitioned", history}}},
               {"halo",
                {{"ghosts_final_mean", ghosts / ranks},
                 {"ghosts_final_max", ghost_max},

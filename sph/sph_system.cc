@@ -115,6 +115,13 @@ namespace tsunamix::sph
             std::vector<std::array<double, 3>> xs(owned);
             for (std::size_t i = 0; i < owned; ++i)
               xs[i] = coords(i);
+            std::vector<float> share(size);
+            double             total = 0;
+            for (int r = 0; r < size; ++r)
+              total += speed[r];
+            for (int r = 0; r < size; ++r)
+              share[r] = static_cast<float>(speed[r] / total);
+            decomposition->set_part_sizes(share);
             destination = decomposition->partition(xs, weight, P.id);
             boxes.resize(size);
             for (int r = 0; r < size; ++r)
@@ -184,8 +191,59 @@ namespace tsunamix::sph
   }
 
   template <int dim>
+  double SphSystem<dim>::compute_seconds() const
+  {
+    return times.fluid + times.wall + times.integrate + times.neighbour_search;
+  }
+
+  template <int dim>
+  double SphSystem<dim>::predicted_imbalance() const
+  {
+    // time each rank will need: its work over its measured speed
+    const double     t = local_work() / speed[rank];
+    std::vector<double> all(size);
+    MPI_Allgather(&t, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm);
+    double max = 0, sum = 0;
+    for (const double v : all)
+      max = std::max(max, v), sum += v;
+    return sum > 0 ? max / (sum / size) : 1.0;
+  }
+
+  template <int dim>
+  void SphSystem<dim>::measure_speeds()
+  {
+    // work done and compute time spent per rank since the last rebuild; the
+    // work (pair counts) is fixed between rebuilds, so work / time is the
+    // rank's speed. Cores of one machine need not be equally fast (measured
+    // on the CI machine: one core 23 % slower than the other).
+    if (size == 1 || list.offsets.size() != owned + 1)
+      return;
+    const double mine[2] = {local_work(), compute_seconds() - compute_mark};
+    std::vector<double> all(2 * size);
+    MPI_Allgather(mine, 2, MPI_DOUBLE, all.data(), 2, MPI_DOUBLE, comm);
+    double t_max = 0, t_sum = 0, s_sum = 0;
+    std::vector<double> s(size);
+    for (int r = 0; r < size; ++r)
+      {
+        t_max = std::max(t_max, all[2 * r + 1]);
+        t_sum += all[2 * r + 1];
+      }
+    if (t_sum / size < 0.02) // too short to time
+      return;
+    for (int r = 0; r < size; ++r)
+      s_sum += s[r] = all[2 * r] / std::max(all[2 * r + 1], 1e-9);
+    measured_imbalance = t_max / (t_sum / size);
+    for (int r = 0; r < size; ++r)
+      speed[r] = timed ? 0.5 * speed[r] + 0.5 * s[r] * size / s_sum : s[r] * size / s_sum;
+    timed = true;
+  }
+
+  template <int dim>
   void SphSystem<dim>::rebuild(const bool at_build_positions)
   {
+    if (speed.size() != static_cast<std::size_t>(size))
+      speed.assign(size, 1.0);
+    measure_speeds();
     P.resize(owned); // drop the ghosts
     if (!at_build_positions)
       {
@@ -203,19 +261,21 @@ namespace tsunamix::sph
       }
     list.offsets.clear(); // the old lists index the old layout
     distribute_and_list(size > 1 && !partitioned, work_weights());
-    double imb = imbalance(local_work(), comm);
+    double imb = size > 1 ? predicted_imbalance() : 1.0;
     bool   rep = false;
     if (size > 1 && imb > imbalance_threshold)
       {
-        // the water moved the work: new Zoltan cuts from the new lists' weights
+        // the water (or the machine) moved the load: new Zoltan cuts from the
+        // new lists' weights, part sizes in proportion to the ranks' speeds
         const auto w = work_weights();
         P.resize(owned);
         list.offsets.clear();
         distribute_and_list(true, w);
-        imb = imbalance(local_work(), comm);
+        imb = predicted_imbalance();
         rep = true;
       }
-    balance_history.push_back({double(list.n_builds()), imb, rep ? 1.0 : 0.0});
+    balance_history.push_back({double(list.n_builds()), imb, measured_imbalance, rep ? 1.0 : 0.0});
+    compute_mark = compute_seconds();
   }
 
   template <int dim>
@@ -279,10 +339,7 @@ namespace tsunamix::sph
           f.push_back(P.v[d].data());
         wall_halo.update(f);
       }
-    {
-      Timer t{times.fluid};
-      fluid_pass();
-    }
+    fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
   }
 
   // Adami, Hu & Adams (2012), eqs. (27)-(28): the wall particle takes the
@@ -376,6 +433,7 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::fluid_pass()
   {
+    const double t_start = omp_get_wtime();
     prepare_pair_data();
     const std::size_t n       = owned;
     const int         vert    = dim - 1;
@@ -504,6 +562,7 @@ namespace tsunamix::sph
         bad |= !(std::isfinite(a2) && std::isfinite(drho));
       }
     P.nu_les.swap(nu_next);
+    times.fluid += omp_get_wtime() - t_start;
     // global maxima for the time step (exact: the same on any rank count)
     // and global sums of the counters and of the outflow
     double maxima[4] = {vmax, amax, numax, double(bad)};

@@ -103,11 +103,16 @@ namespace tsunamix::sph
 
     /// Repartition when max/mean of the per-rank work passes this.
     double imbalance_threshold = 1.05;
-    /// Load balance after every pair-list rebuild: (build number, max/mean work, repartitioned).
+    /// Load balance at every pair-list rebuild: build number; predicted
+    /// max/mean of the per-rank time for the coming interval (work / measured
+    /// speed, after any repartition); measured max/mean of the per-rank
+    /// compute time over the interval that ended; repartitioned (0/1).
     struct BalanceRecord
     {
-      double build, imbalance, repartitioned;
+      double build, imbalance, measured, repartitioned;
     };
+    /// Relative speed of every rank (mean 1), measured from work / compute time.
+    const std::vector<double> &rank_speeds() const { return speed; }
     std::vector<BalanceRecord> balance_history;
     unsigned                   repartitions = 0;
     double                     migrated     = 0; ///< particles that changed rank, total
@@ -136,6 +141,9 @@ namespace tsunamix::sph
     void exchange_ghosts();
     double local_work() const;
     std::vector<float> work_weights() const;
+    double compute_seconds() const;
+    double predicted_imbalance() const;
+    void   measure_speeds();
 
     SphParameters       prm;
     double              dx;
@@ -154,6 +162,10 @@ namespace tsunamix::sph
     std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> boxes;
     Halo                           halo, wall_halo;
     int                            escaped = 0;
+    std::vector<double>            speed;
+    bool                           timed              = false;
+    double                         compute_mark       = 0;
+    double                         measured_imbalance = 1.0;
     double                         outflow_pending = 0;
 
     double v_max = 0, a_max = 0, nu_max = 0;

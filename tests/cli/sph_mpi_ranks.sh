@@ -48,7 +48,7 @@ s = json.load(open(sys.argv[1]))
 assert s["mpi_ranks"] == 3, s["mpi_ranks"]
 st = s["solver"]
 li = st["load_imbalance"]
-assert 1.0 <= li["max"] < 1.5 and li["history_build_imbalance_repartitioned"], li
+assert 1.0 <= li["max"] < 1.5 and li["history_build_predicted_measured_repartitioned"], li
 for k in ["neighbour_search", "balance", "exchange", "fluid", "wall", "output"]:
     assert k in st["stage_seconds"], k
 assert st["halo"]["bytes_per_step"] > 0 and st["halo"]["migrated_particles"] > 0
@@ -61,6 +61,12 @@ grep -q "load_imbalance:" np3/log.txt || fail "log.txt lacks the load imbalance"
 grep -q "MPI ranks 3" np3/log.txt || fail "log.txt lacks the rank count"
 /usr/bin/python3 "$src/tests/tools/check_xdmf.py" np3/fields/particles.xmf || fail "np3 xdmf"
 ls np3/fields/*.h5 | grep -qv particles_0 && fail "one HDF5 file per snapshot expected"
+
+# 3D: 1 and 3 ranks, bitwise the same gauges and front
+three_d=( -s Dimension=3 -s "End time=0.1" -s "Dam break/Channel width=0.1" -s "SPH/Particle spacing=0.02" -s "Output/Field interval=0" )
+mpi 1 run tiny.prm -o d3_1 "${three_d[@]}" > d3_1.log 2>&1 || fail "3D np 1 exit $?"
+mpi 3 run tiny.prm -o d3_3 "${three_d[@]}" > d3_3.log 2>&1 || fail "3D np 3 exit $?"
+for f in gauges.csv front.csv; do cmp -s "d3_1/$f" "d3_3/$f" || fail "3D np 3: $f differs"; done
 
 # stop, then resume on the same (2 -> 2) and on other rank counts (2 -> 3, 3 -> 1)
 for pair in "2 2" "2 3" "3 1"; do
