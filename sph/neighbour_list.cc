@@ -11,12 +11,14 @@ namespace tsunamix::sph
   namespace
   {
     /// Uniform grid of cells over a set of points; x is the slowest index.
+    /// The cells are those of one global lattice (cell k covers
+    /// [k cell, (k+1) cell) in every direction), so a particle's cell does
+    /// not depend on which other particles a rank holds.
     template <int dim>
     struct Grid
     {
       double                cell = 1;
-      Vec<dim>              origin{};
-      std::array<long, dim> n{};
+      std::array<long, dim> k0{}, n{};
 
       std::size_t total() const
       {
@@ -28,7 +30,7 @@ namespace tsunamix::sph
 
       long index(const int d, const double x) const
       {
-        return std::clamp(static_cast<long>((x - origin[d]) / cell), 0L, n[d] - 1);
+        return std::clamp(static_cast<long>(std::floor(x / cell)) - k0[d], 0L, n[d] - 1);
       }
 
       template <typename Live>
@@ -50,8 +52,8 @@ namespace tsunamix::sph
           {
             if (lo[d] > hi[d])
               lo[d] = hi[d] = 0;
-            origin[d] = lo[d] - 1e-9;
-            n[d]      = static_cast<long>(std::floor((hi[d] - origin[d]) / cell)) + 1;
+            k0[d] = static_cast<long>(std::floor(lo[d] / cell));
+            n[d]  = static_cast<long>(std::floor(hi[d] / cell)) - k0[d] + 1;
           }
       }
 
@@ -107,7 +109,7 @@ namespace tsunamix::sph
     for (int d = 1; d < dim; ++d)
       per_column *= G.n[d];
     column_width  = G.cell;
-    column_origin = G.origin[0];
+    column_k0     = G.k0[0];
     column_start.resize(G.n[0] + 1);
     for (long c = 0; c <= G.n[0]; ++c)
       column_start[c] = start[c * per_column];
@@ -123,7 +125,15 @@ namespace tsunamix::sph
     Grid<dim>         G;
     G.fit(P, n_all, list_radius, all);
     std::vector<std::uint32_t> cell_start;
-    const auto                 in_cell = counting_sort(P, n_all, G, all, cell_start);
+    auto                       in_cell = counting_sort(P, n_all, G, all, cell_start);
+    // inside every cell, by global id: the scan below then meets the
+    // neighbours of a particle in (global cell, id) order, the same on any
+    // rank and for any storage order, so the pair sums are too
+    const std::size_t n_cells = G.total();
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < n_cells; ++c)
+      std::sort(in_cell.begin() + cell_start[c], in_cell.begin() + cell_start[c + 1],
+                [&](const std::uint32_t a, const std::uint32_t b) { return P.id[a] < P.id[b]; });
 
     const double r2_max    = list_radius * list_radius;
     const auto  &X         = P.x_build;
@@ -138,10 +148,9 @@ namespace tsunamix::sph
       auto             &list  = local[t];
       list.clear();
       list.reserve((end - begin) * (dim == 2 ? 64 : 400));
-      std::vector<std::pair<std::uint64_t, std::uint32_t>> found;
       for (std::size_t i = begin; i < end; ++i)
         {
-          found.clear();
+          const std::size_t before = list.size();
           if (P.kind[i] != gone)
             {
               const bool            is_wall = P.kind[i] == wall;
@@ -166,7 +175,7 @@ namespace tsunamix::sph
                         r2 += dd * dd;
                       }
                     if (r2 < r2_max)
-                      found.emplace_back(P.id[j], j);
+                      list.push_back(j);
                   }
               };
               for (long ix = std::max(ci[0] - 1, 0L); ix <= std::min(ci[0] + 1, G.n[0] - 1); ++ix)
@@ -178,12 +187,8 @@ namespace tsunamix::sph
                          ++iy)
                       scan((static_cast<std::size_t>(ix) * G.n[1] + iy) * G.n[2]);
                 }
-              // global id order: the sums do not depend on storage or rank layout
-              std::sort(found.begin(), found.end());
             }
-          for (const auto &f : found)
-            list.push_back(f.second);
-          count[i + 1] = found.size();
+          count[i + 1] = list.size() - before;
         }
     }
     offsets.resize(n_owned + 1);
@@ -230,8 +235,8 @@ namespace tsunamix::sph
     if (column_start.size() < 2)
       return {0, 0};
     const long n = static_cast<long>(column_start.size()) - 1;
-    long       a = static_cast<long>(std::floor((x_low - column_origin) / column_width)) - 1;
-    long       b = static_cast<long>(std::floor((x_high - column_origin) / column_width)) + 1;
+    long       a = static_cast<long>(std::floor(x_low / column_width)) - column_k0 - 1;
+    long       b = static_cast<long>(std::floor(x_high / column_width)) - column_k0 + 1;
     a            = std::clamp(a, 0L, n - 1);
     b            = std::clamp(b, 0L, n - 1);
     return {column_start[a], column_start[b + 1]};

@@ -12,10 +12,11 @@
  *  - a fluid particle lists every other particle,
  *  - a wall particle lists the non-wall particles only (for the wall state).
  * Both work on the build positions x_build, so a list is a function of the
- * particles' build positions alone. Every list is sorted by global particle
- * id, so the order of the sums in the pair loops, and therefore every bit of
- * the result, is independent of how the particles are stored or distributed
- * over ranks and threads. The list stays valid while no particle moved more
+ * particles' build positions alone. The cells belong to one global lattice
+ * and every list is ordered by (cell, global particle id), so the order of
+ * the sums in the pair loops, and therefore every bit of the result, is
+ * independent of how the particles are stored or distributed over ranks and
+ * threads. The list stays valid while no particle moved more
  * than skin/2 from its build position; the pair loops apply the exact
  * cut-off r < 2 l, so the pairs they see are exactly those of brute force.
  */
@@ -55,7 +56,8 @@ namespace tsunamix::sph
 
   private:
     // column structure of the owned particles at sort time (x_range)
-    double                     column_width = 0, column_origin = 0;
+    double                     column_width = 0;
+    long                       column_k0    = 0;
     std::vector<std::uint32_t> column_start;
     unsigned                   builds = 0;
   };

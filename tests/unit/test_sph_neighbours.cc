@@ -28,9 +28,7 @@ namespace
           {
             const bool inserted = fast.insert(P.id[list.neighbours[k]]).second;
             EXPECT_TRUE(inserted) << "duplicate neighbour";
-            // sorted by global id: the sums do not depend on the storage order
-            if (k > list.offsets[i])
-              ASSERT_LT(P.id[list.neighbours[k - 1]], P.id[list.neighbours[k]]);
+
           }
         for (std::size_t j = 0; j < n; ++j)
           {
