@@ -3,6 +3,7 @@
 #include <zoltan.h>
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -153,19 +154,74 @@ namespace tsunamix::sph
 
   namespace
   {
-    /// Byte counts/offsets per rank for an Alltoallv of @p per_rank items of T.
-    template <typename T>
-    void byte_layout(const std::vector<int> &count, std::vector<int> &c, std::vector<int> &o)
+    /// Bytes of one particle's full state (every field).
+    template <int dim>
+    std::size_t record_size(const ParticleSet<dim> &P)
     {
-      c.resize(count.size());
-      o.resize(count.size());
-      int off = 0;
-      for (std::size_t r = 0; r < count.size(); ++r)
+      std::size_t b = 0;
+      P.for_each_field([&](const auto &field) {
+        b += sizeof(typename std::remove_reference_t<decltype(field)>::value_type);
+      });
+      return b;
+    }
+
+    /// Full state of the particles @p order[k], one record after another.
+    template <int dim>
+    std::vector<char> pack(const ParticleSet<dim> &P, const std::vector<std::uint32_t> &order)
+    {
+      const std::size_t rec = record_size(P);
+      std::vector<char> out(order.size() * rec);
+      std::size_t       offset = 0;
+      P.for_each_field([&](const auto &field) {
+        using T                 = typename std::remove_reference_t<decltype(field)>::value_type;
+        const std::size_t n     = order.size();
+        char *const       base  = out.data() + offset;
+        for (std::size_t k = 0; k < n; ++k)
+          std::memcpy(base + k * rec, &field[order[k]], sizeof(T));
+        offset += sizeof(T);
+      });
+      return out;
+    }
+
+    /// Append @p n records of @p in to @p P, starting at index @p at.
+    template <int dim>
+    void unpack(ParticleSet<dim> &P, const char *in, const std::size_t n, const std::size_t at)
+    {
+      const std::size_t rec    = record_size(P);
+      std::size_t       offset = 0;
+      P.for_each_field([&](auto &field) {
+        using T = typename std::remove_reference_t<decltype(field)>::value_type;
+        field.resize(at + n);
+        for (std::size_t k = 0; k < n; ++k)
+          std::memcpy(&field[at + k], in + k * rec + offset, sizeof(T));
+        offset += sizeof(T);
+      });
+    }
+
+    /// One MPI_Alltoallv of whole particle records: @p count[r] records of
+    /// @p out go to rank r; returns the received records and their counts.
+    std::vector<char> exchange_records(const std::vector<char> &out, const std::vector<int> &count,
+                                       std::vector<int> &received, const std::size_t rec,
+                                       MPI_Comm comm)
+    {
+      const int        size = static_cast<int>(count.size());
+      std::vector<int> sc(size), so(size), rc(size), ro(size);
+      received.assign(size, 0);
+      MPI_Alltoall(count.data(), 1, MPI_INT, received.data(), 1, MPI_INT, comm);
+      int s_off = 0, r_off = 0;
+      for (int r = 0; r < size; ++r)
         {
-          c[r] = count[r] * static_cast<int>(sizeof(T));
-          o[r] = off;
-          off += c[r];
+          sc[r] = count[r] * static_cast<int>(rec);
+          rc[r] = received[r] * static_cast<int>(rec);
+          so[r] = s_off;
+          ro[r] = r_off;
+          s_off += sc[r];
+          r_off += rc[r];
         }
+      std::vector<char> in(r_off);
+      MPI_Alltoallv(out.data(), sc.data(), so.data(), MPI_BYTE, in.data(), rc.data(), ro.data(),
+                    MPI_BYTE, comm);
+      return in;
     }
   } // namespace
 
@@ -176,48 +232,33 @@ namespace tsunamix::sph
     MPI_Comm_size(comm, &size);
     send = std::move(s);
     send.resize(size);
-    std::vector<int> sc(size), rc(size);
-    for (int r = 0; r < size; ++r)
-      sc[r] = static_cast<int>(send[r].size());
-    MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, comm);
-    recv.assign(size, {});
-    for (int r = 0; r < size; ++r)
-      recv[r].resize(rc[r]); // indices filled by append_ghosts
+    recv.assign(size, {}); // filled by append_ghosts
   }
 
   template <int dim>
   void Halo::append_ghosts(ParticleSet<dim> &P)
   {
-    const int         size    = static_cast<int>(send.size());
-    const std::size_t n_owned = P.size();
-    std::vector<int>  sc(size), rc(size);
-    std::size_t       n_send = 0, n_recv = 0;
+    const int                  size    = static_cast<int>(send.size());
+    const std::size_t          n_owned = P.size();
+    std::vector<std::uint32_t> order;
+    std::vector<int>           count(size);
     for (int r = 0; r < size; ++r)
       {
-        sc[r] = static_cast<int>(send[r].size());
-        rc[r] = static_cast<int>(recv[r].size());
-        n_send += sc[r];
-        n_recv += rc[r];
+        count[r] = static_cast<int>(send[r].size());
+        order.insert(order.end(), send[r].begin(), send[r].end());
       }
+    const std::size_t rec = record_size(P);
+    std::vector<int>  received;
+    const auto        in = exchange_records(pack(P, order), count, received, rec, comm);
+    unpack(P, in.data(), in.size() / rec, n_owned);
+    bytes_sent += static_cast<double>(order.size() * rec);
     std::size_t next = n_owned;
     for (int r = 0; r < size; ++r)
-      for (auto &i : recv[r])
-        i = static_cast<std::uint32_t>(next++);
-    P.for_each_field([&](auto &field) {
-      using T = typename std::remove_reference_t<decltype(field)>::value_type;
-      std::vector<T> out;
-      out.reserve(n_send);
-      for (int r = 0; r < size; ++r)
-        for (const auto i : send[r])
-          out.push_back(field[i]);
-      field.resize(n_owned + n_recv);
-      std::vector<int> bc, bo, rcb, rob;
-      byte_layout<T>(sc, bc, bo);
-      byte_layout<T>(rc, rcb, rob);
-      MPI_Alltoallv(out.data(), bc.data(), bo.data(), MPI_BYTE, field.data() + n_owned,
-                    rcb.data(), rob.data(), MPI_BYTE, comm);
-      bytes_sent += static_cast<double>(n_send * sizeof(T));
-    });
+      {
+        recv[r].resize(received[r]);
+        for (auto &i : recv[r])
+          i = static_cast<std::uint32_t>(next++);
+      }
   }
 
   void Halo::update(const std::vector<double *> &fields)
@@ -297,41 +338,21 @@ namespace tsunamix::sph
     int size = 1;
     MPI_Comm_size(comm, &size);
     const std::size_t n = P.size();
-    std::vector<int>  send_count(size, 0), recv_count(size, 0);
+    std::vector<int>  count(size, 0);
     for (std::size_t i = 0; i < n; ++i)
-      ++send_count[destination[i]];
-    MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, comm);
-    std::vector<int> send_offset(size + 1, 0), recv_offset(size + 1, 0);
-    for (int r = 0; r < size; ++r)
-      {
-        send_offset[r + 1] = send_offset[r] + send_count[r];
-        recv_offset[r + 1] = recv_offset[r] + recv_count[r];
-      }
+      ++count[destination[i]];
     // stable order by destination
+    std::vector<int> fill(size, 0);
+    for (int r = 1; r < size; ++r)
+      fill[r] = fill[r - 1] + count[r - 1];
     std::vector<std::uint32_t> order(n);
-    {
-      std::vector<int> fill(send_offset.begin(), send_offset.end() - 1);
-      for (std::size_t i = 0; i < n; ++i)
-        order[fill[destination[i]]++] = static_cast<std::uint32_t>(i);
-    }
-    const std::size_t n_new = recv_offset[size];
-    P.for_each_field([&](auto &field) {
-      using T = typename std::remove_reference_t<decltype(field)>::value_type;
-      std::vector<T> send(n), recv(n_new);
-      for (std::size_t k = 0; k < n; ++k)
-        send[k] = field[order[k]];
-      std::vector<int> sc(size), so(size), rc(size), ro(size);
-      for (int r = 0; r < size; ++r)
-        {
-          sc[r] = send_count[r] * static_cast<int>(sizeof(T));
-          so[r] = send_offset[r] * static_cast<int>(sizeof(T));
-          rc[r] = recv_count[r] * static_cast<int>(sizeof(T));
-          ro[r] = recv_offset[r] * static_cast<int>(sizeof(T));
-        }
-      MPI_Alltoallv(send.data(), sc.data(), so.data(), MPI_BYTE, recv.data(), rc.data(),
-                    ro.data(), MPI_BYTE, comm);
-      field.swap(recv);
-    });
+    for (std::size_t i = 0; i < n; ++i)
+      order[fill[destination[i]]++] = static_cast<std::uint32_t>(i);
+    const std::size_t rec = record_size(P);
+    std::vector<int>  received;
+    const auto        in = exchange_records(pack(P, order), count, received, rec, comm);
+    P.resize(0);
+    unpack(P, in.data(), in.size() / rec, 0);
   }
 
   double imbalance(const double local_work, MPI_Comm comm)

@@ -81,10 +81,10 @@ namespace tsunamix::sph
   {
   public:
     /// @p send[r]: local indices to send to rank r (r = own rank: empty).
-    /// Collective (counts are exchanged).
     void setup(std::vector<std::vector<std::uint32_t>> send, MPI_Comm comm);
 
-    /// Append the full state of the received particles to @p P. Collective.
+    /// Send the full state of the listed particles and append what arrives
+    /// to @p P (one MPI_Alltoallv of whole records). Collective.
     template <int dim>
     void append_ghosts(ParticleSet<dim> &P);
 
