@@ -1,8 +1,10 @@
 // SPH throughput benchmark: a 2D dry-bed dam break, particle-steps/s and
 // particle-neighbour interactions/s, one force evaluation per step.
-//   build/bench_sph --benchmark_counters_tabular=true
-// Threads: OMP_NUM_THREADS (default every core).
+//   build/bench/bench_sph --benchmark_counters_tabular=true
+// Threads: OMP_NUM_THREADS (default every core). One MPI rank (the MPI
+// scaling benchmark is bench/sph_scaling.py).
 #include <benchmark/benchmark.h>
+#include <mpi.h>
 
 #include "sph/dam_break_geometry.h"
 #include "sph/sph_system.h"
@@ -20,7 +22,7 @@ static void BM_DamBreak2D(benchmark::State &state)
   SphParameters sph;
   sph.particle_spacing = dx;
   sph.speed_of_sound   = 30;
-  sph::SphSystem<2> system(sph, dx);
+  sph::SphSystem<2> system(sph, dx, MPI_COMM_SELF);
   const sph::TaitEOS eos(sph.reference_density, sph.speed_of_sound);
   auto G = sph::make_dam_break_geometry<2>(db, sph, eos);
   const auto n_fluid = G.particles.count(sph::fluid);
@@ -44,4 +46,12 @@ static void BM_DamBreak2D(benchmark::State &state)
 // (particles over d0, reservoir length in cm): ~21 000 and ~101 000 fluid particles
 BENCHMARK(BM_DamBreak2D)->Args({80, 131})->Args({160, 158})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-BENCHMARK_MAIN();
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  MPI_Finalize();
+  return 0;
+}

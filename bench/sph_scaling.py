@@ -12,7 +12,8 @@ imbalance: a coarse dam break run to the end (the water pours into the
 
 Every figure comes from the runs' summary.json. Results: a JSON file and a
 Markdown table on stdout. Usage:
-    bench/sph_scaling.py [--build build] [--out bench/results] [--quick]
+    bench/sph_scaling.py [--build build] [--out bench/results] [--quick] [--repeat N]
+                         [--only strong|weak|imbalance]...
 """
 import argparse, json, os, platform, subprocess, sys, tempfile, time
 
@@ -21,6 +22,9 @@ ap.add_argument("--build", default="build")
 ap.add_argument("--out", default="bench/results")
 ap.add_argument("--quick", action="store_true", help="smaller runs (a smoke test)")
 ap.add_argument("--only", choices=["strong", "weak", "imbalance"], action="append")
+ap.add_argument("--repeat", type=int, default=1,
+                help="strong: run the (1 rank, 2 ranks, 2 threads) triple this many times, "
+                     "interleaved, and report the median speed-up (the machine's speed drifts)")
 a = ap.parse_args()
 exe = os.path.abspath(os.path.join(a.build, "tsunamix"))
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
@@ -77,13 +81,22 @@ res = {"machine": {"host": platform.node(), "cpus": os.cpu_count(),
        "command": " ".join(sys.argv), "strong": [], "weak": [], "imbalance": None}
 only = a.only or ["strong", "weak", "imbalance"]
 if "strong" in only:
-    L, dx, end = (1.6, 0.005, 0.01) if a.quick else (6.25, 0.005, 0.05)
-    for np_, th in [(1, 1), (2, 1), (1, 2)]:
-        res["strong"].append(run("strong_np%d_t%d" % (np_, th), np_, th, case(L, dx, end)))
-    t1 = res["strong"][0]["loop_seconds"]
-    for r in res["strong"]:
-        r["speedup"] = t1 / r["loop_seconds"]
-        r["efficiency"] = r["speedup"] / (r["ranks"] * r["threads"])
+    L, dx, end = (1.6, 0.005, 0.01) if a.quick else (6.25, 0.005, 0.05 if a.repeat == 1 else 0.02)
+    for k in range(a.repeat):
+        triple = [run("strong_np%d_t%d_%d" % (np_, th, k), np_, th, case(L, dx, end))
+                  for np_, th in [(1, 1), (2, 1), (1, 2)]]
+        t1 = triple[0]["loop_seconds"]
+        for r in triple:
+            r["speedup"] = t1 / r["loop_seconds"]
+            r["efficiency"] = r["speedup"] / (r["ranks"] * r["threads"])
+        res["strong"] += triple
+    if a.repeat > 1:
+        med = lambda v: sorted(v)[len(v) // 2]
+        res["strong_median_speedup"] = {
+            "2_ranks": med([r["speedup"] for r in res["strong"] if r["ranks"] == 2]),
+            "2_threads": med([r["speedup"] for r in res["strong"] if r["threads"] == 2]),
+            "2_ranks_all": [r["speedup"] for r in res["strong"] if r["ranks"] == 2],
+            "2_threads_all": [r["speedup"] for r in res["strong"] if r["threads"] == 2]}
 if "weak" in only:
     L1, dx, end = (0.8, 0.01, 0.05) if a.quick else (1.6, 0.005, 0.02)
     for np_ in [1, 2, 4]:
@@ -108,4 +121,10 @@ for r in res["strong"] + res["weak"] + ([res["imbalance"]] if res["imbalance"] e
         "%.0f %%" % (100 * r["efficiency"]) if "efficiency" in r else "",
         r["halo_bytes_per_step_per_rank"], r["stage_seconds_max"]["exchange"],
         r["load_imbalance_max"]))
+if "strong_median_speedup" in res:
+    print("\nmedian speed-up over %d interleaved repeats: 2 ranks %.2f %s, 2 threads %.2f %s" % (
+        a.repeat, res["strong_median_speedup"]["2_ranks"],
+        ["%.2f" % v for v in res["strong_median_speedup"]["2_ranks_all"]],
+        res["strong_median_speedup"]["2_threads"],
+        ["%.2f" % v for v in res["strong_median_speedup"]["2_threads_all"]]))
 print("\nwrote", path)
