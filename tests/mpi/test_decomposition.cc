@@ -9,23 +9,14 @@
 #include <set>
 
 #include "sph/decomposition.h"
+#include "world.h"
 
 using namespace tsunamix::sph;
 
 namespace
 {
-  int rank()
-  {
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-  }
-  int n_ranks()
-  {
-    int s = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &s);
-    return s;
-  }
+  int rank() { return tsunamix::testing::world_rank(); }
+  int n_ranks() { return tsunamix::testing::world_size(); }
 
   /// A dam-break-like cloud: a dense reservoir block, a thin layer downstream,
   /// all created on rank 0 (the worst start: everything on one rank).

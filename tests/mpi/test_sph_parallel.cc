@@ -17,18 +17,14 @@
 #include "common/run_parameters.h"
 #include "sph/dam_break_geometry.h"
 #include "sph/sph_system.h"
+#include "world.h"
 
 using namespace tsunamix;
 using namespace tsunamix::sph;
 
 namespace
 {
-  int world_rank()
-  {
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-  }
+  using tsunamix::testing::world_rank;
 
   /// Owned particles of all ranks on rank 0: id -> (x, z, vx, vz, rho).
   std::map<std::uint64_t, std::array<double, 5>> gather_state(const SphSystem<2> &S)

@@ -1,0 +1,20 @@
+#pragma once
+/// @file world.h  Rank and size of MPI_COMM_WORLD for the MPI tests.
+#include <mpi.h>
+
+namespace tsunamix::testing
+{
+  inline int world_rank()
+  {
+    int r = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &r);
+    return r;
+  }
+
+  inline int world_size()
+  {
+    int s = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &s);
+    return s;
+  }
+} // namespace tsunamix::testing
