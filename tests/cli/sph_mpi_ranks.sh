@@ -79,7 +79,7 @@ for pair in "2 2" "2 3" "3 1"; do
 done
 
 # SIGKILL on 2 ranks once a periodic checkpoint exists, resume on 2
-mpi 2 run tiny.prm -o killed -s "Output/Checkpoint interval=0.2" > killed.log 2>&1 &
+mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" run tiny.prm -o killed -s "Output/Checkpoint interval=0.2" > killed.log 2>&1 &
 pid=$!
 for i in $(seq 1 150); do
   sleep 0.1
@@ -89,6 +89,24 @@ kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
 pkill -9 -f "tsunamix run tiny.prm -o killed" 2>/dev/null
 mpi 2 run --resume killed/checkpoint > killed_resume.log 2>&1 || fail "resume after SIGKILL exit $?"
 for f in $files; do cmp -s "np1/$f" "killed/$f" || fail "after SIGKILL + resume $f differs"; done
+
+# SIGTERM to mpirun: forwarded, every rank joins the checkpoint, log says so;
+# the run then resumes (here on 3 ranks) and carries on from where it stopped
+mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" run tiny.prm -o term -s "End time=30" > term.log 2>&1 &
+pid=$!   # mpirun itself (a shell function in the background would not forward the signal)
+for i in $(seq 1 150); do
+  sleep 0.1
+  grep -q "t = [1-9]\." term.log 2>/dev/null && break
+done
+kill -TERM $pid; wait $pid
+grep -q "interrupted at t = " term/log.txt || fail "SIGTERM: no 'interrupted' line in log.txt"
+t_stop=$(sed -n 's/.*interrupted at t = \([0-9.]*\) s.*/\1/p' term/log.txt | tail -1)
+rows=$(wc -l < term/gauges.csv)
+if [ -n "$t_stop" ]; then
+  t_end=$(/usr/bin/python3 -c "print($t_stop + 0.2)")
+  mpi 3 run --resume term/checkpoint -s "End time=$t_end" > term_resume.log 2>&1 || fail "resume after SIGTERM exit $?"
+  [ $(wc -l < term/gauges.csv) -gt "$rows" ] || fail "resume after SIGTERM wrote no rows"
+fi
 
 # numerical failure on 2 ranks: exit 3, checkpoint kept
 mpi 2 run tiny.prm -o failed -s "SPH/Gravity=1000" > failed.log 2>&1; rc=$?
