@@ -8,7 +8,10 @@
 #    checkpoint exits 2 with a message.
 set -u
 exe=$(readlink -f "$1"); src=$(readlink -f "$2")
-w=$(mktemp -d); [ -n "${KEEP:-}" ] || trap "rm -rf $w" EXIT; echo "work dir $w"
+w=$(mktemp -d); echo "work dir $w"
+# on exit: stop any background run left behind, then remove the work dir
+cleanup() { local j; for j in $(jobs -p); do kill -9 "$j" 2>/dev/null; done; [ -n "${KEEP:-}" ] || rm -rf "$w"; }
+trap cleanup EXIT
 cd "$w"
 fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
