@@ -11,6 +11,7 @@
 #include "common/binary_io.h"
 #include "common/errors.h"
 #include "sph/dam_break_geometry.h"
+#include "sph/exact_sum.h"
 #include "sph/particle_output.h"
 #include "sph/sph_system.h"
 
@@ -42,10 +43,11 @@ namespace tsunamix::sph
       system.outflow_x = G.outflow_x;
       n_fluid_initial  = G.particles.count(fluid);
       n_wall           = G.particles.count(wall);
-      initial_mass     = 0;
+      ExactSum m0; // the same exact sum as the fluid and outflow masses
       for (std::size_t i = 0; i < G.particles.size(); ++i)
         if (G.particles.kind[i] == fluid)
-          initial_mass += G.particles.mass[i];
+          m0.add(G.particles.mass[i]);
+      initial_mass = m0.value();
       system.initialise(std::move(G.particles));
     }
 
@@ -269,14 +271,8 @@ namespace tsunamix::sph
     {
       MassBalance m;
       m.initial = initial_mass;
-      const auto &P = system.particles();
-      double      s = 0;
-      for (std::size_t i = 0; i < system.n_owned(); ++i)
-        if (P.kind[i] == fluid)
-          s += P.mass[i];
-      MPI_Allreduce(MPI_IN_PLACE, &s, 1, MPI_DOUBLE, MPI_SUM, system.communicator());
-      m.current = s;
-      m.outflow = system.outflow_mass;
+      m.current = system.fluid_mass();
+      m.outflow = system.outflow_mass();
       return m;
     }
 

@@ -566,14 +566,12 @@ namespace tsunamix::sph
     // global maxima for the time step (exact: the same on any rank count)
     // and global sums of the counters and of the outflow
     double maxima[4] = {vmax, amax, numax, double(bad)};
-    double sums[3]   = {double(n_int), double(n_upd), outflow_pending};
+    double sums[2]   = {double(n_int), double(n_upd)};
     {
       Timer t{times.exchange};
       MPI_Allreduce(MPI_IN_PLACE, maxima, 4, MPI_DOUBLE, MPI_MAX, comm);
-      MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm);
+      MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, comm);
     }
-    outflow_pending = 0;
-    outflow_mass += sums[2];
     v_max  = std::sqrt(maxima[0]);
     a_max  = std::sqrt(maxima[1]);
     nu_max = maxima[2];
@@ -586,30 +584,45 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::drift(const double dt, const std::array<std::vector<double>, dim> &vel)
   {
-    const std::size_t n       = owned;
-    double            gone_m  = 0;
-    int               out     = 0;
-#pragma omp parallel for schedule(static) reduction(+ : gone_m) reduction(| : out)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        if (P.kind[i] != fluid)
-          continue;
-        bool outside = false;
-        for (int d = 0; d < dim; ++d)
-          {
-            P.x[d][i] += dt * vel[d][i];
-            outside |= !(P.x[d][i] >= box_low[d] && P.x[d][i] <= box_high[d]);
-          }
-        if (P.x[0][i] > outflow_x)
-          {
-            P.kind[i] = gone;
-            gone_m += P.mass[i];
-          }
-        else if (outside)
-          out = 1;
-      }
-    outflow_pending += gone_m;
+    const std::size_t     n   = owned;
+    int                   out = 0;
+    std::vector<ExactSum> left(omp_get_max_threads());
+#pragma omp parallel reduction(| : out)
+    {
+      ExactSum &mine = left[omp_get_thread_num()];
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          if (P.kind[i] != fluid)
+            continue;
+          bool outside = false;
+          for (int d = 0; d < dim; ++d)
+            {
+              P.x[d][i] += dt * vel[d][i];
+              outside |= !(P.x[d][i] >= box_low[d] && P.x[d][i] <= box_high[d]);
+            }
+          if (P.x[0][i] > outflow_x)
+            {
+              P.kind[i] = gone;
+              mine.add(P.mass[i]);
+            }
+          else if (outside)
+            out = 1;
+        }
+    }
+    for (const auto &l : left)
+      outflow += l;
     escaped |= out; // acted on (on every rank) at the next evaluation
+  }
+
+  template <int dim>
+  double SphSystem<dim>::fluid_mass() const
+  {
+    ExactSum s;
+    for (std::size_t i = 0; i < owned; ++i)
+      if (P.kind[i] == fluid)
+        s.add(P.mass[i]);
+    return s.global(comm).value();
   }
 
   template <int dim>
@@ -694,7 +707,7 @@ namespace tsunamix::sph
   void SphSystem<dim>::save(std::ostream &o) const
   {
     using namespace binary;
-    put(o, outflow_mass);
+    put(o, outflow.global(comm).v);
     put(o, interactions);
     put(o, particle_updates);
     put(o, last_fluid_count);
@@ -731,7 +744,7 @@ namespace tsunamix::sph
   void SphSystem<dim>::load(std::istream &in)
   {
     using namespace binary;
-    get(in, outflow_mass);
+    get(in, outflow.v);
     get(in, interactions);
     get(in, particle_updates);
     get(in, last_fluid_count);
@@ -753,7 +766,7 @@ namespace tsunamix::sph
     if (!ok)
       throw InputError("checkpoint: inconsistent particle arrays");
     if (rank != 0)
-      times = StageTimes{};
+      times = StageTimes{}, outflow = ExactSum{}; // the global outflow stays on rank 0
     // the lists come out as at the last build, so the run goes on bit for bit
     initialise(std::move(all), true);
     list.set_builds(builds);

@@ -40,6 +40,7 @@
 #include "common/run_parameters.h"
 #include "sph/decomposition.h"
 #include "sph/eos.h"
+#include "sph/exact_sum.h"
 #include "sph/kernel.h"
 #include "sph/neighbour_list.h"
 #include "sph/particles.h"
@@ -96,7 +97,10 @@ namespace tsunamix::sph
     /// Fluid particles outside this box are "escaping" -> NumericalFailure.
     Vec<dim> box_low, box_high;
 
-    double outflow_mass = 0;             ///< kg (2D: kg/m) that left through outflow_x, all ranks
+    /// kg (2D: kg/m) that left through outflow_x, all ranks (exact sum). Collective.
+    double outflow_mass() const { return outflow.global(comm).value(); }
+    /// Fluid mass of all ranks (exact sum, see exact_sum.h). Collective.
+    double fluid_mass() const;
     unsigned long long interactions = 0; ///< pairs within 2 l evaluated, total over ranks
     unsigned long long particle_updates = 0;
     StageTimes times; ///< this rank's
@@ -166,7 +170,7 @@ namespace tsunamix::sph
     bool                           timed              = false;
     double                         compute_mark       = 0;
     double                         measured_imbalance = 1.0;
-    double                         outflow_pending = 0;
+    ExactSum                       outflow; ///< this rank's share of the outflow
 
     double v_max = 0, a_max = 0, nu_max = 0;
     std::vector<double> nu_next;

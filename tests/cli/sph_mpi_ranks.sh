@@ -60,6 +60,12 @@ assert abs(m["final"] + m["outflow"] - m["initial"]) < 1e-12 * m["initial"], m
 print("np3: load imbalance max %.3f mean %.3f, %d repartitions, halo %.0f B/step" % (
     li["max"], li["mean"], li["repartitions"], st["halo"]["bytes_per_step"]))
 PY
+/usr/bin/python3 - np1/summary.json np2/summary.json np3/summary.json <<'PY' || fail "mass not identical across rank counts"
+import json, sys
+m = [json.load(open(f))["mass"] for f in sys.argv[1:]]
+assert m[0] == m[1] == m[2], m
+assert abs(m[0]["relative_imbalance"]) <= 2.3e-16, m[0]
+PY
 grep -q "load_imbalance:" np3/log.txt || fail "log.txt lacks the load imbalance"
 grep -q "MPI ranks 3" np3/log.txt || fail "log.txt lacks the rank count"
 /usr/bin/python3 "$src/tests/tools/check_xdmf.py" np3/fields/particles.xmf || fail "np3 xdmf"
