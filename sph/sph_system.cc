@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "common/errors.h"
 
@@ -32,6 +33,7 @@ namespace tsunamix::sph
     , comm(c)
   {
     imbalance_threshold = parameters.imbalance_threshold;
+    dt_cap              = parameters.cfl_number * W.l / parameters.speed_of_sound;
     box_low.fill(-std::numeric_limits<double>::infinity());
     box_high.fill(std::numeric_limits<double>::infinity());
     MPI_Comm_rank(comm, &rank);
@@ -55,7 +57,12 @@ namespace tsunamix::sph
     list.offsets.clear();
     rebuild(at_build_positions);
     if (!at_build_positions)
-      evaluate();
+      {
+        // the first step's drift starts from v
+        next_motion = {true, false, 0.0,
+                       prm.integrator == TimeIntegrator::symplectic_euler ? 1.0 : 0.5};
+        evaluate();
+      }
   }
 
   template <int dim>
@@ -299,21 +306,45 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::rebuild_if_needed()
   {
-    int flags[2];
-    {
-      Timer t{times.neighbour_search};
-      flags[0] = list.offsets.size() != owned + 1 || list.moved_beyond(P, owned, skin);
-      flags[1] = escaped;
-    }
-    {
-      Timer t{times.exchange};
-      MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, comm);
-    }
-    if (flags[1])
-      throw NumericalFailure("SPH: fluid particles escaped the domain (through a wall or "
-                             "beyond the walls' extent)");
-    if (flags[0])
-      rebuild(false);
+    bool need = rebuild_next || list.offsets.size() != owned + 1;
+    if (collective_check)
+      {
+        // the last step was longer than the bound assumed: ask every rank
+        int flags[2];
+        {
+          Timer t{times.neighbour_search};
+          flags[0] = need || list.moved_beyond(P, owned, skin);
+          flags[1] = escaped;
+        }
+        {
+          Timer t{times.exchange};
+          MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, comm);
+        }
+        if (flags[1])
+          throw NumericalFailure("SPH: fluid particles escaped the domain (through a wall or "
+                                 "beyond the walls' extent)");
+        need = flags[0];
+      }
+    else if (!need)
+      {
+        Timer t{times.neighbour_search};
+        if (list.moved_beyond(P, owned, skin))
+          throw std::logic_error("SPH: a particle moved beyond the pair-list skin although "
+                                 "the displacement bound said it could not (a bug)");
+      }
+    if (need)
+      {
+        // an escaped particle must not reach the cell grid: check first
+        int e = escaped;
+        {
+          Timer t{times.exchange};
+          MPI_Allreduce(MPI_IN_PLACE, &e, 1, MPI_INT, MPI_MAX, comm);
+        }
+        if (e)
+          throw NumericalFailure("SPH: fluid particles escaped the domain (through a wall or "
+                                 "beyond the walls' extent)");
+        rebuild(false);
+      }
     else
       exchange_ghosts();
   }
@@ -465,10 +496,13 @@ namespace tsunamix::sph
     const double *const FL  = is_fluid.data();
     const std::uint32_t *const NB = list.neighbours.data();
 
-    double             vmax = 0, amax = 0, numax = 0;
+    double             vmax = 0, amax = 0, numax = 0, reach = 0;
     unsigned long long n_int = 0, n_upd = 0;
+    const NextMotion   nm    = next_motion;
+    const double       dtc   = dt_cap;
+    const auto        &VB    = nm.from_half ? P.v_half : P.v;
     int                bad   = 0;
-#pragma omp parallel for schedule(static) reduction(max : vmax, amax, numax) \
+#pragma omp parallel for schedule(static) reduction(max : vmax, amax, numax, reach) \
   reduction(+ : n_int, n_upd) reduction(| : bad)
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -554,6 +588,21 @@ namespace tsunamix::sph
         const double nu_les = cs_l2 * std::sqrt(2.0 * ss);
         nu_next[i]          = nu_les;
         const double a2 = ax * ax + ay * ay + az * az;
+        // how far from its build position this particle can be after the next drift
+        {
+          double d2 = 0, vn2 = 0;
+          const double acc[3] = {ax, dim == 3 ? ay : az, az};
+          for (int d = 0; d < dim; ++d)
+            {
+              const double dd = P.x[d][i] - P.x_build[d][i];
+              const double vn = VB[d][i] + nm.h * acc[d];
+              d2 += dd * dd;
+              vn2 += vn * vn;
+            }
+          const double r = std::sqrt(d2) +
+                           (nm.moves ? dtc * (std::sqrt(vn2) + nm.c * dtc * std::sqrt(a2)) : 0.0);
+          reach = std::max(reach, r);
+        }
         vmax            = std::max(vmax, vxi * vxi + vyi * vyi + vzi * vzi);
         amax            = std::max(amax, a2);
         numax           = std::max(numax, nu_k + nu_les);
@@ -565,11 +614,11 @@ namespace tsunamix::sph
     times.fluid += omp_get_wtime() - t_start;
     // global maxima for the time step (exact: the same on any rank count)
     // and global sums of the counters and of the outflow
-    double maxima[4] = {vmax, amax, numax, double(bad)};
+    double maxima[6] = {vmax, amax, numax, double(bad), reach, double(escaped)};
     double sums[2]   = {double(n_int), double(n_upd)};
     {
       Timer t{times.exchange};
-      MPI_Allreduce(MPI_IN_PLACE, maxima, 4, MPI_DOUBLE, MPI_MAX, comm);
+      MPI_Allreduce(MPI_IN_PLACE, maxima, 6, MPI_DOUBLE, MPI_MAX, comm);
       MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, comm);
     }
     v_max  = std::sqrt(maxima[0]);
@@ -577,6 +626,10 @@ namespace tsunamix::sph
     nu_max = maxima[2];
     interactions += static_cast<unsigned long long>(sums[0]);
     last_fluid_count = static_cast<unsigned long long>(sums[1]);
+    rebuild_next = !(maxima[4] <= 0.5 * skin); // NaN: rebuild (and fail below)
+    if (maxima[5] > 0)
+      throw NumericalFailure("SPH: fluid particles escaped the domain (through a wall or "
+                             "beyond the walls' extent)");
     if (maxima[3] > 0)
       throw NumericalFailure("SPH: non-finite acceleration or density rate (NaN/Inf)");
   }
@@ -629,6 +682,8 @@ namespace tsunamix::sph
   void SphSystem<dim>::step(const double dt)
   {
     const std::size_t n = owned;
+    // the last evaluation bounded this drift assuming dt <= dt_cap
+    collective_check = dt > dt_cap * (1.0 + 1e-12);
     if (prm.integrator == TimeIntegrator::symplectic_euler)
       {
         {
@@ -645,6 +700,7 @@ namespace tsunamix::sph
         // (v, rho) pair a forward-Euler system, unstable at any step (measured:
         // a tank at rest reaches |v| ~ 6 m/s in 1 s). So this scheme costs a
         // second pair pass per step.
+        next_motion = {false, false, 0.0, 0.0}; // no drift before the second evaluation
         evaluate();
         {
           Timer        t{times.integrate};
@@ -654,6 +710,7 @@ namespace tsunamix::sph
             if (P.kind[i] == fluid)
               P.rho[i] += dt * P.drho[i];
         }
+        next_motion = {true, false, 0.0, 1.0}; // next step: x += dt (v + dt a)
         evaluate();
       }
     else
@@ -677,6 +734,7 @@ namespace tsunamix::sph
               }
           drift(dt, P.v_half);
         }
+        next_motion = {true, true, 0.5 * dt, 0.5}; // v after the second kick, then kick + drift
         evaluate();
         {
           Timer        t{times.integrate};
@@ -715,6 +773,7 @@ namespace tsunamix::sph
     put(o, a_max);
     put(o, nu_max);
     put(o, times);
+    put(o, rebuild_next);
     put(o, list.n_builds());
     put(o, repartitions);
     put(o, migrated);
@@ -752,6 +811,7 @@ namespace tsunamix::sph
     get(in, a_max);
     get(in, nu_max);
     get(in, times);
+    get(in, rebuild_next);
     unsigned builds = 0;
     get(in, builds);
     get(in, repartitions);

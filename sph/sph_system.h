@@ -166,6 +166,19 @@ namespace tsunamix::sph
     std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> boxes;
     Halo                           halo, wall_halo;
     int                            escaped = 0;
+    // Rebuild decision without a collective of its own: every fluid pass
+    // bounds how far each particle can be from its build position after the
+    // next drift (time step <= dt_cap = CFL l / c0) and the global max of that
+    // bound travels in the pass's one reduction (rebuild_next).
+    int    rebuild_next     = 0;
+    bool   collective_check = false; ///< a step longer than dt_cap: check after the drift
+    double dt_cap           = 0;
+    struct NextMotion
+    {
+      bool   moves = false; ///< do the particles drift before the next evaluation?
+      bool   from_half = false; ///< base velocity v_half (leapfrog) or v
+      double h = 0, c = 0;  ///< v_next = base + h a; bound = dt_cap (|v_next| + c dt_cap |a|)
+    } next_motion;
     std::vector<double>            speed;
     bool                           timed              = false;
     double                         compute_mark       = 0;
