@@ -13,6 +13,42 @@ namespace tsunamix::sph
 {
   namespace
   {
+    /// MPI reduction of a block of 8 doubles (one element of block8()):
+    /// the first 6 by max, the last 2 by sum.
+    void max6_sum2_function(void *in, void *inout, int *len, MPI_Datatype *)
+    {
+      const double *a = static_cast<const double *>(in);
+      double       *b = static_cast<double *>(inout);
+      for (int k = 0; k < 8 * *len; k += 8)
+        {
+          for (int j = 0; j < 6; ++j)
+            b[k + j] = std::max(a[k + j], b[k + j]);
+          for (int j = 6; j < 8; ++j)
+            b[k + j] += a[k + j];
+        }
+    }
+
+    MPI_Op max6_sum2()
+    {
+      static MPI_Op op = [] {
+        MPI_Op o;
+        MPI_Op_create(max6_sum2_function, 1, &o);
+        return o;
+      }();
+      return op;
+    }
+
+    MPI_Datatype block8()
+    {
+      static MPI_Datatype type = [] {
+        MPI_Datatype t;
+        MPI_Type_contiguous(8, MPI_DOUBLE, &t);
+        MPI_Type_commit(&t);
+        return t;
+      }();
+      return type;
+    }
+
     struct Timer
     {
       double &target;
@@ -614,13 +650,14 @@ namespace tsunamix::sph
     times.fluid += omp_get_wtime() - t_start;
     // global maxima for the time step (exact: the same on any rank count)
     // and global sums of the counters and of the outflow
-    double maxima[6] = {vmax, amax, numax, double(bad), reach, double(escaped)};
-    double sums[2]   = {double(n_int), double(n_upd)};
+    // one reduction: entries [0, 6) by max, [6, 8) by sum
+    double all[8] = {vmax, amax, numax, double(bad), reach, double(escaped), double(n_int),
+                     double(n_upd)};
     {
       Timer t{times.exchange};
-      MPI_Allreduce(MPI_IN_PLACE, maxima, 6, MPI_DOUBLE, MPI_MAX, comm);
-      MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, comm);
+      MPI_Allreduce(MPI_IN_PLACE, all, 1, block8(), max6_sum2(), comm);
     }
+    const double *maxima = all, *sums = all + 6;
     v_max  = std::sqrt(maxima[0]);
     a_max  = std::sqrt(maxima[1]);
     nu_max = maxima[2];
