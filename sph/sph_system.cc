@@ -264,8 +264,7 @@ namespace tsunamix::sph
     const double mine[2] = {local_work(), compute_seconds() - compute_mark};
     std::vector<double> all(2 * size);
     MPI_Allgather(mine, 2, MPI_DOUBLE, all.data(), 2, MPI_DOUBLE, comm);
-    double t_max = 0, t_sum = 0, s_sum = 0;
-    std::vector<double> s(size);
+    double t_max = 0, t_sum = 0;
     for (int r = 0; r < size; ++r)
       {
         t_max = std::max(t_max, all[2 * r + 1]);
@@ -273,11 +272,36 @@ namespace tsunamix::sph
       }
     if (t_sum / size < 0.02) // too short to time
       return;
-    for (int r = 0; r < size; ++r)
-      s_sum += s[r] = all[2 * r] / std::max(all[2 * r + 1], 1e-9);
     measured_imbalance = t_max / (t_sum / size);
+    // new speeds of the ranks that did measurable work, scaled so that their
+    // mean equals the mean of their old speeds; a rank with (almost) no work
+    // keeps its old speed, so it can never be starved of particles for good
+    std::vector<double> fresh(size, -1.0);
+    double              s_new = 0, s_old = 0;
+    int                 n_valid = 0;
     for (int r = 0; r < size; ++r)
-      speed[r] = timed ? 0.5 * speed[r] + 0.5 * s[r] * size / s_sum : s[r] * size / s_sum;
+      if (all[2 * r] > 0 && all[2 * r + 1] > 1e-3)
+        {
+          fresh[r] = all[2 * r] / all[2 * r + 1];
+          s_new += fresh[r];
+          s_old += speed[r];
+          ++n_valid;
+        }
+    if (n_valid < 2)
+      return;
+    double mean = 0;
+    for (int r = 0; r < size; ++r)
+      {
+        if (fresh[r] > 0)
+          {
+            const double f = fresh[r] * s_old / s_new;
+            speed[r]       = timed ? 0.5 * speed[r] + 0.5 * f : f;
+          }
+        speed[r] = std::clamp(speed[r], 0.2, 5.0);
+        mean += speed[r] / size;
+      }
+    for (auto &v : speed)
+      v /= mean;
     timed = true;
   }
 
