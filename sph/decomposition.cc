@@ -198,17 +198,39 @@ namespace tsunamix::sph
       });
     }
 
-    /// One MPI_Alltoallv of whole particle records: @p count[r] records of
-    /// @p out go to rank r; returns the received records and their counts.
+    /// Whole particle records: @p count[r] records of @p out go to rank r;
+    /// returns the received records (in source-rank order) and their counts.
+    /// With @p neighbours (non-null) only those ranks may send or receive
+    /// (point-to-point, O(neighbours)); else one MPI_Alltoall(v) (O(P)).
     std::vector<char> exchange_records(const std::vector<char> &out, const std::vector<int> &count,
                                        std::vector<int> &received, const std::size_t rec,
-                                       MPI_Comm comm)
+                                       MPI_Comm comm, const std::vector<int> *neighbours)
     {
-      const int        size = static_cast<int>(count.size());
-      std::vector<int> sc(size), so(size), rc(size), ro(size);
+      const int size = static_cast<int>(count.size());
       received.assign(size, 0);
-      MPI_Alltoall(count.data(), 1, MPI_INT, received.data(), 1, MPI_INT, comm);
+      std::vector<int> so(size), ro(size);
+      int me = 0;
+      MPI_Comm_rank(comm, &me);
+      if (neighbours)
+        {
+          received[me] = count[me]; // what stays here
+          std::vector<MPI_Request> req;
+          for (const int r : *neighbours)
+            {
+              req.emplace_back();
+              MPI_Irecv(&received[r], 1, MPI_INT, r, 78, comm, &req.back());
+            }
+          for (const int r : *neighbours)
+            {
+              req.emplace_back();
+              MPI_Isend(&count[r], 1, MPI_INT, r, 78, comm, &req.back());
+            }
+          MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
+        }
+      else
+        MPI_Alltoall(count.data(), 1, MPI_INT, received.data(), 1, MPI_INT, comm);
       int s_off = 0, r_off = 0;
+      std::vector<int> sc(size), rc(size);
       for (int r = 0; r < size; ++r)
         {
           sc[r] = count[r] * static_cast<int>(rec);
@@ -219,15 +241,40 @@ namespace tsunamix::sph
           r_off += rc[r];
         }
       std::vector<char> in(r_off);
-      MPI_Alltoallv(out.data(), sc.data(), so.data(), MPI_BYTE, in.data(), rc.data(), ro.data(),
-                    MPI_BYTE, comm);
+      if (neighbours)
+        {
+          if (sc[me] > 0)
+            std::memcpy(in.data() + ro[me], out.data() + so[me], sc[me]);
+          std::vector<MPI_Request> req;
+          for (const int r : *neighbours)
+            if (rc[r] > 0)
+              {
+                req.emplace_back();
+                MPI_Irecv(in.data() + ro[r], rc[r], MPI_BYTE, r, 79, comm, &req.back());
+              }
+          for (const int r : *neighbours)
+            if (sc[r] > 0)
+              {
+                req.emplace_back();
+                MPI_Isend(out.data() + so[r], sc[r], MPI_BYTE, r, 79, comm, &req.back());
+              }
+          MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
+        }
+      else
+        MPI_Alltoallv(out.data(), sc.data(), so.data(), MPI_BYTE, in.data(), rc.data(),
+                      ro.data(), MPI_BYTE, comm);
       return in;
     }
   } // namespace
 
-  void Halo::setup(std::vector<std::vector<std::uint32_t>> s, MPI_Comm c)
+  void Halo::setup(std::vector<std::vector<std::uint32_t>> s, MPI_Comm c,
+                   const std::vector<int> *neighbour_ranks)
   {
-    comm = c;
+    comm   = c;
+    sparse = neighbour_ranks != nullptr;
+    neighbours.clear();
+    if (sparse)
+      neighbours = *neighbour_ranks;
     int size = 1;
     MPI_Comm_size(comm, &size);
     send = std::move(s);
@@ -249,7 +296,8 @@ namespace tsunamix::sph
       }
     const std::size_t rec = record_size(P);
     std::vector<int>  received;
-    const auto        in = exchange_records(pack(P, order), count, received, rec, comm);
+    const auto        in = exchange_records(pack(P, order), count, received, rec, comm,
+                                                sparse ? &neighbours : nullptr);
     unpack(P, in.data(), in.size() / rec, n_owned);
     bytes_sent += static_cast<double>(order.size() * rec);
     std::size_t next = n_owned;
@@ -333,7 +381,8 @@ namespace tsunamix::sph
   template void Halo::append_ghosts<3>(ParticleSet<3> &);
 
   template <int dim>
-  void migrate(ParticleSet<dim> &P, const std::vector<int> &destination, MPI_Comm comm)
+  void migrate(ParticleSet<dim> &P, const std::vector<int> &destination, MPI_Comm comm,
+               const std::vector<int> *neighbours)
   {
     int size = 1;
     MPI_Comm_size(comm, &size);
@@ -350,7 +399,7 @@ namespace tsunamix::sph
       order[fill[destination[i]]++] = static_cast<std::uint32_t>(i);
     const std::size_t rec = record_size(P);
     std::vector<int>  received;
-    const auto        in = exchange_records(pack(P, order), count, received, rec, comm);
+    const auto        in = exchange_records(pack(P, order), count, received, rec, comm, neighbours);
     P.resize(0);
     unpack(P, in.data(), in.size() / rec, 0);
   }
@@ -365,6 +414,8 @@ namespace tsunamix::sph
     return sum > 0 ? max / (sum / size) : 1.0;
   }
 
-  template void migrate<2>(ParticleSet<2> &, const std::vector<int> &, MPI_Comm);
-  template void migrate<3>(ParticleSet<3> &, const std::vector<int> &, MPI_Comm);
+  template void migrate<2>(ParticleSet<2> &, const std::vector<int> &, MPI_Comm,
+                           const std::vector<int> *);
+  template void migrate<3>(ParticleSet<3> &, const std::vector<int> &, MPI_Comm,
+                           const std::vector<int> *);
 } // namespace tsunamix::sph

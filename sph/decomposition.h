@@ -66,9 +66,12 @@ namespace tsunamix::sph
   };
 
   /// Send every particle i to rank @p destination[i]; the particles that
-  /// arrive are ordered by source rank, then by their order there. Collective.
+  /// arrive are ordered by source rank, then by their order there. Collective;
+  /// with @p neighbours, every destination must be one of them (and the
+  /// relation symmetric): point-to-point with those ranks only.
   template <int dim>
-  void migrate(ParticleSet<dim> &particles, const std::vector<int> &destination, MPI_Comm comm);
+  void migrate(ParticleSet<dim> &particles, const std::vector<int> &destination, MPI_Comm comm,
+               const std::vector<int> *neighbours = nullptr);
 
   /**
    * Ghost (halo) exchange plan: the owned particles every rank sends to each
@@ -81,7 +84,12 @@ namespace tsunamix::sph
   {
   public:
     /// @p send[r]: local indices to send to rank r (r = own rank: empty).
-    void setup(std::vector<std::vector<std::uint32_t>> send, MPI_Comm comm);
+    /// @p neighbours: the ranks that may send to or receive from this one (a
+    /// symmetric relation; every non-empty send[r] among them), so that the
+    /// ghost send is point-to-point; nullptr (on every rank): any rank, by
+    /// MPI_Alltoallv.
+    void setup(std::vector<std::vector<std::uint32_t>> send, MPI_Comm comm,
+               const std::vector<int> *neighbours = nullptr);
 
     /// Send the full state of the listed particles and append what arrives
     /// to @p P (one MPI_Alltoallv of whole records). Collective.
@@ -120,6 +128,8 @@ namespace tsunamix::sph
 
   private:
     MPI_Comm                                comm = MPI_COMM_NULL;
+    bool                                    sparse = false;
+    std::vector<int>                        neighbours;
     std::vector<std::vector<std::uint32_t>> send, recv;
     std::vector<double>                     send_buffer, recv_buffer;
   };

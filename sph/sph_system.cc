@@ -169,6 +169,19 @@ namespace tsunamix::sph
             boxes.resize(size);
             for (int r = 0; r < size; ++r)
               boxes[r] = decomposition->box(r);
+            // ranks whose part is within R of this one's (a symmetric relation):
+            // the only ones that exchange ghosts or, between repartitions,
+            // migrating particles with this rank
+            neighbour_ranks.clear();
+            for (int r = 0; r < size; ++r)
+              {
+                bool near = r != rank;
+                for (int d = 0; d < dim; ++d)
+                  near = near && boxes[r].first[d] - R <= boxes[rank].second[d] &&
+                         boxes[r].second[d] + R >= boxes[rank].first[d];
+                if (near)
+                  neighbour_ranks.push_back(r);
+              }
             partitioned = true;
             ++repartitions;
           }
@@ -185,12 +198,20 @@ namespace tsunamix::sph
                   destination[i] = decomposition->owner(c);
               }
           }
-        double moved = 0;
+        // particles that changed rank, and those whose new rank is not a
+        // neighbour (possible only after a repartition): then all ranks use
+        // the collective exchange
+        double counts[2] = {0, 0};
         for (const int r : destination)
-          moved += (r != rank);
-        MPI_Allreduce(MPI_IN_PLACE, &moved, 1, MPI_DOUBLE, MPI_SUM, comm);
-        migrated += moved;
-        migrate(P, destination, comm);
+          if (r != rank)
+            {
+              counts[0] += 1;
+              counts[1] += !std::binary_search(neighbour_ranks.begin(), neighbour_ranks.end(), r);
+            }
+        MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_DOUBLE, MPI_SUM, comm);
+        migrated += counts[0];
+        migrate(P, destination, comm, counts[1] > 0 ? nullptr : &neighbour_ranks);
+        ++(counts[1] > 0 ? collective_migrations : neighbour_migrations);
         owned = P.size();
       }
     {
@@ -225,7 +246,7 @@ namespace tsunamix::sph
       }
     {
       Timer t{times.exchange};
-      halo.setup(std::move(send), comm);
+      halo.setup(std::move(send), comm, size > 1 ? &neighbour_ranks : nullptr);
       halo.append_ghosts(P);
       wall_halo = halo.subset(P.kind, [](const std::uint8_t k) { return k == wall; });
     }

@@ -120,6 +120,8 @@ namespace tsunamix::sph
     std::vector<BalanceRecord> balance_history;
     unsigned                   repartitions = 0;
     double                     migrated     = 0; ///< particles that changed rank, total
+    /// Migrations done point-to-point among neighbouring parts / by MPI_Alltoallv.
+    unsigned neighbour_migrations = 0, collective_migrations = 0;
     double halo_bytes() const { return halo.bytes_sent + wall_halo.bytes_sent; }
     std::size_t n_ghosts() const { return P.size() - owned; }
     int         n_neighbour_ranks() const { return halo.n_neighbours(); }
@@ -165,6 +167,7 @@ namespace tsunamix::sph
     bool                           partitioned = false;
     std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> boxes;
     Halo                           halo, wall_halo;
+    std::vector<int>               neighbour_ranks; ///< sorted; parts within 2 l + skin
     int                            escaped = 0;
     // Rebuild decision without a collective of its own: every fluid pass
     // bounds how far each particle can be from its build position after the

@@ -229,14 +229,19 @@ TEST(SphParallel, StreamCrossesEveryPart)
           EXPECT_NEAR(xc, 0.5 + 5.0 * t, 1e-6) << "momentum";
         }
       std::printf("[ migration ] threshold %g: %zu particles, %.0f migrations, %u partitions, "
-                  "final imbalance %.3f\n",
-                  threshold, n, S.migrated, S.repartitions, S.balance_history.back().imbalance);
+                  "%u/%u exchanges point-to-point/collective, final imbalance %.3f\n",
+                  threshold, n, S.migrated, S.repartitions, S.neighbour_migrations,
+                  S.collective_migrations, S.balance_history.back().imbalance);
       if (P > 1 && threshold > 100)
         {
           // part r holds ~n/P of the jet at the start; all but the last part's
           // particles pass every cut to their right: sum_r (P-1-r) n/P
           EXPECT_GE(S.migrated, 0.9 * n * (P - 1) / 2.0);
           EXPECT_EQ(S.repartitions, 1u);
+          // between repartitions particles only move to neighbouring parts:
+          // point-to-point, no O(P) collective
+          EXPECT_GT(S.neighbour_migrations, 10u);
+          EXPECT_LE(S.collective_migrations, 1u);
         }
       if (P > 1 && threshold < 100)
         EXPECT_GE(S.repartitions, 2u);
