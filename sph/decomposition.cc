@@ -353,22 +353,6 @@ namespace tsunamix::sph
           fields[f][i] = *b++;
   }
 
-  std::size_t Halo::n_sent() const
-  {
-    std::size_t n = 0;
-    for (const auto &s : send)
-      n += s.size();
-    return n;
-  }
-
-  std::size_t Halo::n_received() const
-  {
-    std::size_t n = 0;
-    for (const auto &s : recv)
-      n += s.size();
-    return n;
-  }
-
   int Halo::n_neighbours() const
   {
     int n = 0;

@@ -121,8 +121,6 @@ namespace tsunamix::sph
       return h;
     }
 
-    std::size_t n_sent() const;
-    std::size_t n_received() const;
     int         n_neighbours() const; ///< ranks this rank sends to or receives from
     double      bytes_sent = 0;       ///< cumulative, by update() and append_ghosts()
 

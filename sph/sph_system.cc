@@ -264,13 +264,7 @@ namespace tsunamix::sph
   double SphSystem<dim>::predicted_imbalance() const
   {
     // time each rank will need: its work over its measured speed
-    const double     t = local_work() / speed[rank];
-    std::vector<double> all(size);
-    MPI_Allgather(&t, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm);
-    double max = 0, sum = 0;
-    for (const double v : all)
-      max = std::max(max, v), sum += v;
-    return sum > 0 ? max / (sum / size) : 1.0;
+    return imbalance(local_work() / speed[rank], comm);
   }
 
   template <int dim>

@@ -10,11 +10,11 @@
  * Every rank owns the particles [0, n_owned()) inside its Zoltan RCB part
  * and holds copies (ghosts) of the other ranks' particles within 2 l + skin
  * of its part after them. Order of passes in one evaluation:
- *   1. if some particle (on any rank) moved more than skin/2 since the last
- *      build: rebuild = migrate to the owners (Zoltan repartition when the
- *      max/mean work passes the threshold), sort by cell, select and send the
- *      ghosts, build the pair lists; else halo exchange 1 (x, v, rho, nu_LES
- *      of every ghost)
+ *   1. if the last evaluation's bound says some particle (on any rank) may
+ *      now be more than skin/2 from its build position: rebuild = migrate to
+ *      the owners (Zoltan repartition when the predicted max/mean time passes
+ *      the threshold), sort by cell, select and send the ghosts, build the
+ *      pair lists; else halo exchange 1 (x, v, rho, nu_LES of every ghost)
  *   2. EOS: fluid pressure from density, eq. (5)
  *   3. wall pass: pressure, density and no-slip ghost velocity of every
  *      owned wall particle from its fluid neighbours (Adami et al. 2012);
@@ -22,7 +22,8 @@
  *   4. fluid pass over the owned fluid: momentum eq. (3) with gravity,
  *      continuity eq. (4) with delta-SPH density diffusion, and the velocity
  *      gradient that gives the Smagorinsky viscosity eqs. (6)-(7) used by the
- *      next evaluation; global max of |v|, |a|, nu for the time step
+ *      next evaluation; one reduction: global max of |v|, |a|, nu for the
+ *      time step, of the flags and of the displacement bound, sum of counters
  * One evaluation per time step with the leapfrog, two with symplectic Euler
  * (it needs the density rate at the updated velocity; docs/theory.md).
  *

@@ -17,26 +17,7 @@ fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
 export OMP_NUM_THREADS=1
 mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
-cat > tiny.prm <<'PRM'
-set End time = 0.5
-subsection Dam break
-  set Reservoir length = 0.6
-  set Impoundment depth = 0.15
-  set Channel length = 1.0
-end
-subsection SPH
-  set Particle spacing = 0.01
-  set Speed of sound = 15
-end
-subsection Gauges
-  set Names = A, B, C
-  set Positions = -0.2, 0.3, 0.8
-  set Velocity profile interval = 0.05
-end
-subsection Output
-  set Field interval = 0.25
-end
-PRM
+cp "$src/tests/cli/tiny_sph.prm" tiny.prm
 files="gauges.csv front.csv profile.csv velocity_A.csv velocity_B.csv velocity_C.csv"
 for np in 1 2 3; do
   mpi $np run tiny.prm -o np$np > np$np.log 2>&1 || fail "np $np run exit $?"

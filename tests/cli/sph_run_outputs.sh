@@ -9,26 +9,7 @@ w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 cd "$w"
 fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
-cat > tiny.prm <<'PRM'
-set End time = 0.6
-subsection Dam break
-  set Reservoir length = 0.5
-  set Impoundment depth = 0.1
-  set Channel length = 1.0
-end
-subsection SPH
-  set Particle spacing = 0.01
-  set Speed of sound = 15
-end
-subsection Gauges
-  set Names = A, B, C
-  set Positions = 0.2, 0.5, 0.8
-  set Velocity profile interval = 0.05
-end
-subsection Output
-  set Field interval = 0.2
-end
-PRM
+cp "$src/tests/cli/tiny_sph.prm" tiny.prm
 "$exe" run tiny.prm -o full > full.log 2>&1 || fail "run exit $?"
 for f in run.prm log.txt gauges.csv front.csv summary.json profile.csv velocity_A.csv \
          fields/particles.xmf fields/particles_000000.h5 checkpoint/state.bin; do
