@@ -416,12 +416,16 @@ namespace tsunamix
       const auto it = state.file_sizes.find(name);
       return it == state.file_sizes.end() ? 0 : it->second;
     };
-    CsvFile gauges_csv, front_csv;
+    CsvFile gauges_csv, front_csv, discharge_csv, mass_csv;
     {
       std::string header = "t";
       for (const auto &n : G.names)
         header += "," + n;
       gauges_csv.open((out_dir / "gauges.csv").string(), header, root, resume_size("gauges.csv"));
+      discharge_csv.open((out_dir / "discharge.csv").string(), header, root,
+                         resume_size("discharge.csv"));
+      mass_csv.open((out_dir / "mass.csv").string(), "t,fluid,inflow,outflow", root,
+                    resume_size("mass.csv"));
       front_csv.open((out_dir / "front.csv").string(), "t,x_front", root,
                      resume_size("front.csv"));
     }
@@ -454,14 +458,23 @@ namespace tsunamix
 
     auto sample_gauges = [&](const double t) {
       const auto h = solver->depths(G.positions);
+      const auto q = solver->discharges(G.positions);
       const double xf = solver->front_position();
+      const MassBalance mb = solver->mass_balance();
       if (root)
         {
+          mass_csv.stream() << t << "," << mb.current << "," << mb.inflow << "," << mb.outflow
+                            << "\n";
           auto &o = gauges_csv.stream();
           o << t;
           for (const double v : h)
             o << "," << v;
           o << "\n";
+          auto &oq = discharge_csv.stream();
+          oq << t;
+          for (const double v : q)
+            oq << "," << v;
+          oq << "\n";
           front_csv.stream() << t << "," << xf << "\n";
         }
       for (std::size_t g = 0; g < h.size(); ++g)
@@ -503,6 +516,8 @@ namespace tsunamix
     auto record_sizes = [&]() {
       state.file_sizes["gauges.csv"] = gauges_csv.size();
       state.file_sizes["front.csv"]  = front_csv.size();
+      state.file_sizes["discharge.csv"] = discharge_csv.size();
+      state.file_sizes["mass.csv"]      = mass_csv.size();
       if (velocity_on)
         for (std::size_t g = 0; g < G.names.size(); ++g)
           state.file_sizes["velocity_" + G.names[g] + ".csv"] = velocity_csv[g].size();
@@ -692,7 +707,7 @@ namespace tsunamix
       s << " | " << w.cell_updates / loop_seconds << " cell-updates/s";
     log.line(s.str());
     log.line("results:   " + fs::absolute(out_dir).string() +
-             " (gauges.csv, front.csv, profile.csv, summary.json)");
+             " (gauges.csv, discharge.csv, front.csv, profile.csv, summary.json)");
     log.line("ParaView:  " + fs::absolute(fields_dir).string() +
              (prm.mode == "sph" ? "/particles.xmf" : "/"));
     log.line("plots:     python3 scripts/plot_run.py " + out_dir.string());

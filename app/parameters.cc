@@ -4,11 +4,14 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "common/errors.h"
+#include "sph/dam_break_geometry.h"
+#include "sph/open_boundary.h"
 
 namespace tsunamix
 {
@@ -43,8 +46,44 @@ namespace tsunamix
                         "h0, m: still water in the channel 0 < x <= channel length (0 = dry bed).");
       prm.declare_entry("Channel length", "14", Double(0), "m, from the dam to the channel end.");
       prm.declare_entry("Channel width", "1.4", Double(0), "m (3D SPH, 2D SWE).");
-      prm.declare_entry("Channel end", "open", Selection("open|wall"),
-                        "open: water leaves and is counted as outflow; wall: closed tank.");
+      prm.declare_entry("Channel end", "open", Selection("open|wall|outflow"),
+                        "open: free overfall (water leaves, counted as outflow); wall: closed "
+                        "tank; outflow: non-reflecting open boundary (SPH: outlet buffer, "
+                        "subsection Outflow; SWE: outflow boundary).");
+      prm.declare_entry("Reservoir end", "wall", Selection("wall|inflow"),
+                        "wall: closed reservoir; inflow: x = -L is an inlet driven by "
+                        "subsection Inflow (SPH: inlet buffer; SWE: state or discharge boundary).");
+      prm.leave_subsection();
+    }
+
+    void declare_open_boundary_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Inflow");
+      prm.declare_entry("Type", "state", Selection("state|discharge"),
+                        "state: impose depth and velocity (a subcritical inlet imposes only the "
+                        "incoming Riemann invariant U + 2 sqrt(g h) of that state); discharge: "
+                        "impose q, the depth follows from the outgoing characteristic "
+                        "(supercritical if q at Depth is supercritical).");
+      prm.declare_entry("Depth", "0.2", Double(),
+                        "m: inflow depth (Type = discharge: the depth of a supercritical inflow).");
+      prm.declare_entry("Velocity", "0.0", Double(), "m/s, depth mean, into the domain.");
+      prm.declare_entry("Discharge", "0.0", Double(),
+                        "m^2/s per unit width (Type = discharge).");
+      prm.declare_entry("Hydrograph file", "", Anything(),
+                        "CSV with header t and any of depth, velocity, discharge (s, m, m/s, "
+                        "m^2/s); overrides the constants, linear in time, held after its end. "
+                        "Relative to the case file.");
+      prm.declare_entry("Velocity profile", "uniform", Selection("uniform|power-1/7|log-law"),
+                        "Vertical profile of u in the SPH inlet buffer, with the depth mean "
+                        "above (log law: z0 = k_s / 30, or nu / (9 u_tau) with u_tau = 0.05 U "
+                        "on a smooth bed).");
+      prm.leave_subsection();
+      prm.enter_subsection("Outflow");
+      prm.declare_entry("Reference depth", "-1", Double(),
+                        "m: tailwater depth whose incoming Riemann invariant U - 2 sqrt(g h) a "
+                        "subcritical outlet imposes (the one condition it needs); < 0: the "
+                        "still water depth h0. Supercritical outflow extrapolates both.");
+      prm.declare_entry("Reference velocity", "0", Double(), "m/s: tailwater velocity.");
       prm.leave_subsection();
     }
 
@@ -83,6 +122,15 @@ namespace tsunamix
                         "exert no shear (frictionless bed, as Ritter's theory assumes).");
       prm.declare_entry("Threads", "0", Integer(0, 1024),
                         "Threads per rank; 0 = OMP_NUM_THREADS or every core.");
+      prm.declare_entry("Buffer layers", "0", Integer(0, 100),
+                        "Depth of the open-boundary buffers in particle spacings; 0 = "
+                        "ceil(2 l / dx + skin), the kernel support plus the pair-list skin "
+                        "(smaller values are refused).");
+      prm.declare_entry("Boundary relaxation time", "0.05", Double(0),
+                        "s: the open-boundary state (h_b, U_b) follows its target with this "
+                        "first-order lag (filters the SPH noise of the sampled section).");
+      prm.declare_entry("Equivalent sand roughness", "0", Double(0),
+                        "k_s, m: used by the log-law inflow profile (z0 = k_s / 30).");
       prm.declare_entry("Load imbalance threshold", "1.05", Double(1.0),
                         "MPI: repartition the particles (Zoltan RCB on the pair-count work) "
                         "when max/mean of the per-rank work passes this, checked at every "
@@ -192,6 +240,7 @@ namespace tsunamix
     {
       declare_global_parameters(prm);
       declare_dam_break_parameters(prm);
+      declare_open_boundary_parameters(prm);
       if (mode != "swe")
         declare_sph_parameters(prm);
       if (mode != "sph")
@@ -299,7 +348,26 @@ namespace tsunamix
     db.still_water_depth = prm.get_double("Still water depth");
     db.channel_length    = prm.get_double("Channel length");
     db.channel_width     = prm.get_double("Channel width");
-    db.open_end          = prm.get("Channel end") == "open";
+    db.channel_end       = prm.get("Channel end");
+    db.reservoir_end     = prm.get("Reservoir end");
+    db.open_end          = db.channel_end != "wall";
+    prm.leave_subsection();
+
+    prm.enter_subsection("Inflow");
+    p.inflow.type             = prm.get("Type");
+    p.inflow.depth            = prm.get_double("Depth");
+    p.inflow.velocity         = prm.get_double("Velocity");
+    p.inflow.discharge        = prm.get_double("Discharge");
+    p.inflow.hydrograph_file  = prm.get("Hydrograph file");
+    p.inflow.velocity_profile = prm.get("Velocity profile");
+    prm.leave_subsection();
+    if (!p.inflow.hydrograph_file.empty() &&
+        std::filesystem::path(p.inflow.hydrograph_file).is_relative() && !case_file.empty())
+      p.inflow.hydrograph_file =
+        (std::filesystem::path(case_file).parent_path() / p.inflow.hydrograph_file).string();
+    prm.enter_subsection("Outflow");
+    p.outflow.reference_depth    = prm.get_double("Reference depth");
+    p.outflow.reference_velocity = prm.get_double("Reference velocity");
     prm.leave_subsection();
 
     prm.enter_subsection("SPH");
@@ -324,9 +392,46 @@ namespace tsunamix
     s.threads              = prm.get_integer("Threads");
     s.imbalance_threshold  = prm.get_double("Load imbalance threshold");
     s.no_slip_walls        = prm.get("Wall condition") == "no-slip";
+    s.buffer_layers        = prm.get_integer("Buffer layers");
+    s.boundary_relaxation_time  = prm.get_double("Boundary relaxation time");
+    s.equivalent_sand_roughness = prm.get_double("Equivalent sand roughness");
     prm.leave_subsection();
 
     parse_swe_parameters(prm, p.swe);
+    if (p.mode == "swe" && p.dam_break.reservoir_end == "inflow")
+      {
+        // one Inflow section for both solvers: the SWE's left boundary takes it
+        check(p.swe.left_boundary == "wall", where, "SWE/Left boundary",
+              "= " + p.swe.left_boundary + " conflicts with Dam break/Reservoir end = inflow "
+              "(leave it at wall: the Inflow section sets the boundary)");
+        const double width = p.dimension == 2 ? p.dam_break.channel_width : 1.0;
+        if (p.inflow.type == "discharge")
+          {
+            p.swe.left_boundary = "inflow";
+            std::ostringstream h;
+            h.precision(17);
+            if (p.inflow.hydrograph_file.empty())
+              h << "0:" << p.inflow.discharge * width;
+            else
+              {
+                sph::InflowData data;
+                data.type = sph::InflowData::discharge;
+                data.read_hydrograph(p.inflow.hydrograph_file);
+                for (std::size_t k = 0; k < data.t.size(); ++k)
+                  h << (k ? ", " : "") << data.t[k] << ":" << data.q[k] * width;
+              }
+            p.swe.inflow_hydrograph = h.str();
+          }
+        else
+          {
+            check(p.inflow.hydrograph_file.empty(), where, "Inflow/Hydrograph file",
+                  "with Type = state is not supported by the SWE solver yet (its state "
+                  "boundary is constant): use Type = discharge with a discharge column");
+            p.swe.left_boundary  = "state";
+            p.swe.state_depth    = p.inflow.depth;
+            p.swe.state_velocity = p.inflow.velocity;
+          }
+      }
 
     prm.enter_subsection("Coupling");
     p.coupling.interface_position = prm.get_double("Interface position");
@@ -362,8 +467,29 @@ namespace tsunamix
     check(p.end_time > 0, where, "End time", "must be > 0 s");
     check(db.impoundment_depth > 0, where, "Dam break/Impoundment depth", "must be > 0 m");
     check(db.reservoir_length > 0, where, "Dam break/Reservoir length", "must be > 0 m");
-    check(db.still_water_depth < db.impoundment_depth, where, "Dam break/Still water depth",
-          "must be smaller than the impoundment depth d0");
+    check(db.still_water_depth <= db.impoundment_depth, where, "Dam break/Still water depth",
+          "must not exceed the impoundment depth d0");
+    if (db.reservoir_end == "inflow")
+      {
+        const auto &in = p.inflow;
+        check(std::isfinite(in.depth) && in.depth > 0, where, "Inflow/Depth",
+              "= " + std::to_string(in.depth) + " must be a depth > 0 m");
+        check(std::isfinite(in.velocity), where, "Inflow/Velocity", "must be finite");
+        check(std::isfinite(in.discharge) && (in.type != "discharge" || in.discharge >= 0),
+              where, "Inflow/Discharge", "must be >= 0 m^2/s");
+        check(in.depth <= 10 * db.impoundment_depth + 10, where, "Inflow/Depth",
+              "is implausibly large");
+        if (!in.hydrograph_file.empty())
+          {
+            // read it now: a bad file is bad input (exit 2), named with its fault
+            sph::InflowData data;
+            data.type = in.type == "discharge" ? sph::InflowData::discharge :
+                                                 sph::InflowData::state;
+            data.read_hydrograph(in.hydrograph_file);
+          }
+      }
+    check(std::isfinite(p.outflow.reference_velocity), where, "Outflow/Reference velocity",
+          "must be finite");
     check(!(p.dimension == 3 || (p.mode == "swe" && p.dimension == 2)) ||
             db.channel_width > 0,
           where, "Dam break/Channel width", "must be > 0 m");
@@ -380,6 +506,23 @@ namespace tsunamix
               "must be 0 (dry bed) or at least one particle spacing (" + std::to_string(dx) +
                 " m)");
         check(s.speed_of_sound > 0, where, "SPH/Speed of sound", "must be > 0 m/s");
+        if (db.reservoir_end == "inflow" || db.channel_end == "outflow")
+          {
+            SphParameters auto_layers = s;
+            auto_layers.buffer_layers = 0;
+            const int need = sph::buffer_layers(auto_layers);
+            check(s.buffer_layers == 0 || s.buffer_layers >= need, where, "SPH/Buffer layers",
+                  "= " + std::to_string(s.buffer_layers) + " is thinner than the kernel support "
+                  "plus the skin (" + std::to_string(need) + " layers); 0 chooses that");
+            const double depth = sph::buffer_layers(s) * dx;
+            check(depth < db.reservoir_length + db.channel_length, where, "SPH/Buffer layers",
+                  "give a buffer " + std::to_string(depth) + " m deep, wider than the domain (" +
+                    std::to_string(db.reservoir_length + db.channel_length) + " m)");
+            if (db.reservoir_end == "inflow")
+              check(p.inflow.depth >= dx, where, "Inflow/Depth",
+                    "= " + std::to_string(p.inflow.depth) +
+                      " m is less than one particle spacing (" + std::to_string(dx) + " m)");
+          }
         check(s.reference_density > 0, where, "SPH/Reference density", "must be > 0");
       }
     else

@@ -18,7 +18,29 @@ namespace tsunamix
     double still_water_depth = 0.0;  ///< h0, m, over 0 < x <= channel length
     double channel_length    = 14.0; ///< m
     double channel_width     = 1.4;  ///< m (3D SPH, 2D SWE)
-    bool   open_end          = true; ///< channel end: open (outflow) or wall
+    bool   open_end          = true; ///< channel end: open or outflow (water leaves) or wall
+    std::string channel_end   = "open"; ///< open (free overfall) | wall | outflow (open boundary)
+    std::string reservoir_end = "wall"; ///< wall | inflow (x = -L is an inlet, InflowParameters)
+  };
+
+  /// The upstream inlet (CONTRACT §3, "Inflow"), SPH and SWE alike.
+  struct InflowParameters
+  {
+    std::string type = "state"; ///< state: impose depth and velocity | discharge: impose q
+    double      depth     = 0.2; ///< m
+    double      velocity  = 0.0; ///< m/s, depth mean, into the domain
+    double      discharge = 0.0; ///< m^2/s per unit width (type discharge)
+    std::string hydrograph_file; ///< CSV t + any of depth, velocity, discharge (absolute path)
+    std::string velocity_profile = "uniform"; ///< uniform | power-1/7 | log-law
+  };
+
+  /// The downstream open boundary (Dam break/Channel end = outflow).
+  struct OutflowParameters
+  {
+    /// Reference (tailwater) state whose incoming Riemann invariant
+    /// U - 2 sqrt(g h) a subcritical outlet imposes; depth < 0: the still water depth h0.
+    double reference_depth    = -1.0; ///< m
+    double reference_velocity = 0.0;  ///< m/s
   };
 
   enum class TimeIntegrator
@@ -50,6 +72,9 @@ namespace tsunamix
     bool   no_slip_walls          = true;  ///< false: free-slip (mirror-free ghost velocity)
     int    threads                = 0;     ///< 0 = OMP_NUM_THREADS or every core
     double imbalance_threshold    = 1.05;  ///< MPI: repartition when max/mean work passes this
+    int    buffer_layers          = 0;     ///< open-boundary buffers; 0 = ceil((2 l + skin) / dx)
+    double boundary_relaxation_time = 0.05; ///< s: low-pass time of the open-boundary state
+    double equivalent_sand_roughness = 0.0; ///< k_s, m (log-law inflow profile: z0 = k_s / 30)
   };
 
   /// Shallow-water solver (CONTRACT §3, "SWE").
@@ -104,6 +129,8 @@ namespace tsunamix
     int         dimension = 2;
     double      end_time  = 10.0;  ///< s
     DamBreakParameters dam_break;
+    InflowParameters   inflow;
+    OutflowParameters  outflow;
     SphParameters      sph;
     SweParameters      swe;
     CouplingParameters coupling;

@@ -54,6 +54,10 @@ namespace tsunamix
     /// Water depth (m above the bed) at channel positions @p x (centre line).
     virtual std::vector<double> depths(const std::vector<double> &x) const = 0;
 
+    /// Discharge q = int_0^h u dz (m^2/s; per unit width: 3D SPH width mean,
+    /// 2D SWE centre line) at channel positions @p x. Collective.
+    virtual std::vector<double> discharges(const std::vector<double> &x) const = 0;
+
     /// Position of the wave front, m.
     virtual double front_position() const = 0;
 

@@ -1,24 +1,72 @@
 #include "sph/dam_break_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace tsunamix::sph
 {
+  int buffer_layers(const SphParameters &sph)
+  {
+    if (sph.buffer_layers > 0)
+      return sph.buffer_layers;
+    const double support = 2.0 * sph.smoothing_length_ratio; // in dx
+    const double skin    = sph.neighbour_skin_ratio * support;
+    return static_cast<int>(std::ceil(support + skin - 1e-9));
+  }
+
+  OpenEnds OpenEnds::from(const RunParameters &p)
+  {
+    OpenEnds e;
+    e.inlet  = p.dam_break.reservoir_end == "inflow";
+    e.outlet = p.dam_break.channel_end == "outflow";
+    if (e.inlet)
+      {
+        InflowData in;
+        in.type        = p.inflow.type == "discharge" ? InflowData::discharge : InflowData::state;
+        in.depth       = p.inflow.depth;
+        in.velocity    = p.inflow.velocity;
+        in.discharge_q = p.inflow.discharge;
+        if (!p.inflow.hydrograph_file.empty())
+          in.read_hydrograph(p.inflow.hydrograph_file);
+        e.inlet_depth     = in.depth_at(0.0);
+        e.inlet_velocity  = in.type == InflowData::discharge ?
+                              in.discharge_at(0.0) / std::max(e.inlet_depth, 1e-12) :
+                              in.velocity_at(0.0);
+        e.max_inlet_depth = in.depth;
+        for (const double h : in.h)
+          e.max_inlet_depth = std::max(e.max_inlet_depth, h);
+        const auto &vp = p.inflow.velocity_profile;
+        e.profile      = vp == "power-1/7" ? VelocityProfile::power_one_seventh :
+                         vp == "log-law"   ? VelocityProfile::log_law :
+                                             VelocityProfile::uniform;
+        // z0 = k_s / 30 (rough); a smooth bed: nu / (9 u_tau) with u_tau ~ 0.05 U
+        const double ks = p.sph.equivalent_sand_roughness;
+        e.z0            = ks > 0 ? ks / 30.0 :
+                                   p.sph.kinematic_viscosity /
+                            (9.0 * 0.05 * std::max(std::abs(e.inlet_velocity), 0.01));
+      }
+    return e;
+  }
+
   namespace
   {
     /// Generic lattice filler: cells (i[, j], k) of size dx, centre at
-    /// (x0 + (i + 1/2) dx, ...). Solid cells become walls; water cells fluid.
+    /// (x0 + (i + 1/2) dx, ...). Solid cells become walls; water cells fluid;
+    /// open ends get buffer zones (open_boundary.h).
     template <int dim>
     DamBreakGeometry<dim> fill(const double L, const double Lc, const double W, const double d0,
-                               const double h0, const bool open_end, const double water_end,
-                               const SphParameters &sph, const TaitEOS &eos)
+                               const double h0, const std::string &channel_end,
+                               const double water_end, const SphParameters &sph,
+                               const TaitEOS &eos, const OpenEnds &ends)
     {
       DamBreakGeometry<dim> G;
+      const bool            open_end = channel_end == "open";
       const double          dx = sph.particle_spacing;
       const double          l  = sph.smoothing_length_ratio * dx;
       const int nl = sph.wall_layers > 0 ? sph.wall_layers : static_cast<int>(std::ceil(2.0 * l / dx));
       G.wall_layers = nl;
+      const int  nb = buffer_layers(sph);
       const long nL = std::lround(L / dx);  // reservoir columns
       const long nC = std::lround(Lc / dx); // channel columns
       const long nW = dim == 3 ? std::max(1L, std::lround(W / dx)) : 1;
@@ -27,34 +75,65 @@ namespace tsunamix::sph
       const long nw_water_end = std::lround((water_end + L) / dx); // fluid columns in [0, this)
       G.wall_top = sph.wall_height_ratio * d0;
       const long ntop = static_cast<long>(std::ceil(G.wall_top / dx));
+      // inlet slots: levels up to the wall top or 1.5 x the largest inflow depth
+      const long n_levels =
+        ends.inlet ? std::max(ntop, static_cast<long>(std::ceil(1.5 * ends.max_inlet_depth / dx))) : 0;
       const double g  = sph.gravity;
       const double Vp = std::pow(dx, dim);
 
-      const long i_end = nL + nC + nl; // exclusive; walls or floor extension past the end
+      const long i_begin = ends.inlet ? -nb : -nl;
+      const long i_end = nL + nC + (ends.outlet ? nb : nl); // exclusive
       const long j_lo = dim == 3 ? -nl : 0, j_hi = dim == 3 ? nW + nl : 1;
-      for (long i = -nl; i < i_end; ++i)
+      struct Slot
+      {
+        Vec<dim>      x;
+        std::uint64_t slot, generation;
+      };
+      std::vector<Slot> inlet_slots;
+      for (long i = i_begin; i < i_end; ++i)
         for (long j = j_lo; j < j_hi; ++j)
-          for (long k = -nl; k < ntop; ++k)
+          for (long k = -nl; k < std::max(ntop, n_levels); ++k)
             {
               Vec<dim> x;
               x[0]       = -L + (i + 0.5) * dx;
               x[dim - 1] = (k + 0.5) * dx;
               if constexpr (dim == 3)
                 x[1] = (j + 0.5) * dx;
-              const bool side  = dim == 3 && (j < 0 || j >= nW);
-              const bool back  = i < 0;
-              const bool end   = i >= nL + nC;
-              const bool floor = k < 0;
-              if (floor || back || side || (end && !open_end))
+              const bool side   = dim == 3 && (j < 0 || j >= nW);
+              const bool back   = i < 0;
+              const bool end    = i >= nL + nC;
+              const bool floor  = k < 0;
+              const bool in_buf = (back && ends.inlet) || (end && ends.outlet);
+              if (k >= ntop && !(back && ends.inlet))
+                continue;
+              if (floor || side || (back && !ends.inlet) || (end && !open_end && !ends.outlet))
                 {
-                  // Floor everywhere; vertical walls up to wall_top.
+                  // Floor everywhere (under the buffers too); vertical walls up to wall_top.
                   if (end && open_end && !floor)
+                    continue;
+                  if (k >= ntop)
                     continue;
                   G.particles.add(x, eos.rho0, eos.rho0 * Vp, wall);
                   continue;
                 }
+              if (in_buf && back)
+                {
+                  // inlet slot (j, k), generation i + nb: active below the inflow depth
+                  if (k < n_levels)
+                    inlet_slots.push_back({x, static_cast<std::uint64_t>(j * n_levels + k),
+                                           static_cast<std::uint64_t>(i + nb)});
+                  continue;
+                }
               if (end)
-                continue;
+                {
+                  // outlet buffer: the still water goes on into it
+                  if (in_buf && k < nh)
+                    {
+                      const double rho = eos.hydrostatic_density(nh * dx - x[dim - 1], g);
+                      G.particles.add(x, rho, rho * Vp, outlet);
+                    }
+                  continue;
+                }
               // Water: reservoir (i < nL) to depth d0, channel to depth h0.
               const bool in_reservoir = i < nL && i < nw_water_end;
               const long depth_cells  = in_reservoir ? nd : (i < nL ? 0 : nh);
@@ -68,8 +147,9 @@ namespace tsunamix::sph
       const double thick = nl * dx;
       G.box_low.fill(-std::numeric_limits<double>::infinity());
       G.box_high.fill(std::numeric_limits<double>::infinity());
-      G.box_low[0]       = -L - thick;
-      G.box_high[0]      = open_end ? std::numeric_limits<double>::infinity() : Lc + thick;
+      G.box_low[0]       = ends.inlet ? -L - nb * dx - dx : -L - thick;
+      G.box_high[0]      = open_end ? std::numeric_limits<double>::infinity() :
+                           ends.outlet ? Lc + nb * dx + dx : Lc + thick;
       G.box_low[dim - 1] = -thick;
       if constexpr (dim == 3)
         {
@@ -77,16 +157,57 @@ namespace tsunamix::sph
           G.box_high[1] = W + thick;
         }
       G.outflow_x = open_end ? Lc : std::numeric_limits<double>::infinity();
+
+      if (ends.inlet)
+        {
+          OpenBoundary b;
+          b.side    = OpenBoundary::upstream;
+          b.plane   = -L;
+          b.layers  = nb;
+          b.depth   = nb * dx;
+          b.profile = ends.profile;
+          b.z0      = ends.z0;
+          b.set_state({ends.inlet_depth, ends.inlet_velocity}, dx);
+          b.id_base     = G.particles.size();
+          b.n_slots     = static_cast<std::uint64_t>(nW * n_levels);
+          b.z_levels_dx = dx;
+          for (const auto &s : inlet_slots)
+            {
+              const double z      = s.x[dim - 1];
+              const bool   active = z < b.state.h;
+              const double rho =
+                active ? eos.hydrostatic_density(b.state.h - z, g) : eos.rho0;
+              G.particles.add(s.x, rho, rho * Vp, active ? inlet : dormant);
+              G.particles.id.back() = b.id_base + s.slot + b.n_slots * s.generation;
+              G.particles.v[0].back()      = b.u_at(z);
+              G.particles.v_half[0].back() = b.u_at(z);
+            }
+          G.boundaries.push_back(b);
+        }
+      if (ends.outlet)
+        {
+          OpenBoundary b;
+          b.side   = OpenBoundary::downstream;
+          b.plane  = Lc;
+          b.layers = nb;
+          b.depth  = nb * dx;
+          b.set_state({nh * dx, 0.0}, dx);
+          b.dry_fluid = nh == 0;
+          G.boundaries.push_back(b);
+        }
       return G;
     }
   } // namespace
 
   template <int dim>
   DamBreakGeometry<dim> make_dam_break_geometry(const DamBreakParameters &db,
-                                                const SphParameters &sph, const TaitEOS &eos)
+                                                const SphParameters &sph, const TaitEOS &eos,
+                                                const OpenEnds &ends)
   {
+    // open_end decides open against wall (older callers set only it)
+    const std::string end = db.channel_end == "outflow" ? "outflow" : db.open_end ? "open" : "wall";
     return fill<dim>(db.reservoir_length, db.channel_length, db.channel_width,
-                     db.impoundment_depth, db.still_water_depth, db.open_end, 0.0, sph, eos);
+                     db.impoundment_depth, db.still_water_depth, end, 0.0, sph, eos, ends);
   }
 
   template <int dim>
@@ -96,14 +217,16 @@ namespace tsunamix::sph
   {
     // A tank is a "reservoir" of the water column's length and a closed
     // "channel" for the rest; no still water.
-    return fill<dim>(water_length, length - water_length, width, depth, 0.0, false, 0.0, sph,
-                     eos);
+    return fill<dim>(water_length, length - water_length, width, depth, 0.0, "wall", 0.0, sph,
+                     eos, OpenEnds{});
   }
 
   template DamBreakGeometry<2> make_dam_break_geometry<2>(const DamBreakParameters &,
-                                                          const SphParameters &, const TaitEOS &);
+                                                          const SphParameters &, const TaitEOS &,
+                                                          const OpenEnds &);
   template DamBreakGeometry<3> make_dam_break_geometry<3>(const DamBreakParameters &,
-                                                          const SphParameters &, const TaitEOS &);
+                                                          const SphParameters &, const TaitEOS &,
+                                                          const OpenEnds &);
   template DamBreakGeometry<2> make_tank_geometry<2>(double, double, double, double,
                                                      const SphParameters &, const TaitEOS &);
   template DamBreakGeometry<3> make_tank_geometry<3>(double, double, double, double,

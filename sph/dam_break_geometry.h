@@ -8,8 +8,11 @@
  * cover the kernel support. The gate is absent: it vanishes at t = 0.
  * Coordinates: x along the channel, the last coordinate vertical (bed z = 0).
  */
+#include <vector>
+
 #include "common/run_parameters.h"
 #include "sph/eos.h"
+#include "sph/open_boundary.h"
 #include "sph/particles.h"
 #include "sph/vec.h"
 
@@ -23,11 +26,31 @@ namespace tsunamix::sph
     Vec<dim>         box_low{}, box_high{}; ///< fluid leaving this box is "escaping"
     double           outflow_x = 0;         ///< +inf for a closed end
     double           wall_top  = 0;         ///< m
+    std::vector<OpenBoundary> boundaries;   ///< inlet (x = -L) and/or outlet (x = Lc)
   };
+
+  /// Open-boundary options of the geometry (from Dam break/Reservoir end,
+  /// Channel end, Inflow, Outflow).
+  struct OpenEnds
+  {
+    bool            inlet = false, outlet = false;
+    double          inlet_depth   = 0; ///< initial buffer depth, m
+    double          inlet_velocity = 0; ///< initial depth-mean velocity, m/s
+    double          max_inlet_depth = 0; ///< the inlet buffer's slots reach 1.5 x this
+    VelocityProfile profile = VelocityProfile::uniform;
+    double          z0      = 1e-5; ///< log-law roughness length, m
+    /// from the run parameters (the prescribed inflow at t = 0)
+    static OpenEnds from(const RunParameters &p);
+  };
+
+  /// Buffer depth in particle spacings: SPH/Buffer layers, or the smallest
+  /// that covers the kernel support plus the pair-list skin.
+  int buffer_layers(const SphParameters &sph);
 
   template <int dim>
   DamBreakGeometry<dim> make_dam_break_geometry(const DamBreakParameters &db,
-                                                const SphParameters &sph, const TaitEOS &eos);
+                                                const SphParameters &sph, const TaitEOS &eos,
+                                                const OpenEnds &ends = {});
 
   /// A closed rectangular tank of length @p length with water of depth @p depth
   /// (used by the hydrostatic test and Martin & Moyce-like columns).

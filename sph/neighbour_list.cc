@@ -215,7 +215,7 @@ namespace tsunamix::sph
 #pragma omp parallel for schedule(static) reduction(| : moved)
     for (std::size_t i = 0; i < n_owned; ++i)
       {
-        if (P.kind[i] != fluid)
+        if (P.kind[i] != fluid && !is_buffer(P.kind[i]))
           continue;
         double r2 = 0;
         for (int d = 0; d < dim; ++d)

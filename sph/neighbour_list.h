@@ -40,7 +40,7 @@ namespace tsunamix::sph
     /// Lists of particles [0, n_owned) against all of @p P, from x_build.
     void build(const ParticleSet<dim> &P, std::size_t n_owned, double list_radius);
 
-    /// True if some owned fluid particle moved more than @p skin / 2 from x_build.
+    /// True if some owned fluid or buffer particle moved more than @p skin / 2 from x_build.
     bool moved_beyond(const ParticleSet<dim> &P, std::size_t n_owned, double skin) const;
 
     /// Owned particles [begin, end) that were, at sort time, in cell columns

@@ -1,11 +1,14 @@
 #pragma once
 /**
  * @file particles.h
- * Structure-of-arrays particle storage. Fluid and wall particles live in the
- * same arrays (sorted by cell for locality); a particle that left through
- * the open channel end is marked ParticleKind::gone and compacted away at
- * the next neighbour-list rebuild. Wall particles never move: their velocity
- * slot holds the extrapolated no-slip ghost velocity (Adami et al. 2012).
+ * Structure-of-arrays particle storage. Fluid, wall and open-boundary
+ * buffer particles live in the same arrays (sorted by cell for locality); a
+ * particle that left the domain is marked ParticleKind::gone and compacted
+ * away at the next neighbour-list rebuild. Wall particles never move: their
+ * velocity slot holds the extrapolated no-slip ghost velocity (Adami et al.
+ * 2012). Buffer particles (inlet, outlet) move with the boundary's state and
+ * act on the fluid as fluid neighbours; a dormant inlet particle sits above
+ * the buffer's free surface and acts on nothing (open_boundary.h).
  */
 #include <array>
 #include <cstdint>
@@ -16,10 +19,24 @@ namespace tsunamix::sph
 {
   enum ParticleKind : std::uint8_t
   {
-    fluid = 0,
-    wall  = 1,
-    gone  = 2
+    fluid   = 0,
+    wall    = 1,
+    gone    = 2,
+    inlet   = 3, ///< inlet buffer, below the buffer's free surface
+    outlet  = 4, ///< outlet buffer
+    dormant = 5  ///< inlet buffer slot above the free surface: no effect
   };
+
+  /// Seen by fluid and wall particles as a fluid neighbour.
+  inline bool acts_as_fluid(const std::uint8_t k)
+  {
+    return k == fluid || k == inlet || k == outlet;
+  }
+  /// Open-boundary buffer particle (moves with the boundary state).
+  inline bool is_buffer(const std::uint8_t k)
+  {
+    return k == inlet || k == outlet || k == dormant;
+  }
 
   template <int dim>
   struct ParticleSet
@@ -97,6 +114,19 @@ namespace tsunamix::sph
     {
       const_cast<ParticleSet *>(this)->for_each_field(
         [&](auto &field) { f(static_cast<const std::remove_reference_t<decltype(field)> &>(field)); });
+    }
+
+    /// Append every particle of @p o (all fields, ids kept).
+    void append(const ParticleSet &o)
+    {
+      std::vector<const void *> fields;
+      o.for_each_field([&](const auto &f) { fields.push_back(&f); });
+      std::size_t k = 0;
+      for_each_field([&](auto &f) {
+        using V      = std::remove_reference_t<decltype(f)>;
+        const V &from = *static_cast<const V *>(fields[k++]);
+        f.insert(f.end(), from.begin(), from.end());
+      });
     }
 
     /// Reorder so that new[i] = old[order[i]] (order may drop entries).

@@ -3,6 +3,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <mpi.h>
 #include <istream>
@@ -37,10 +39,11 @@ namespace tsunamix::sph
 
     void prepare() override
     {
-      auto G = make_dam_break_geometry<dim>(prm.dam_break, prm.sph, system.eos());
+      auto G = geometry();
       system.box_low   = G.box_low;
       system.box_high  = G.box_high;
       system.outflow_x = G.outflow_x;
+      system.boundaries = G.boundaries;
       n_fluid_initial  = G.particles.count(fluid);
       n_wall           = G.particles.count(wall);
       ExactSum m0; // the same exact sum as the fluid and outflow masses
@@ -55,8 +58,95 @@ namespace tsunamix::sph
 
     double stable_time_step() override { return system.stable_time_step(); }
 
+    /// The dam-break geometry with this run's open ends.
+    DamBreakGeometry<dim> geometry()
+    {
+      const OpenEnds ends = OpenEnds::from(prm);
+      if (ends.inlet)
+        {
+          inflow.type        = prm.inflow.type == "discharge" ? InflowData::discharge :
+                                                                InflowData::state;
+          inflow.depth       = prm.inflow.depth;
+          inflow.velocity    = prm.inflow.velocity;
+          inflow.discharge_q = prm.inflow.discharge;
+          if (!prm.inflow.hydrograph_file.empty())
+            inflow.read_hydrograph(prm.inflow.hydrograph_file);
+        }
+      return make_dam_break_geometry<dim>(prm.dam_break, prm.sph, system.eos(), ends);
+    }
+
+    /// Sampling station of boundary @p b: one kernel support plus two
+    /// spacings inside the fluid.
+    double station(const OpenBoundary &b) const
+    {
+      const double off = system.kernel().support + 2.0 * dx;
+      return b.side == OpenBoundary::upstream ? b.plane + off : b.plane - off;
+    }
+
+    /// New (h_b, U_b) of every open boundary from the prescribed data at
+    /// time t and the fluid sampled at its station, relaxed over
+    /// SPH/Boundary relaxation time. Collective.
+    void update_boundaries(const double dt)
+    {
+      auto &B = system.boundaries;
+      if (B.empty())
+        return;
+      std::vector<double> xs;
+      for (const auto &b : B)
+        xs.push_back(station(b));
+      const auto   sec = sections(xs);
+      const double g   = prm.sph.gravity;
+      const double w   = dt / (prm.sph.boundary_relaxation_time + dt);
+      for (std::size_t k = 0; k < B.size(); ++k)
+        {
+          auto              &b = B[k];
+          const SectionState fluid{sec[k][0], sec[k][0] > 0.5 * dx ? sec[k][1] / sec[k][0] : 0.0};
+          SectionState       target;
+          if (b.side == OpenBoundary::upstream)
+            target = inflow.type == InflowData::state ?
+                       Characteristics::inlet_state({inflow.depth_at(t), inflow.velocity_at(t)},
+                                                    fluid, g) :
+                       Characteristics::inlet_discharge(inflow.discharge_at(t), inflow.depth_at(t),
+                                                        fluid, g);
+          else
+            {
+              b.dry_fluid = !(fluid.h > 0.5 * dx);
+              SectionState ref{prm.outflow.reference_depth, prm.outflow.reference_velocity};
+              if (ref.h < 0)
+                ref.h = prm.dam_break.still_water_depth;
+              target = b.dry_fluid ? SectionState{0.0, 0.0} :
+                                     Characteristics::outlet_state(fluid, ref, g);
+            }
+          SectionState s = b.state;
+          s.h += w * (target.h - s.h);
+          s.U += w * (target.U - s.U);
+          double U_particles = s.U;
+          if (b.side == OpenBoundary::upstream)
+            {
+              // the buffer's depth is a whole number of spacings h_d: its
+              // velocity keeps the imposed quantity on h_d (the incoming
+              // invariant U + 2 sqrt(g h) of a subcritical state, the
+              // discharge, or the velocity of a supercritical inflow)
+              const double h_d = OpenBoundary::levels_below(s.h, dx) * dx;
+              const double hp = inflow.depth_at(t), Up = inflow.velocity_at(t);
+              if (h_d > 0)
+                {
+                  if (inflow.type == InflowData::discharge)
+                    U_particles = inflow.discharge_at(t) / h_d;
+                  else if (Up < std::sqrt(g * hp))
+                    U_particles = Up + 2.0 * std::sqrt(g * hp) - 2.0 * std::sqrt(g * h_d);
+                }
+            }
+          b.set_state(s, dx, U_particles);
+          if (std::getenv("TSUNAMIX_DEBUG_OB") && system.communicator() != MPI_COMM_NULL &&
+              std::fmod(t, 0.5) < dt)
+            std::fprintf(stderr, "t %.3f side %d fluid h %.5f U %.5f target h %.5f U %.5f state h %.5f U %.5f\n", t, int(b.side), fluid.h, fluid.U, target.h, target.U, b.state.h, b.state.U);
+        }
+    }
+
     void advance(const double dt) override
     {
+      update_boundaries(dt);
       system.step(dt);
       t += dt;
       ++counters.steps;
@@ -78,7 +168,8 @@ namespace tsunamix::sph
     /// of the vertical lines at @p xs (centre line in 3D), gathered on every
     /// rank and sorted by (x, id): the probes see the same particles in the
     /// same order on any number of ranks. Collective.
-    std::vector<Near> gather_near(std::vector<double> xs, const bool fluid_only) const
+    std::vector<Near> gather_near(std::vector<double> xs, const bool fluid_only,
+                                  const bool all_y = false) const
     {
       const auto  &P    = system.particles();
       const double supp = system.kernel().support;
@@ -90,9 +181,10 @@ namespace tsunamix::sph
           const auto range = system.neighbour_list().x_range(xs.front() - supp, xs.back() + supp);
           for (std::size_t j = range.first; j < std::min(range.second, system.n_owned()); ++j)
             {
-              if (P.kind[j] == gone || (fluid_only && P.kind[j] != fluid))
+              if (P.kind[j] == gone || P.kind[j] == dormant ||
+                  (fluid_only && !acts_as_fluid(P.kind[j])))
                 continue;
-              if (dim == 3 && std::abs(P.x[1][j] - yc) >= supp)
+              if (dim == 3 && !all_y && std::abs(P.x[1][j] - yc) >= supp)
                 continue;
               const double xj = P.x[0][j];
               const auto   it = std::lower_bound(xs.begin(), xs.end(), xj - supp);
@@ -157,6 +249,12 @@ namespace tsunamix::sph
 
     double depth_at(const double x, const std::vector<Near> &gathered) const
     {
+      return depth_at(x, 0.5 * prm.dam_break.channel_width, gathered);
+    }
+
+    /// Depth at (x, y) (y unused in 2D) from the gathered particles.
+    double depth_at(const double x, const double y, const std::vector<Near> &gathered) const
+    {
       const auto  &K    = system.kernel();
       const double supp = K.support;
       const auto [b, e] = line_range(gathered, x, supp);
@@ -168,8 +266,10 @@ namespace tsunamix::sph
           const Near &q = gathered[k];
           if (std::abs(q.x[0] - x) >= supp)
             continue;
+          if (dim == 3 && std::abs(q.x[1] - y) >= supp)
+            continue;
           near.push_back(&q);
-          if (q.kind == fluid)
+          if (acts_as_fluid(q.kind))
             {
               any_fluid = true;
               z_top     = std::max(z_top, q.x[dim - 1]);
@@ -180,7 +280,7 @@ namespace tsunamix::sph
       Vec<dim> point{};
       point[0] = x;
       if constexpr (dim == 3)
-        point[1] = 0.5 * prm.dam_break.channel_width;
+        point[1] = y;
       auto colour = [&](const double z) {
         point[dim - 1] = z;
         double c       = 0;
@@ -221,6 +321,82 @@ namespace tsunamix::sph
       return h;
     }
 
+    /// Depth h and discharge q = int_0^h u dz (Shepard-interpolated u over
+    /// the fluid and buffer particles, midpoint rule in steps of dx/4) at
+    /// (x, y) from the gathered particles.
+    std::array<double, 2> section_at(const double x, const double y,
+                                     const std::vector<Near> &gathered) const
+    {
+      const auto  &K = system.kernel();
+      const double h = depth_at(x, y, gathered);
+      if (!(h > 0))
+        return {0.0, 0.0};
+      std::vector<const Near *> near;
+      const auto [b, e] = line_range(gathered, x, K.support);
+      for (std::size_t k = b; k < e; ++k)
+        if (acts_as_fluid(gathered[k].kind) &&
+            (dim == 2 || std::abs(gathered[k].x[1] - y) < K.support))
+          near.push_back(&gathered[k]);
+      const double dz = 0.25 * dx;
+      const int    nz = std::max(1, static_cast<int>(std::ceil(h / dz)));
+      double       q  = 0;
+      for (int m = 0; m < nz; ++m)
+        {
+          Vec<dim> point{};
+          point[0]       = x;
+          point[dim - 1] = (m + 0.5) * h / nz;
+          if constexpr (dim == 3)
+            point[1] = y;
+          double su = 0, sw = 0;
+          for (const Near *p : near)
+            {
+              const double wgt = weight(point, *p);
+              su += wgt * p->u;
+              sw += wgt;
+            }
+          if (sw > 0)
+            q += su / sw * h / nz;
+        }
+      return {h, q};
+    }
+
+    /// Section means at every @p xs: {h, q}, in 3D averaged over lines
+    /// across the width (spacing about l, none closer than l to a side
+    /// wall). Collective; the same on any number of ranks.
+    std::vector<std::array<double, 2>> sections(const std::vector<double> &xs) const
+    {
+      const double start    = omp_get_wtime();
+      const auto   gathered = gather_near(xs, false, dim == 3);
+      std::vector<double> ys{0.5 * prm.dam_break.channel_width};
+      if constexpr (dim == 3)
+        {
+          const double W = prm.dam_break.channel_width, l = system.kernel().l;
+          const int    n = std::max(1, static_cast<int>(std::lround((W - 2 * l) / l)) + 1);
+          ys.clear();
+          for (int m = 0; m < n; ++m)
+            ys.push_back(n == 1 ? 0.5 * W : l + m * (W - 2 * l) / (n - 1));
+        }
+      std::vector<std::array<double, 2>> out(xs.size(), {0.0, 0.0});
+#pragma omp parallel for schedule(dynamic, 1)
+      for (std::size_t k = 0; k < xs.size(); ++k)
+        for (const double y : ys)
+          {
+            const auto s = section_at(xs[k], y, gathered);
+            out[k][0] += s[0] / ys.size();
+            out[k][1] += s[1] / ys.size();
+          }
+      probe_seconds += omp_get_wtime() - start;
+      return out;
+    }
+
+    std::vector<double> discharges(const std::vector<double> &xs) const override
+    {
+      std::vector<double> q;
+      for (const auto &s : sections(xs))
+        q.push_back(s[1]);
+      return q;
+    }
+
     double front_position() const override
     {
       const auto &P     = system.particles();
@@ -245,7 +421,7 @@ namespace tsunamix::sph
       std::vector<const Near *> near;
       const auto [b, e] = line_range(gathered, x, K.support);
       for (std::size_t k = b; k < e; ++k)
-        if (gathered[k].kind == fluid)
+        if (acts_as_fluid(gathered[k].kind))
           near.push_back(&gathered[k]);
       for (double z = 0.5 * dx; z < h; z += dx)
         {
@@ -273,6 +449,7 @@ namespace tsunamix::sph
       m.initial = initial_mass;
       m.current = system.fluid_mass();
       m.outflow = system.outflow_mass();
+      m.inflow  = system.inflow_mass();
       return m;
     }
 
@@ -298,6 +475,9 @@ namespace tsunamix::sph
     {
       return {{"particles", n_fluid_initial},
               {"particles_final", global_count(fluid)},
+              {"particles_created", system.births()},
+              {"buffer_particles", global_count(inlet) + global_count(outlet) +
+                                     global_count(dormant)},
               {"wall_particles", n_wall},
               {"cells", 0}};
     }
@@ -386,6 +566,14 @@ namespace tsunamix::sph
       put(o, initial_mass);
       put(o, n_fluid_initial);
       put(o, n_wall);
+      put(o, std::uint64_t(system.boundaries.size()));
+      for (const auto &b : system.boundaries)
+        {
+          put(o, b.state.h);
+          put(o, b.state.U);
+          put(o, b.U_buffer);
+          put(o, b.dry_fluid);
+        }
       system.save(o);
       const std::uint64_t ne = writer.entries().size();
       put(o, ne);
@@ -411,6 +599,27 @@ namespace tsunamix::sph
       get(in, initial_mass);
       get(in, n_fluid_initial);
       get(in, n_wall);
+      auto G = geometry();
+      system.box_low    = G.box_low;
+      system.box_high   = G.box_high;
+      system.outflow_x  = G.outflow_x;
+      system.boundaries = G.boundaries;
+      std::uint64_t nb = 0;
+      get(in, nb);
+      if (nb != system.boundaries.size())
+        throw InputError("checkpoint: written with " + std::to_string(nb) +
+                         " open boundaries, this run has " +
+                         std::to_string(system.boundaries.size()));
+      for (auto &b : system.boundaries)
+        {
+          SectionState st;
+          double       U_particles = 0;
+          get(in, st.h);
+          get(in, st.U);
+          get(in, U_particles);
+          get(in, b.dry_fluid);
+          b.set_state(st, dx, U_particles);
+        }
       system.load(in);
       std::uint64_t ne = 0;
       get(in, ne);
@@ -428,16 +637,13 @@ namespace tsunamix::sph
           entries.push_back(e);
         }
       writer.set_entries(entries);
-      auto G = make_dam_break_geometry<dim>(prm.dam_break, prm.sph, system.eos());
-      system.box_low   = G.box_low;
-      system.box_high  = G.box_high;
-      system.outflow_x = G.outflow_x;
     }
 
   private:
     RunParameters       prm;
     double              dx;
     SphSystem<dim>      system;
+    InflowData          inflow;
     ParticleFieldWriter writer;
     WorkCounters        counters;
     double              t               = 0;

@@ -329,6 +329,14 @@ namespace tsunamix::sph
     P.resize(owned); // drop the ghosts
     if (!at_build_positions)
       {
+        // buffer particles born since the last build join (their owner may
+        // differ: the distribution below migrates them)
+        if (pending.size() > 0)
+          {
+            P.append(pending);
+            pending.resize(0);
+            owned = P.size();
+          }
         // particles that left since the last build go; the rest start a new list
         std::vector<std::uint32_t> keep;
         keep.reserve(owned);
@@ -371,7 +379,20 @@ namespace tsunamix::sph
       f.push_back(P.v[d].data());
     f.push_back(P.rho.data());
     f.push_back(P.nu_les.data());
+    // with open boundaries kinds change between rebuilds (buffer <-> fluid,
+    // inlet <-> dormant, gone): the ghosts take their owner's
+    const bool kinds = !boundaries.empty();
+    if (kinds)
+      {
+        kind_f.resize(P.size());
+        for (std::size_t i = 0; i < owned; ++i)
+          kind_f[i] = P.kind[i];
+        f.push_back(kind_f.data());
+      }
     halo.update(f);
+    if (kinds)
+      for (std::size_t i = owned; i < P.size(); ++i)
+        P.kind[i] = static_cast<std::uint8_t>(kind_f[i]);
     // a ghost beyond the open end has left (its owner marked it gone)
     for (std::size_t i = owned; i < P.size(); ++i)
       if (P.kind[i] == fluid && P.x[0][i] > outflow_x)
@@ -433,7 +454,7 @@ namespace tsunamix::sph
       const std::size_t n = P.size(); // owned and ghosts
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i)
-        if (P.kind[i] == fluid)
+        if (acts_as_fluid(P.kind[i]))
           P.p[i] = eos_.pressure(P.rho[i]);
       wall_pass();
     }
@@ -473,7 +494,7 @@ namespace tsunamix::sph
         for (std::uint64_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
           {
             const std::uint32_t j = list.neighbours[k];
-            if (P.kind[j] != fluid)
+            if (!acts_as_fluid(P.kind[j]))
               continue;
             Vec<dim> r;
             double   r2 = 0;
@@ -526,13 +547,13 @@ namespace tsunamix::sph
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
-        const bool   live = P.kind[i] != gone;
+        const bool   live = P.kind[i] != gone && P.kind[i] != dormant;
         const double rho  = P.rho[i];
         pr[i]       = live ? P.p[i] / (rho * rho) : 0.0;
         m_eff[i]    = live ? P.mass[i] : 0.0;
         vol[i]      = live ? P.mass[i] / rho : 0.0;
         nu_eff[i]   = nu_k + P.nu_les[i];
-        is_fluid[i] = P.kind[i] == fluid ? 1.0 : 0.0;
+        is_fluid[i] = acts_as_fluid(P.kind[i]) ? 1.0 : 0.0;
       }
   }
 
@@ -561,7 +582,7 @@ namespace tsunamix::sph
     const double *const Y  = P.x[1].data();
     const double *const Z  = P.x[vert].data();
     const double *const VX = P.v[0].data();
-    const double *const VY = P.v[1].data();
+    const double *const VY = P.v[1].data(); // 2D: only read under dim == 3
     const double *const VZ = P.v[vert].data();
     const double *const RHO = P.rho.data();
     const double *const PR  = pr.data();
@@ -577,6 +598,14 @@ namespace tsunamix::sph
     const double       dtc   = dt_cap;
     const auto        &VB    = nm.from_half ? P.v_half : P.v;
     int                bad   = 0;
+    // buffer particles move at the speed the boundary state gives them (the
+    // same on every rank); step() checks collectively if it rose above this
+    const double buffer_bound = 2.0 * max_buffer_speed();
+    buffer_speed_assumed      = buffer_bound;
+    // a buffer particle born near the plane is not in the lists yet: rebuild
+    if (births_near_plane)
+      reach = std::numeric_limits<double>::infinity();
+    births_near_plane = 0;
 #pragma omp parallel for schedule(static) reduction(max : vmax, amax, numax, reach) \
   reduction(+ : n_int, n_upd) reduction(| : bad)
     for (std::size_t i = 0; i < n; ++i)
@@ -584,10 +613,26 @@ namespace tsunamix::sph
         if (P.kind[i] != fluid)
           {
             nu_next[i] = 0;
+            if (is_buffer(P.kind[i]))
+              {
+                // moves with the boundary state, which changes slowly: bound
+                // the next drift by twice the present speed
+                double d2 = 0, v2 = 0;
+                for (int d = 0; d < dim; ++d)
+                  {
+                    const double dd = P.x[d][i] - P.x_build[d][i];
+                    d2 += dd * dd;
+                    v2 += P.v[d][i] * P.v[d][i];
+                  }
+                const double speed = std::max(2.0 * std::sqrt(v2), buffer_bound);
+                reach = std::max(reach, std::sqrt(d2) + (nm.moves ? dtc * speed : 0.0));
+                vmax = std::max(vmax, v2);
+              }
             continue;
           }
         const double xi = X[i], yi = Y[i], zi = Z[i];
-        const double vxi = VX[i], vyi = VY[i], vzi = VZ[i];
+        // in 2D VY aliases VZ (v[1] is the vertical): y terms only in 3D
+        const double vxi = VX[i], vyi = dim == 3 ? VY[i] : 0.0, vzi = VZ[i];
         const double rhoi = RHO[i], pr_i = PR[i], nui = NU[i];
         double ax = 0, ay = 0, az = 0, drho = 0, inside = 0, nf = 0;
         double gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
@@ -759,7 +804,7 @@ namespace tsunamix::sph
   {
     const std::size_t n = owned;
     // the last evaluation bounded this drift assuming dt <= dt_cap
-    collective_check = dt > dt_cap * (1.0 + 1e-12);
+    collective_check = dt > dt_cap * (1.0 + 1e-12) || max_buffer_speed() > buffer_speed_assumed;
     if (prm.integrator == TimeIntegrator::symplectic_euler)
       {
         {
@@ -770,6 +815,7 @@ namespace tsunamix::sph
               for (int d = 0; d < dim; ++d)
                 P.v[d][i] += dt * P.a[d][i];
           drift(dt, P.v);
+          open_boundary_pass(dt);
         }
         // The seed's order: density from the *updated* velocity (and positions).
         // Using d rho/dt of the old state instead would make the acoustic
@@ -809,6 +855,7 @@ namespace tsunamix::sph
                 P.rho[i]      = P.rho_half[i] + h * P.drho[i];
               }
           drift(dt, P.v_half);
+          open_boundary_pass(dt);
         }
         next_motion = {true, true, 0.5 * dt, 0.5}; // v after the second kick, then kick + drift
         evaluate();
@@ -829,6 +876,184 @@ namespace tsunamix::sph
     particle_updates += last_fluid_count;
   }
 
+  template <int dim>
+  double SphSystem<dim>::max_buffer_speed() const
+  {
+    // the profiles grow with z: the fastest buffer particle is the top one
+    double s = 0;
+    for (const auto &b : boundaries)
+      s = std::max({s, std::abs(b.state.U), std::abs(b.u_at(std::max(b.state.h, 0.0)))});
+    return s;
+  }
+
+  template <int dim>
+  void SphSystem<dim>::set_buffer_state(ParticleSet<dim> &Q, const std::size_t i,
+                                        const OpenBoundary &b) const
+  {
+    const int    vert = dim - 1;
+    const double z    = Q.x[vert][i];
+    const double h    = b.state.h;
+    if (b.side == OpenBoundary::upstream)
+      {
+        // the slots below the buffer's free surface act, those above sleep
+        const bool active = z < h;
+        Q.kind[i]         = active ? inlet : dormant;
+        Q.rho[i]          = active ? eos_.hydrostatic_density(h - z, prm.gravity) : eos_.rho0;
+        Q.v[0][i]         = b.u_at(z);
+        for (int d = 1; d < dim; ++d)
+          Q.v[d][i] = 0.0;
+      }
+    else
+      {
+        Q.rho[i] = eos_.hydrostatic_density(std::max(h - z, 0.0), prm.gravity);
+        // a dry section gives no state: the particle keeps its velocity
+        if (!b.dry_fluid)
+          {
+            Q.v[0][i] = b.u_at(z);
+            for (int d = 1; d < dim; ++d)
+              Q.v[d][i] = 0.0;
+          }
+      }
+    for (int d = 0; d < dim; ++d)
+      {
+        Q.v_half[d][i] = Q.v[d][i];
+        Q.a[d][i]      = 0.0;
+      }
+    Q.rho_half[i] = Q.rho[i];
+    Q.drho[i]     = 0.0;
+  }
+
+  // Open boundaries (open_boundary.h, docs/theory.md "Open boundaries"),
+  // after the drift of the fluid: every owned buffer particle takes its
+  // boundary's state and moves with it; then the transitions, decided by
+  // each particle's own position only (so they are the same on any number of
+  // ranks):
+  //   inlet  -> fluid   crossed the plane into the fluid (inflow += m); a new
+  //                     inlet particle is born `depth` behind it (next generation id)
+  //   dormant at the plane, or any inlet particle out of the far end (reverse
+  //                     flow): reborn at the other end of the buffer, same id
+  //   fluid  -> gone    flowed back into the inlet buffer by more than dx/2 (inflow -= m)
+  //   fluid  -> outlet  crossed the outlet plane (outflow += m)
+  //   outlet -> fluid   flowed back (outflow -= m)
+  //   outlet -> gone    out of the far end of the outlet buffer
+  // Births wait in `pending` until the next rebuild: a particle born at the
+  // far end is out of every fluid particle's reach (the buffer is deeper than
+  // 2 l + skin); one born at the near end (reverse flow) forces a rebuild at
+  // the next evaluation.
+  template <int dim>
+  void SphSystem<dim>::open_boundary_pass(const double dt)
+  {
+    if (boundaries.empty())
+      return;
+    const OpenBoundary *in = nullptr, *out = nullptr;
+    for (const auto &b : boundaries)
+      (b.side == OpenBoundary::upstream ? in : out) = &b;
+    const int         vert = dim - 1;
+    const std::size_t n    = owned;
+    ExactSum          d_in, d_out;
+    ParticleSet<dim>  born;
+    int               near = 0;
+    auto              advance_buffer = [&](ParticleSet<dim> &Q, const std::size_t i) {
+      const OpenBoundary &b = Q.kind[i] == outlet ? *out : *in;
+      set_buffer_state(Q, i, b);
+      for (int d = 0; d < dim; ++d)
+        Q.x[d][i] += dt * Q.v[d][i];
+      return &b;
+    };
+    auto rebirth = [&](const std::size_t i, const double shift, const std::uint64_t id) {
+      const std::size_t k = born.size();
+      Vec<dim>          x;
+      for (int d = 0; d < dim; ++d)
+        x[d] = P.x[d][i];
+      x[0] += shift;
+      born.add(x, P.rho[i], P.mass[i], static_cast<ParticleKind>(P.kind[i]));
+      born.id[k] = id;
+      set_buffer_state(born, k, *in);
+    };
+    (void)vert;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const std::uint8_t k = P.kind[i];
+        if (k == wall || k == gone)
+          continue;
+        if (k == fluid)
+          {
+            const double x = P.x[0][i];
+            // half a spacing of tolerance: the fluid at the plane jitters,
+            // and the buffer's pressure pushes a particle that strayed in back
+            if (in && x < in->plane - 0.5 * dx)
+              {
+                P.kind[i] = gone; // the inlet buffer carries this water now
+                d_in.add(-P.mass[i]);
+              }
+            else if (out && out->in_buffer(x))
+              {
+                P.kind[i] = outlet;
+                d_out.add(P.mass[i]);
+                set_buffer_state(P, i, *out);
+              }
+            continue;
+          }
+        if ((k == outlet && !out) || (k != outlet && !in))
+          continue;
+        const OpenBoundary &b = *advance_buffer(P, i);
+        const double        x = P.x[0][i];
+        if (b.side == OpenBoundary::downstream)
+          {
+            if (b.beyond(x))
+              P.kind[i] = gone; // left; counted when it entered the buffer
+            else if (!b.in_buffer(x))
+              {
+                P.kind[i] = fluid; // reverse flow at the outlet
+                d_out.add(-P.mass[i]);
+              }
+            continue;
+          }
+        if (!b.in_buffer(x))
+          {
+            if (P.kind[i] == inlet)
+              {
+                // into the fluid; the slot's next generation fills the far end
+                P.kind[i] = fluid;
+                d_in.add(P.mass[i]);
+                const double rho = P.rho[i];
+                rebirth(i, -b.depth, P.id[i] + b.n_slots * static_cast<std::uint64_t>(b.layers));
+                // the newborn's mass: its own hydrostatic density times the cell volume
+                born.mass.back() = born.rho.back() * std::pow(dx, dim);
+                (void)rho;
+              }
+            else
+              {
+                rebirth(i, -b.depth, P.id[i]); // a dormant slot goes round
+                P.kind[i] = gone;
+              }
+          }
+        else if (b.beyond(x))
+          {
+            rebirth(i, b.depth, P.id[i]); // reverse flow: round to the near end
+            P.kind[i] = gone;
+            near      = 1;
+          }
+      }
+    // the pending births move with the buffer too (they cannot reach the
+    // plane before the next rebuild)
+    for (std::size_t i = 0; i < pending.size(); ++i)
+      advance_buffer(pending, i);
+    pending.append(born);
+    n_births += born.size();
+    births_near_plane |= near;
+    inflow += d_in;
+    outflow += d_out;
+  }
+
+  template <int dim>
+  unsigned long long SphSystem<dim>::births() const
+  {
+    unsigned long long n = n_births;
+    MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+    return n;
+  }
+
   template class SphSystem<2>;
   template class SphSystem<3>;
 } // namespace tsunamix::sph
@@ -842,6 +1067,8 @@ namespace tsunamix::sph
   {
     using namespace binary;
     put(o, outflow.global(comm).v);
+    put(o, inflow.global(comm).v);
+    put(o, births());
     put(o, interactions);
     put(o, particle_updates);
     put(o, last_fluid_count);
@@ -854,25 +1081,33 @@ namespace tsunamix::sph
     put(o, repartitions);
     put(o, migrated);
     put_vector(o, balance_history);
-    // the owned particles of every rank, gathered field by field to rank 0
-    int n_local = static_cast<int>(owned);
-    std::vector<int> counts(size);
-    MPI_Gather(&n_local, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-    P.for_each_field([&](const auto &field) {
-      using T = typename std::remove_reference_t<decltype(field)>::value_type;
-      std::vector<int> bc(size), bo(size);
-      int              total = 0;
-      for (int r = 0; r < size; ++r)
-        {
-          bc[r] = counts[r] * static_cast<int>(sizeof(T));
-          bo[r] = total;
-          total += bc[r];
-        }
-      std::vector<T> all(rank == 0 ? total / sizeof(T) : 0);
-      MPI_Gatherv(field.data(), n_local * static_cast<int>(sizeof(T)), MPI_BYTE, all.data(),
-                  bc.data(), bo.data(), MPI_BYTE, 0, comm);
-      put_vector(o, all);
-    });
+    // the owned particles of every rank, then the pending births, gathered
+    // field by field to rank 0
+    auto gather = [&](const ParticleSet<dim> &Q, const std::size_t n) {
+      int              n_local = static_cast<int>(n);
+      std::vector<int> counts(size);
+      MPI_Gather(&n_local, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+      Q.for_each_field([&](const auto &field) {
+        using T = typename std::remove_reference_t<decltype(field)>::value_type;
+        std::vector<int> bc(size), bo(size);
+        int              total = 0;
+        for (int r = 0; r < size; ++r)
+          {
+            bc[r] = counts[r] * static_cast<int>(sizeof(T));
+            bo[r] = total;
+            total += bc[r];
+          }
+        std::vector<T> all(rank == 0 ? total / sizeof(T) : 0);
+        MPI_Gatherv(field.data(), n_local * static_cast<int>(sizeof(T)), MPI_BYTE, all.data(),
+                    bc.data(), bo.data(), MPI_BYTE, 0, comm);
+        put_vector(o, all);
+      });
+    };
+    gather(P, owned);
+    gather(pending, pending.size());
+    int near = births_near_plane;
+    MPI_Allreduce(MPI_IN_PLACE, &near, 1, MPI_INT, MPI_MAX, comm);
+    put(o, near);
   }
 
   template <int dim>
@@ -880,6 +1115,8 @@ namespace tsunamix::sph
   {
     using namespace binary;
     get(in, outflow.v);
+    get(in, inflow.v);
+    get(in, n_births);
     get(in, interactions);
     get(in, particle_updates);
     get(in, last_fluid_count);
@@ -894,17 +1131,33 @@ namespace tsunamix::sph
     get(in, migrated);
     std::vector<BalanceRecord> history;
     get_vector(in, history);
-    ParticleSet<dim> all;
-    all.for_each_field([&](auto &field) { get_vector(in, field); });
-    const std::size_t n  = all.size();
-    bool              ok = true;
-    all.for_each_field([&](const auto &field) { ok = ok && field.size() == n; });
-    if (!ok)
-      throw InputError("checkpoint: inconsistent particle arrays");
+    auto read_set = [&](ParticleSet<dim> &Q) {
+      Q.for_each_field([&](auto &field) { get_vector(in, field); });
+      const std::size_t n  = Q.size();
+      bool              ok = true;
+      Q.for_each_field([&](const auto &field) { ok = ok && field.size() == n; });
+      if (!ok)
+        throw InputError("checkpoint: inconsistent particle arrays");
+    };
+    ParticleSet<dim> all, born;
+    read_set(all);
+    read_set(born);
+    int near = 0;
+    get(in, near);
     if (rank != 0)
-      times = StageTimes{}, outflow = ExactSum{}; // the global outflow stays on rank 0
+      {
+        // the global sums stay on rank 0
+        times = StageTimes{}, outflow = ExactSum{}, inflow = ExactSum{};
+        n_births = 0;
+      }
     // the lists come out as at the last build, so the run goes on bit for bit
     initialise(std::move(all), true);
+    // the births wait on rank 0 for the next rebuild, which sends them to their owners
+    if (rank == 0)
+      pending = std::move(born);
+    int any_near = near;
+    MPI_Allreduce(MPI_IN_PLACE, &any_near, 1, MPI_INT, MPI_MAX, comm);
+    births_near_plane = rank == 0 ? any_near : 0;
     list.set_builds(builds);
     balance_history = std::move(history);
   }

@@ -44,6 +44,7 @@
 #include "sph/exact_sum.h"
 #include "sph/kernel.h"
 #include "sph/neighbour_list.h"
+#include "sph/open_boundary.h"
 #include "sph/particles.h"
 
 namespace tsunamix::sph
@@ -95,6 +96,18 @@ namespace tsunamix::sph
 
     /// Fluid particles with x > outflow_x leave (open channel end).
     double outflow_x = std::numeric_limits<double>::infinity();
+    /// Open boundaries (at most one inlet, side upstream, and one outlet,
+    /// side downstream). Their state (h_b, U_b) is set by the solver before
+    /// every step; step() moves the buffer particles, turns buffer particles
+    /// that cross into the fluid into fluid (an inlet then places a new one
+    /// at the far end of its buffer) and fluid that crosses into a buffer
+    /// into buffer particles (open_boundary.h, docs/theory.md).
+    std::vector<OpenBoundary> boundaries;
+    /// kg (2D: kg/m) that entered the fluid through the inlet, net of fluid
+    /// that flowed back into it, all ranks (exact sum). Collective.
+    double inflow_mass() const { return inflow.global(comm).value(); }
+    /// Particles created since the start, all ranks. Collective.
+    unsigned long long births() const;
     /// Fluid particles outside this box are "escaping" -> NumericalFailure.
     Vec<dim> box_low, box_high;
 
@@ -142,6 +155,10 @@ namespace tsunamix::sph
     void fluid_pass();
     void prepare_pair_data();
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
+    /// Buffer motion and the fluid <-> buffer transitions after a drift by @p dt.
+    void open_boundary_pass(double dt);
+    /// Set the state of buffer particle @p i of boundary @p b (velocity, density).
+    void set_buffer_state(ParticleSet<dim> &Q, std::size_t i, const OpenBoundary &b) const;
     void rebuild_if_needed();
     void rebuild(bool at_build_positions);
     void distribute_and_list(bool repartition, const std::vector<float> &weight);
@@ -188,6 +205,15 @@ namespace tsunamix::sph
     double                         compute_mark       = 0;
     double                         measured_imbalance = 1.0;
     ExactSum                       outflow; ///< this rank's share of the outflow
+    ExactSum                       inflow;  ///< this rank's share of the net inflow
+    /// Buffer particles born on this rank since the last rebuild: inert
+    /// (out of every fluid particle's reach) until the rebuild adds them.
+    ParticleSet<dim>               pending;
+    unsigned long long             n_births = 0; ///< this rank's
+    int                            births_near_plane = 0; ///< rebuild at the next evaluation
+    std::vector<double>            kind_f; ///< kinds as doubles for the halo exchange
+    double                         buffer_speed_assumed = 0; ///< by the last displacement bound
+    double                         max_buffer_speed() const;
 
     double v_max = 0, a_max = 0, nu_max = 0;
     std::vector<double> nu_next;

@@ -41,6 +41,9 @@ namespace tsunamix::swe
     double stable_time_step() override;
     void   advance(double dt) override;
     std::vector<double> depths(const std::vector<double> &x) const override;
+    std::vector<double> discharges(const std::vector<double> &x) const override;
+    /// Nodal @p field interpolated at the centre-line points @p x (0 outside). Collective.
+    std::vector<double> sample(const std::vector<double> &x, const std::vector<double> &field) const;
     double front_position() const override;
     MassBalance mass_balance() const override;
     void   write_fields(const std::string &fields_dir) override;

@@ -320,6 +320,22 @@ namespace tsunamix::swe
   template <int dim>
   std::vector<double> SweSolver<dim>::depths(const std::vector<double> &xs) const
   {
+    return sample(xs, U.h);
+  }
+
+
+  template <int dim>
+  std::vector<double> SweSolver<dim>::discharges(const std::vector<double> &xs) const
+  {
+    // q_x at the centre line: per unit width, as the SPH's width mean
+    return sample(xs, U.q[0]);
+  }
+
+
+  template <int dim>
+  std::vector<double> SweSolver<dim>::sample(const std::vector<double> &xs,
+                                             const std::vector<double> &field) const
+  {
     std::vector<double> sum(2 * xs.size(), 0.0);
     for (std::size_t p = 0; p < xs.size(); ++p)
       {
@@ -335,7 +351,7 @@ namespace tsunamix::swe
             if (x < it->x1 || (last && x <= it->x1))
               {
                 const double w = (x - it->x0) / (it->x1 - it->x0);
-                sum[2 * p] += (1 - w) * U.h[it->i0] + w * U.h[it->i1];
+                sum[2 * p] += (1 - w) * field[it->i0] + w * field[it->i1];
                 sum[2 * p + 1] += 1.0;
               }
           }
@@ -346,7 +362,7 @@ namespace tsunamix::swe
               {
                 double v = 0;
                 for (const auto &[i, w] : loc)
-                  v += w * U.h[i];
+                  v += w * field[i];
                 sum[2 * p] += v;
                 sum[2 * p + 1] += 1.0;
               }
