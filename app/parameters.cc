@@ -466,7 +466,9 @@ namespace tsunamix
             "= " + std::to_string(p.dimension) + ": coupled mode allows 2 or 3 (the SPH's)");
     check(p.end_time > 0, where, "End time", "must be > 0 s");
     check(db.impoundment_depth > 0, where, "Dam break/Impoundment depth", "must be > 0 m");
-    check(db.reservoir_length > 0, where, "Dam break/Reservoir length", "must be > 0 m");
+    check(db.reservoir_length > 0 || (db.reservoir_end == "inflow" && db.reservoir_length == 0),
+          where, "Dam break/Reservoir length",
+          "must be > 0 m (0 is allowed with Reservoir end = inflow: the inlet is then at x = 0)");
     check(db.still_water_depth <= db.impoundment_depth, where, "Dam break/Still water depth",
           "must not exceed the impoundment depth d0");
     if (db.reservoir_end == "inflow")

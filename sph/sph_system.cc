@@ -932,7 +932,9 @@ namespace tsunamix::sph
   //                     inlet particle is born `depth` behind it (next generation id)
   //   dormant at the plane, or any inlet particle out of the far end (reverse
   //                     flow): reborn at the other end of the buffer, same id
-  //   fluid  -> gone    flowed back into the inlet buffer by more than dx/2 (inflow -= m)
+  //   fluid  -> gone    flowed back into the inlet buffer by more than dx/2 while the
+  //                     buffer flows out (inflow -= m); while it flows in or rests,
+  //                     such a stray particle is reflected at plane - dx/2
   //   fluid  -> outlet  crossed the outlet plane (outflow += m)
   //   outlet -> fluid   flowed back (outflow -= m)
   //   outlet -> gone    out of the far end of the outlet buffer
@@ -983,8 +985,19 @@ namespace tsunamix::sph
             // and the buffer's pressure pushes a particle that strayed in back
             if (in && x < in->plane - 0.5 * dx)
               {
-                P.kind[i] = gone; // the inlet buffer carries this water now
-                d_in.add(-P.mass[i]);
+                if (in->U_buffer < -0.01 * std::sqrt(prm.gravity * std::max(in->state.h, 0.0)))
+                  {
+                    P.kind[i] = gone; // reverse flow: the inlet buffer carries this water now
+                    d_in.add(-P.mass[i]);
+                  }
+                else
+                  {
+                    // the buffer flows into the domain (or rests): a stray
+                    // particle is reflected at the tolerance plane, as by a wall
+                    P.x[0][i] = 2.0 * (in->plane - 0.5 * dx) - x;
+                    P.v[0][i] = std::abs(P.v[0][i]);
+                    P.v_half[0][i] = std::abs(P.v_half[0][i]);
+                  }
               }
             else if (out && out->in_buffer(x))
               {

@@ -17,6 +17,22 @@ fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
 export OMP_NUM_THREADS=1
 mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
+# wait_checkpoint PID DIR: until the run PID has written a periodic checkpoint
+# (a state.bin newer than the one of t = 0) and is still running
+wait_checkpoint() {
+  local first="" now i
+  for i in $(seq 1 600); do
+    sleep 0.05
+    kill -0 "$1" 2>/dev/null || return 1
+    [ -f "$2/checkpoint/state.bin" ] || continue
+    now=$(stat -c %.9Y "$2/checkpoint/state.bin")
+    [ -z "$first" ] && first=$now
+    [ "$now" != "$first" ] && return 0
+  done
+  return 1
+}
+# kill_run PID: SIGKILL mpirun and the ranks it started (their PIDs only)
+kill_run() { local ranks; ranks=$(pgrep -P "$1"); kill -9 "$1" $ranks 2>/dev/null; wait "$1" 2>/dev/null; }
 cp "$src/tests/cli/tiny_sph.prm" tiny.prm
 files="gauges.csv front.csv profile.csv velocity_A.csv velocity_B.csv velocity_C.csv"
 for np in 1 2 3; do
@@ -71,12 +87,9 @@ done
 # SIGKILL on 2 ranks once a periodic checkpoint exists, resume on 2
 mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" run tiny.prm -o killed -s "Output/Checkpoint interval=0.2" > killed.log 2>&1 &
 pid=$!
-for i in $(seq 1 150); do
-  sleep 0.1
-  if [ -f killed/checkpoint/state.bin ] && grep -q "t = 0\.[1-9]" killed/log.txt killed.log 2>/dev/null; then break; fi
-done
-kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
-pkill -9 -f "tsunamix run tiny.prm -o killed" 2>/dev/null
+wait_checkpoint $pid killed || fail "SIGKILL: no periodic checkpoint while the run was going"
+kill_run $pid
+[ ! -f killed/summary.json ] || fail "SIGKILL: the run ended before the kill (nothing to resume)"
 mpi 2 run --resume killed/checkpoint > killed_resume.log 2>&1 || fail "resume after SIGKILL exit $?"
 for f in $files; do cmp -s "np1/$f" "killed/$f" || fail "after SIGKILL + resume $f differs"; done
 
@@ -97,6 +110,43 @@ if [ -n "$t_stop" ]; then
   mpi 3 run --resume term/checkpoint -s "End time=$t_end" > term_resume.log 2>&1 || fail "resume after SIGTERM exit $?"
   [ $(wc -l < term/gauges.csv) -gt "$rows" ] || fail "resume after SIGTERM wrote no rows"
 fi
+
+# open boundaries: particles born at the inlet and removed at the outlet, with
+# the inflow reversing (reverse flow through both buffers): 1, 2, 3 ranks
+# bitwise, stop + resume 2 -> 3 and SIGKILL + resume 3 -> 1 bitwise
+cp "$src/tests/cli/open_channel.prm" oc.prm
+printf 't,velocity\n0,0.4\n0.3,0.4\n0.6,-0.4\n' > reverse.csv
+ob=( -s "End time=0.8" -s "Inflow/Hydrograph file=$w/reverse.csv" -s "Outflow/Reference velocity=0.4" )
+obfiles="gauges.csv discharge.csv mass.csv front.csv profile.csv"
+for np in 1 2 3; do
+  mpi $np run oc.prm -o ob$np "${ob[@]}" > ob$np.log 2>&1 || fail "open boundaries np $np exit $?"
+done
+for np in 2 3; do
+  for f in $obfiles; do cmp -s "ob1/$f" "ob$np/$f" || fail "open boundaries np $np: $f differs from 1 rank"; done
+done
+/usr/bin/python3 - ob1/summary.json ob3/summary.json <<'PY' || fail "open boundaries: summary"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+assert a["mass"] == b["mass"], (a["mass"], b["mass"])
+m = a["mass"]
+assert m["inflow"] != 0 and m["outflow"] != 0, m
+assert abs(m["final"] - (m["initial"] + m["inflow"] - m["outflow"])) <= 1e-12 * m["initial"], m
+assert a["sizes"]["particles_created"] > 100 and a["sizes"]["particles_created"] == b["sizes"]["particles_created"]
+print("open boundaries: %d particles created, inflow %.3f kg/m, outflow %.3f kg/m, identical on 1 and 3 ranks"
+      % (a["sizes"]["particles_created"], m["inflow"], m["outflow"]))
+PY
+mpi 2 run oc.prm -o obstop "${ob[@]}" --stop-after 700 > obstop.log 2>&1; rc=$?
+[ $rc -eq 130 ] || fail "open boundaries: stop exit $rc (want 130)"
+mpi 3 run --resume obstop/checkpoint > obstop.resume.log 2>&1 || fail "open boundaries: resume exit $?"
+for f in $obfiles; do cmp -s "ob1/$f" "obstop/$f" || fail "open boundaries 2 -> 3: resumed $f differs"; done
+mpirun --oversubscribe --allow-run-as-root -np 3 "$exe" run oc.prm -o obkill "${ob[@]}" -s "Output/Checkpoint interval=0.3" > obkill.log 2>&1 &
+pid=$!
+wait_checkpoint $pid obkill || fail "open boundaries: no periodic checkpoint while the run was going"
+kill_run $pid
+[ -f obkill/checkpoint/state.bin ] || fail "open boundaries: no checkpoint before SIGKILL"
+[ ! -f obkill/summary.json ] || fail "open boundaries: the run ended before SIGKILL (nothing to resume)"
+mpi 1 run --resume obkill/checkpoint > obkill_resume.log 2>&1 || fail "open boundaries: resume after SIGKILL exit $?"
+for f in $obfiles; do cmp -s "ob1/$f" "obkill/$f" || fail "open boundaries SIGKILL 3 -> 1: $f differs"; done
 
 # numerical failure on 2 ranks: exit 3, checkpoint kept
 mpi 2 run tiny.prm -o failed -s "SPH/Gravity=1000" > failed.log 2>&1; rc=$?

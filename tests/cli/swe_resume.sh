@@ -10,13 +10,22 @@ args=( "$src/cases/swe/stoker_1d.prm" -s "SWE/Cell size=0.01" -s "End time=5" -s
 mpirun --oversubscribe -np 2 "$exe" run "${args[@]}" -o full > full.log 2>&1 || { echo "FAIL full run"; tail full.log; exit 1; }
 mpirun --oversubscribe -np 2 "$exe" run "${args[@]}" -o cut > cut.log 2>&1 &
 pid=$!
-for i in $(seq 1 200); do   # wait for the second checkpoint, then kill
+for i in $(seq 1 300); do   # wait for a checkpoint while the run still goes on, then kill
   sleep 0.1
-  [ -f cut/checkpoint/state.bin ] && [ $(( $(date +%s) - $(stat -c %Y cut/checkpoint/state.bin) )) -ge 0 ] && [ $i -gt 15 ] && break
+  [ -f cut/checkpoint/state.bin ] && [ $i -gt 15 ] && break
+  kill -0 $pid 2>/dev/null || break
 done
-kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
-if [ ! -f cut/checkpoint/state.bin ]; then echo "SKIP: the run ended before a checkpoint"; exit 0; fi
+ranks=$(pgrep -P $pid)   # the ranks mpirun started: kill those PIDs, nothing else
+kill -9 $pid $ranks 2>/dev/null; wait $pid 2>/dev/null
+# the test must really resume: a checkpoint, no summary (the run did not end)
+# and fewer gauge rows than the full run
+[ -f cut/checkpoint/state.bin ] || { echo "FAIL: no checkpoint before the kill"; exit 1; }
+[ ! -f cut/summary.json ] || { echo "FAIL: the run ended before it was killed (nothing to resume)"; exit 1; }
+rows_cut=$(wc -l < cut/gauges.csv); rows_full=$(wc -l < full/gauges.csv)
+[ "$rows_cut" -lt "$rows_full" ] || { echo "FAIL: the cut run has all $rows_full rows"; exit 1; }
+echo "killed with $rows_cut of $rows_full gauge rows written"
 mpirun --oversubscribe -np 2 "$exe" run --resume cut/checkpoint > resume.log 2>&1 || { echo "FAIL resume"; tail -20 resume.log; exit 1; }
+grep -q "^resuming" cut/log.txt || { echo "FAIL: log.txt does not show the resume"; exit 1; }
 python3 - <<'PY' || fails=$((fails+1))
 import csv, json
 a = list(csv.reader(open("full/gauges.csv"))); b = list(csv.reader(open("cut/gauges.csv")))

@@ -101,25 +101,31 @@ TEST(SphParallel, SameTrajectoryOnAnyRankCount)
     R->step(R->stable_time_step());
   const auto serial = gather_state(*R);
   ASSERT_EQ(distributed.size(), serial.size()) << "particles lost or duplicated";
-  double dx_max = 0, dv_max = 0, moved = 0;
+  double dx_max = 0, dv_max = 0, drho_max = 0, moved = 0, compressed = 0;
   for (const auto &[id, a] : serial)
     {
       const auto it = distributed.find(id);
       ASSERT_NE(it, distributed.end()) << "particle " << id << " missing";
       const auto &b = it->second;
-      dx_max = std::max({dx_max, std::abs(a[0] - b[0]), std::abs(a[1] - b[1])});
-      dv_max = std::max({dv_max, std::abs(a[2] - b[2]), std::abs(a[3] - b[3])});
-      moved  = std::max(moved, std::hypot(a[2], a[3]));
+      dx_max   = std::max({dx_max, std::abs(a[0] - b[0]), std::abs(a[1] - b[1])});
+      dv_max   = std::max({dv_max, std::abs(a[2] - b[2]), std::abs(a[3] - b[3])});
+      drho_max = std::max(drho_max, std::abs(a[4] - b[4]));
+      moved    = std::max(moved, std::hypot(a[2], a[3]));
+      compressed = std::max(compressed, std::abs(a[4] - 1000.0));
     }
   std::printf("[ ranks ] after 100 steps: max |x - x_1rank| = %.3g m, max |v - v_1rank| = %.3g "
-              "m/s (max speed %.3g m/s)\n",
-              dx_max, dv_max, moved);
+              "m/s, max |rho - rho_1rank| = %.3g kg/m^3 (max speed %.3g m/s)\n",
+              dx_max, dv_max, drho_max, moved);
   EXPECT_GT(moved, 0.1); // the water is moving: the test is not vacuous
+  EXPECT_GT(compressed, 0.1); // and the density varies
   EXPECT_LE(dx_max, 1e-9);
   EXPECT_LE(dv_max, 1e-7);
+  EXPECT_LE(drho_max, 1e-6);
   // the construction makes the trajectory bitwise identical (id-ordered
   // sums, max-only reductions): check that it stays so
   EXPECT_EQ(dx_max, 0.0);
+  EXPECT_EQ(dv_max, 0.0);
+  EXPECT_EQ(drho_max, 0.0);
   EXPECT_EQ(S->interactions, R->interactions);
 }
 
