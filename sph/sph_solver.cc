@@ -126,7 +126,7 @@ namespace tsunamix::sph
               // the buffer's depth is a whole number of spacings h_d: its
               // velocity keeps the imposed quantity on h_d (the incoming
               // invariant U + 2 sqrt(g h) of a subcritical state, the
-              // discharge, or the velocity of a supercritical inflow)
+              // discharge of a discharge or supercritical inflow)
               const double h_d = OpenBoundary::levels_below(s.h, dx) * dx;
               const double hp = inflow.depth_at(t), Up = inflow.velocity_at(t);
               if (h_d > 0)
@@ -135,6 +135,8 @@ namespace tsunamix::sph
                     U_particles = inflow.discharge_at(t) / h_d;
                   else if (Up < std::sqrt(g * hp))
                     U_particles = Up + 2.0 * std::sqrt(g * hp) - 2.0 * std::sqrt(g * h_d);
+                  else
+                    U_particles = s.U * s.h / h_d; // supercritical: the imposed discharge
                 }
             }
           b.set_state(s, dx, U_particles);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/errors.h"
+#include "sph/pair_physics.h"
 
 namespace tsunamix::sph
 {
@@ -514,7 +515,7 @@ namespace tsunamix::sph
           }
         if (sw > 0)
           {
-            const double pw = std::max(0.0, (sp - g * sr) / sw);
+            const double pw = pair::wall_pressure(sw, sp, sr, g);
             P.p[i]          = pw;
             P.rho[i]        = eos_.density(pw);
             const double sign = prm.no_slip_walls ? -1.0 : 1.0;
@@ -648,9 +649,8 @@ namespace tsunamix::sph
             const double        r2 = rx * rx + ry * ry + rz * rz;
             const double        q  = std::sqrt(r2) * inv_l;
             // grad_i W_ij = F r_ij, eq. (2); F = 0 beyond the support 2 l
-            const double t   = std::min(0.5 * q - 1.0, 0.0);
-            const double F   = alpha_g * t * t * t;
-            const double in  = t < 0.0 ? 1.0 : 0.0;
+            const double F   = pair::gradient_factor(q, alpha_g);
+            const double in  = pair::in_support(q);
             const double fj  = FL[j];
             const double mj  = M[j];
             const double Vj  = VOL[j];
@@ -659,9 +659,9 @@ namespace tsunamix::sph
             const double vy  = dim == 3 ? vyi - VY[j] : 0.0;
             const double reg = r2 / (r2 + eta2_);
             // eq. (3): pressure term and laminar + eddy viscous term (walls take the fluid's nu)
-            const double fp  = -mj * (pr_i + PR[j]) * F;
-            const double nuj = nui + fj * (NU[j] - nui);
-            const double fv  = mj * (nui + nuj) / (rhoi + RHO[j]) * 2.0 * F * reg;
+            const double fp  = pair::pressure_factor(mj, pr_i, PR[j], F);
+            const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
+            const double fv  = pair::viscous_factor(mj, nui, nuj, rhoi, RHO[j], F, reg);
             ax += fp * rx + fv * vx;
             az += fp * rz + fv * vz;
             if constexpr (dim == 3)
@@ -673,7 +673,7 @@ namespace tsunamix::sph
               cr += (vyi - fj * VY[j]) * ry;
             // delta-SPH between fluid particles only
             const double drho_t = RHO[j] - rhoi - hydro * (zi - Z[j]);
-            drho += mj * F * cr - fj * delta_term * F * Vj * drho_t * reg;
+            drho += pair::continuity(mj, F, cr, fj, delta_term, Vj, drho_t, reg);
             // resolved velocity gradient sum_j V_j (v_j - v_i) (x) grad_i W_ij from fluid
             // neighbours only (see the note in docs/theory.md: the mirrored no-slip ghost
             // velocity would put the wall jump u/dx into |S|)
@@ -705,7 +705,7 @@ namespace tsunamix::sph
         double ss = gxx * gxx + gzz * gzz + 0.5 * (gxz + gzx) * (gxz + gzx);
         if constexpr (dim == 3)
           ss += gyy * gyy + 0.5 * (gxy + gyx) * (gxy + gyx) + 0.5 * (gyz + gzy) * (gyz + gzy);
-        const double nu_les = cs_l2 * std::sqrt(2.0 * ss);
+        const double nu_les = pair::smagorinsky(cs_l2, ss);
         nu_next[i]          = nu_les;
         const double a2 = ax * ax + ay * ay + az * az;
         // how far from its build position this particle can be after the next drift

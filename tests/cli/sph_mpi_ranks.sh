@@ -135,6 +135,15 @@ assert a["sizes"]["particles_created"] > 100 and a["sizes"]["particles_created"]
 print("open boundaries: %d particles created, inflow %.3f kg/m, outflow %.3f kg/m, identical on 1 and 3 ranks"
       % (a["sizes"]["particles_created"], m["inflow"], m["outflow"]))
 PY
+# 3D: an inlet across the width, 1 and 3 ranks bitwise
+ob3=( -s Dimension=3 -s "Dam break/Channel width=0.1" -s "SPH/Particle spacing=0.02" -s "End time=0.25"
+      -s "Inflow/Velocity=0.3" -s "Outflow/Reference velocity=0.3" )
+mpi 1 run oc.prm -o ob3d_1 "${ob3[@]}" > ob3d_1.log 2>&1 || fail "open boundaries 3D np 1 exit $?"
+mpi 3 run oc.prm -o ob3d_3 "${ob3[@]}" > ob3d_3.log 2>&1 || fail "open boundaries 3D np 3 exit $?"
+for f in gauges.csv discharge.csv mass.csv front.csv; do
+  cmp -s "ob3d_1/$f" "ob3d_3/$f" || fail "open boundaries 3D np 3: $f differs"
+done
+grep -q '"particles_created": [1-9]' ob3d_3/summary.json || fail "open boundaries 3D: no births"
 mpi 2 run oc.prm -o obstop "${ob[@]}" --stop-after 700 > obstop.log 2>&1; rc=$?
 [ $rc -eq 130 ] || fail "open boundaries: stop exit $rc (want 130)"
 mpi 3 run --resume obstop/checkpoint > obstop.resume.log 2>&1 || fail "open boundaries: resume exit $?"

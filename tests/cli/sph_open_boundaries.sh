@@ -5,7 +5,10 @@
 #  - uniform subcritical (Fr 0.3) and supercritical (Fr 2) flow on a
 #    free-slip bed: after the transient, depth within 1 dx and discharge
 #    within 2 % at every gauge, inflow = outflow (no trend in the fluid mass);
-#  - the mass ledger closes: fluid = initial + inflow - outflow.
+#  - the mass ledger closes: fluid = initial + inflow - outflow;
+#  - a wet dam break whose bore leaves through the outlet against the same
+#    dam break in a long closed channel: reflected height < 5 % of the bore,
+#    gauge depths within 3 % of d0 RMS.
 set -u
 exe=$(readlink -f "$1"); src=$(readlink -f "$2")
 w=$(mktemp -d); echo "work dir $w"
@@ -26,6 +29,37 @@ run super -s "End time=5" -s "Inflow/Velocity=2.0" -s "Outflow/Reference velocit
     -s "Outflow/Reference depth=0.1" -s "SPH/Speed of sound=30" -s "Dam break/Reservoir length=0" \
     -s "Dam break/Channel length=1.0" -s "Dam break/Still water depth=0" \
     -s "Gauges/Positions=0.2, 0.4, 0.6, 0.8"
+
+# a bore leaving through the outlet, against the same dam break in a channel
+# long enough to need none
+cp "$src/tests/cli/open_bore.prm" bore.prm
+"$exe" run bore.prm -o bore_short > bore_short.log 2>&1 || fail "bore_short: exit $?"
+"$exe" run bore.prm -o bore_long -s "Dam break/Channel length=4.5" -s "Dam break/Channel end=wall" \
+  > bore_long.log 2>&1 || fail "bore_long: exit $?"
+/usr/bin/python3 - <<'PY' || fail "bore through the outlet"
+import numpy as np
+a = np.genfromtxt("bore_short/gauges.csv", delimiter=",", names=True)
+b = np.genfromtxt("bore_long/gauges.csv", delimiter=",", names=True)
+d0, h0 = 0.2, 0.05
+smooth = lambda v: np.convolve(v, np.ones(10) / 10, mode="same")  # 0.1 s: the SPH noise
+bad = []
+for n in a.dtype.names[1:]:
+    t = a["t"]
+    arrival = t[np.argmax(b[n] > h0 + 0.01)]
+    k = (t > arrival + 0.15) & (t < t[-1] - 0.05)   # behind the bore
+    h2 = smooth(b[n])[k].mean()
+    reflected = np.abs(smooth(a[n])[k] - smooth(b[n])[k]).max() / (h2 - h0)
+    rms = np.sqrt(np.mean((a[n] - b[n]) ** 2)) / d0
+    print("bore %s: plateau %.4f m, reflected height / bore height %.3f, RMS(short - long) / d0 %.4f"
+          % (n, h2, reflected, rms))
+    if reflected > 0.05:
+        bad.append("%s: reflected %.3g of the bore" % (n, reflected))
+    if rms > 0.03:
+        bad.append("%s: RMS %.3g d0" % (n, rms))
+for x in bad:
+    print("FAIL", x)
+raise SystemExit(1 if bad else 0)
+PY
 
 /usr/bin/python3 - <<'PY' || fail "open-boundary checks"
 import json
