@@ -311,6 +311,397 @@ namespace tsunamix
     {
       return std::isfinite(v) ? json(v) : json(nullptr);
     }
+  
+    /// The parameters and the output directory of a run (new or resumed).
+    struct RunSetup
+    {
+      RunParameters prm;
+      fs::path      out_dir;
+      bool          resuming = false;
+    };
+
+    /// Read the parameters; a new run must not overwrite results silently.
+    RunSetup setup_run(const RunOptions &opt, const bool root)
+    {
+      RunSetup r;
+      r.resuming = !opt.resume.empty();
+      if (r.resuming)
+        {
+          fs::path ck = fs::path(opt.resume);
+          if (ck.filename() != "checkpoint")
+            ck /= "checkpoint";
+          r.out_dir = ck.parent_path();
+          if (r.out_dir.empty())
+            r.out_dir = ".";
+          if (!fs::is_regular_file(r.out_dir / "run.prm"))
+            throw InputError("--resume " + opt.resume + ": " + (r.out_dir / "run.prm").string() +
+                             " is missing (not a tsunamix output directory)");
+          r.prm = read_parameters((r.out_dir / "run.prm").string(), opt.overrides);
+          return r;
+        }
+      r.prm     = read_parameters(opt.case_file, opt.overrides);
+      r.out_dir = opt.output_directory.empty() ? fs::path(r.prm.output.directory) :
+                                                 fs::path(opt.output_directory);
+      int refuse = 0;
+      if (root && fs::exists(r.out_dir))
+        {
+          if (!fs::is_directory(r.out_dir))
+            refuse = 2;
+          else if (!fs::is_empty(r.out_dir))
+            refuse = opt.overwrite ? 0 : 1;
+        }
+      MPI_Bcast(&refuse, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (refuse == 1)
+        throw InputError("output directory '" + r.out_dir.string() +
+                         "' exists and is not empty: nothing was written; choose another "
+                         "with -o, or pass --overwrite to replace it");
+      if (refuse == 2)
+        throw InputError("output path '" + r.out_dir.string() + "' exists and is not a directory");
+      return r;
+    }
+
+    /// Empty (with --overwrite) or create the output directory; write run.prm.
+    void create_output_directory(const RunSetup &r, const RunOptions &opt, const bool root)
+    {
+      if (root)
+        {
+          if (opt.overwrite && fs::exists(r.out_dir))
+            for (const auto &e : fs::directory_iterator(r.out_dir))
+              fs::remove_all(e.path());
+          fs::create_directories(r.out_dir / "fields");
+          std::ofstream(r.out_dir / "run.prm") << r.prm.effective_prm;
+        }
+      MPI_Barrier(MPI_COMM_WORLD);
+    }
+
+    /**
+     * What a run records (CONTRACT §4): the CSV files, the arrival times,
+     * the profile, the field snapshots and the checkpoints, from the
+     * solver's face. Every sample is collective; rank 0 writes.
+     */
+    class Recorder
+    {
+    public:
+      Recorder(Solver &solver, const RunParameters &prm, const fs::path &out_dir,
+               const bool resuming, const bool root)
+        : solver(solver)
+        , prm(prm)
+        , G(prm.gauges)
+        , out_dir(out_dir)
+        , fields_dir(out_dir / "fields")
+        , ckpt_dir(out_dir / "checkpoint")
+        , root(root)
+        , resuming(resuming)
+        , thresh(prm.dam_break.still_water_depth + prm.gauges.arrival_threshold)
+        , velocity_on(prm.gauges.velocity_interval > 0 && prm.mode != "swe")
+        , probe_dx(prm.mode == "swe" ? prm.swe.cell_size : prm.sph.particle_spacing)
+      {
+        state.gauges.resize(G.names.size());
+      }
+
+      DriverState state;
+
+      /// Open the CSV files (after the state is known: a resume truncates
+      /// them back to the checkpoint's sizes).
+      void open_files()
+      {
+        std::string header = "t";
+        for (const auto &n : G.names)
+          header += "," + n;
+        open(gauges_csv, "gauges.csv", header);
+        open(discharge_csv, "discharge.csv", header);
+        open(mass_csv, "mass.csv", "t,fluid,inflow,outflow");
+        open(front_csv, "front.csv", "t,x_front");
+        velocity_csv.resize(G.names.size());
+        if (velocity_on)
+          for (std::size_t g = 0; g < G.names.size(); ++g)
+            open(velocity_csv[g], "velocity_" + G.names[g] + ".csv", "t,z,u");
+      }
+
+      void read_checkpoint() { tsunamix::read_checkpoint(ckpt_dir, state, solver); }
+
+      /// Gauge depths, discharges, mass ledger, front; arrival times; the
+      /// profile once the last gauge registers the front.
+      void sample_gauges(const double t)
+      {
+        const auto        h  = solver.depths(G.positions);
+        const auto        q  = solver.discharges(G.positions);
+        const double      xf = solver.front_position();
+        const MassBalance mb = solver.mass_balance();
+        if (root)
+          {
+            row(gauges_csv, t, h);
+            row(discharge_csv, t, q);
+            mass_csv.stream() << t << "," << mb.current << "," << mb.inflow << "," << mb.outflow
+                              << "\n";
+            front_csv.stream() << t << "," << xf << "\n";
+          }
+        for (std::size_t g = 0; g < h.size(); ++g)
+          {
+            auto &s = state.gauges[g];
+            if (!s.arrived && h[g] > thresh && state.n_gauge_samples > 0)
+              {
+                s.arrived = true;
+                // linear interpolation between the last sample below and this one
+                const double w = (thresh - s.h_prev) / std::max(h[g] - s.h_prev, 1e-300);
+                s.arrival      = s.t_prev + std::clamp(w, 0.0, 1.0) * (t - s.t_prev);
+              }
+            s.h_prev = h[g];
+            s.t_prev = t;
+          }
+        ++state.n_gauge_samples;
+        if (!state.profile_written && !G.names.empty() && state.gauges.back().arrived)
+          write_profile(t);
+      }
+
+      void sample_velocity(const double t)
+      {
+        if (velocity_on)
+          for (std::size_t g = 0; g < G.names.size(); ++g)
+            {
+              const auto prof = solver.velocity_profile(G.positions[g]);
+              if (root)
+                for (const auto &zu : prof)
+                  velocity_csv[g].stream() << t << "," << zu[0] << "," << zu[1] << "\n";
+            }
+        ++state.n_velocity_samples;
+      }
+
+      void sample_fields()
+      {
+        if (prm.output.field_interval > 0)
+          solver.write_fields(fields_dir.string());
+        ++state.n_field_samples;
+      }
+
+      /// Depth along the whole domain, on a grid of the solver's spacing.
+      void write_profile(const double t)
+      {
+        const double x0 = -prm.dam_break.reservoir_length, x1 = prm.dam_break.channel_length;
+        const double dxp = std::max(probe_dx, (x1 - x0) / 20000.0);
+        std::vector<double> xs;
+        for (double x = x0 + 0.5 * dxp; x < x1; x += dxp)
+          xs.push_back(x);
+        const auto h = solver.depths(xs);
+        if (root)
+          {
+            std::ofstream p(out_dir / "profile.csv");
+            p << "x,h\n" << std::setprecision(10);
+            for (std::size_t k = 0; k < xs.size(); ++k)
+              p << xs[k] << "," << h[k] << "\n";
+          }
+        state.profile_written = true;
+        state.profile_time    = t;
+      }
+
+      /// Next time of each kind of sample (infinity: none).
+      double next_gauge_time() const { return next(state.n_gauge_samples, G.output_interval); }
+      double next_velocity_time() const
+      {
+        return velocity_on ? next(state.n_velocity_samples, G.velocity_interval) :
+                             std::numeric_limits<double>::infinity();
+      }
+      double next_field_time() const
+      {
+        return next(state.n_field_samples, prm.output.field_interval);
+      }
+
+      /// Collective: the solver state and the files' sizes, atomically.
+      void checkpoint()
+      {
+        for (auto &[name, file] : files())
+          state.file_sizes[name] = file->size();
+        write_checkpoint(ckpt_dir, state, solver, root);
+      }
+
+      const fs::path &checkpoint_dir() const { return ckpt_dir; }
+      const fs::path &fields() const { return fields_dir; }
+
+    private:
+      static double next(const std::uint64_t n, const double interval)
+      {
+        return interval > 0 ? n * interval : std::numeric_limits<double>::infinity();
+      }
+      void open(CsvFile &f, const std::string &name, const std::string &header)
+      {
+        std::int64_t size = -1;
+        if (resuming)
+          {
+            const auto it = state.file_sizes.find(name);
+            size          = it == state.file_sizes.end() ? 0 : it->second;
+          }
+        f.open((out_dir / name).string(), header, root, size);
+        names[&f] = name;
+      }
+      static void row(CsvFile &f, const double t, const std::vector<double> &v)
+      {
+        auto &o = f.stream();
+        o << t;
+        for (const double x : v)
+          o << "," << x;
+        o << "\n";
+      }
+      std::vector<std::pair<std::string, CsvFile *>> files()
+      {
+        std::vector<std::pair<std::string, CsvFile *>> out;
+        for (auto &[file, name] : names)
+          out.emplace_back(name, const_cast<CsvFile *>(file));
+        return out;
+      }
+
+      Solver                             &solver;
+      const RunParameters                &prm;
+      const GaugeParameters              &G;
+      const fs::path                      out_dir, fields_dir, ckpt_dir;
+      const bool                          root, resuming;
+      const double                        thresh;
+      const bool                          velocity_on;
+      const double                        probe_dx;
+      CsvFile                             gauges_csv, front_csv, discharge_csv, mass_csv;
+      std::vector<CsvFile>                velocity_csv;
+      std::map<const CsvFile *, std::string> names;
+    };
+
+    /// The one time loop of every mode: steps to the next event (sample,
+    /// snapshot, end), progress, periodic checkpoints, SIGTERM/SIGINT.
+    /// Returns true if the run was interrupted (checkpoint written).
+    bool time_loop(Solver &solver, Recorder &rec, const RunParameters &prm,
+                   const RunOptions &opt, Log &log)
+    {
+      auto        &state      = rec.state;
+      const double end_time   = prm.end_time;
+      const double loop_start = wall_clock() - state.loop_wall_seconds;
+      double       last_progress = 0, last_log = wall_clock(), last_checkpoint = wall_clock();
+      const auto   work_at_start = solver.work();
+      const double wall_at_start = wall_clock();
+      const double eps           = 1e-12 * std::max(1.0, end_time);
+      long         steps_this_run = 0;
+      try
+        {
+          while (solver.time() < end_time - eps)
+            {
+              const double t  = solver.time();
+              double       dt = solver.stable_time_step();
+              if (!(dt > 1e-12) || !std::isfinite(dt))
+                throw NumericalFailure("time step collapsed to " + std::to_string(dt) +
+                                       " s (CFL collapse)");
+              const double t_gauge = rec.next_gauge_time();
+              const double t_vel   = rec.next_velocity_time();
+              const double t_field = rec.next_field_time();
+              const double t_event = std::min({t_gauge, t_vel, t_field, end_time});
+              if (t + dt >= t_event - eps)
+                dt = t_event - t;
+              solver.advance(dt);
+              ++state.steps;
+              state.min_dt = std::min(state.min_dt, dt);
+              state.max_dt = std::max(state.max_dt, dt);
+              const double tn = solver.time();
+              if (tn >= t_gauge - eps)
+                rec.sample_gauges(tn);
+              if (tn >= t_vel - eps)
+                rec.sample_velocity(tn);
+              if (tn >= t_field - eps)
+                rec.sample_fields();
+
+              const double now = wall_clock();
+              state.loop_wall_seconds = now - loop_start;
+              if (now - last_progress > 0.5 || tn >= end_time - eps)
+                {
+                  const double elapsed = now - wall_at_start;
+                  const double rate =
+                    (solver.work().steps - work_at_start.steps) / std::max(elapsed, 1e-9);
+                  const double sim_rate = tn / std::max(state.loop_wall_seconds, 1e-9);
+                  std::ostringstream s;
+                  s << std::fixed << std::setprecision(3) << "t = " << tn << " s  ("
+                    << std::setprecision(1) << 100.0 * tn / end_time << " %)  "
+                    << std::setprecision(0) << rate << " steps/s  dt " << std::scientific
+                    << std::setprecision(2) << dt << "  ETA "
+                    << format_seconds((end_time - tn) / std::max(sim_rate, 1e-30));
+                  const bool to_file = now - last_log >= 10.0;
+                  if (to_file)
+                    last_log = now;
+                  log.progress(s.str(), to_file);
+                  last_progress = now;
+                }
+              int stop = stop_requested;
+              if (opt.stop_after_steps > 0 && ++steps_this_run >= opt.stop_after_steps)
+                stop = 1;
+              MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+              int want_ckpt = prm.output.checkpoint_interval > 0 &&
+                              now - last_checkpoint >= prm.output.checkpoint_interval;
+              MPI_Bcast(&want_ckpt, 1, MPI_INT, 0, MPI_COMM_WORLD);
+              if (want_ckpt || stop)
+                {
+                  rec.checkpoint();
+                  last_checkpoint = now;
+                }
+              if (stop)
+                return true;
+            }
+        }
+      catch (const NumericalFailure &e)
+        {
+          log.finish_progress();
+          std::ostringstream s;
+          s << e.what() << " at step " << state.steps + 1 << ", t = " << solver.time()
+            << " s; the last checkpoint (if any) is kept in " << rec.checkpoint_dir().string();
+          log.line("numerical failure: " + s.str());
+          throw NumericalFailure(s.str());
+        }
+      return false;
+    }
+
+    /// summary.json (CONTRACT §4).
+    json make_summary(Solver &solver, const RunParameters &prm, const DriverState &state,
+                      const int n_ranks, const double setup_seconds)
+    {
+      const auto  &G            = prm.gauges;
+      const double loop_seconds = state.loop_wall_seconds;
+      const auto  &w            = solver.work();
+      json         arrivals = json::object(), celerity = json::object();
+      for (std::size_t g = 0; g < G.names.size(); ++g)
+        arrivals[G.names[g]] = null_or(state.gauges[g].arrival);
+      for (std::size_t g = 1; g < G.names.size(); ++g)
+        {
+          const double dt_arr = state.gauges[g].arrival - state.gauges[0].arrival;
+          celerity[G.names[g]] =
+            null_or(dt_arr > 0 ? (G.positions[g] - G.positions[0]) / dt_arr :
+                                 std::numeric_limits<double>::quiet_NaN());
+        }
+      const MassBalance m  = solver.mass_balance();
+      json              sz = solver.sizes();
+      const double      per_s = 1.0 / std::max(loop_seconds, 1e-9);
+      return {{"mode", prm.mode},
+              {"dimension", prm.dimension},
+              {"mpi_ranks", n_ranks},
+              {"threads_per_rank", omp_get_max_threads()},
+              {"end_time", solver.time()},
+              {"particles", sz.value("particles", 0)},
+              {"cells", sz.value("cells", 0)},
+              {"steps", w.steps},
+              {"wall_seconds", loop_seconds},
+              {"setup_seconds", setup_seconds},
+              {"particle_steps_per_second", w.particle_steps * per_s},
+              {"interactions_per_second", w.interactions * per_s},
+              {"cell_updates_per_second", w.cell_updates * per_s},
+              {"dof_stage_updates_per_second", w.dof_stage_updates * per_s},
+              {"arrival_times", arrivals},
+              {"front_celerity", celerity},
+              {"front_position", solver.front_position()},
+              {"profile_time", null_or(state.profile_time)},
+              {"time_step", {{"min", state.min_dt}, {"max", state.max_dt}}},
+              {"mass",
+               {{"initial", m.initial},
+                {"final", m.current},
+                {"outflow", m.outflow},
+                {"inflow", m.inflow},
+                {"relative_imbalance", (m.current + m.outflow - m.inflow - m.initial) /
+                                         std::max(std::abs(m.initial) + std::abs(m.inflow),
+                                                  1e-300)}}},
+              {"sizes", sz},
+              {"solver", solver.statistics()},
+              {"version", TSUNAMIX_VERSION}};
+    }
   } // namespace
 
   int run_case(const RunOptions &opt)
@@ -320,61 +711,15 @@ namespace tsunamix
     MPI_Comm_size(MPI_COMM_WORLD, &n_ranks);
     const bool root = rank == 0;
 
-    // ---- parameters and output directory ---------------------------------
-    const bool resuming = !opt.resume.empty();
-    fs::path   out_dir;
-    RunParameters prm;
-    if (resuming)
-      {
-        fs::path ck = fs::path(opt.resume);
-        if (ck.filename() != "checkpoint")
-          ck /= "checkpoint";
-        out_dir = ck.parent_path();
-        if (out_dir.empty())
-          out_dir = ".";
-        if (!fs::is_regular_file(out_dir / "run.prm"))
-          throw InputError("--resume " + opt.resume + ": " + (out_dir / "run.prm").string() +
-                           " is missing (not a tsunamix output directory)");
-        prm = read_parameters((out_dir / "run.prm").string(), opt.overrides);
-      }
-    else
-      {
-        prm = read_parameters(opt.case_file, opt.overrides);
-        out_dir = opt.output_directory.empty() ? fs::path(prm.output.directory) :
-                                                 fs::path(opt.output_directory);
-        int refuse = 0;
-        if (root && fs::exists(out_dir))
-          {
-            if (!fs::is_directory(out_dir))
-              refuse = 2;
-            else if (!fs::is_empty(out_dir))
-              refuse = opt.overwrite ? 0 : 1;
-          }
-        MPI_Bcast(&refuse, 1, MPI_INT, 0, MPI_COMM_WORLD);
-        if (refuse == 1)
-          throw InputError("output directory '" + out_dir.string() +
-                           "' exists and is not empty: nothing was written; choose another "
-                           "with -o, or pass --overwrite to replace it");
-        if (refuse == 2)
-          throw InputError("output path '" + out_dir.string() + "' exists and is not a directory");
-      }
+    const RunSetup      setup   = setup_run(opt, root);
+    const RunParameters &prm    = setup.prm;
+    const fs::path      &out_dir = setup.out_dir;
+    const bool           resuming = setup.resuming;
     // The solver first: an input error it finds (boundary type, mesh file, ...)
     // must leave no output directory behind.
     auto solver = make_solver(prm, n_ranks);
     if (!resuming)
-      {
-        if (root)
-          {
-            if (opt.overwrite && fs::exists(out_dir))
-              for (const auto &e : fs::directory_iterator(out_dir))
-                fs::remove_all(e.path());
-            fs::create_directories(out_dir / "fields");
-            std::ofstream(out_dir / "run.prm") << prm.effective_prm;
-          }
-        MPI_Barrier(MPI_COMM_WORLD);
-      }
-    const fs::path fields_dir = out_dir / "fields";
-    const fs::path ckpt_dir   = out_dir / "checkpoint";
+      create_output_directory(setup, opt, root);
 
     Log log((out_dir / "log.txt").string(), root, resuming);
     {
@@ -388,316 +733,59 @@ namespace tsunamix
                " | mode " + prm.mode + " | dimension " + std::to_string(prm.dimension) +
                " | end time " + std::to_string(prm.end_time) + " s | output " + out_dir.string());
     }
-
     if (prm.sph.threads > 0)
       omp_set_num_threads(prm.sph.threads);
 
-    const auto  &G       = prm.gauges;
-    const double h0      = prm.dam_break.still_water_depth;
-    const double thresh  = h0 + G.arrival_threshold;
-    DriverState  state;
-    state.gauges.resize(G.names.size());
-
+    Recorder     rec(*solver, prm, out_dir, resuming, root);
     const double t_setup = wall_clock();
     if (resuming)
-      read_checkpoint(out_dir / "checkpoint", state, *solver);
+      rec.read_checkpoint();
     else
       solver->prepare();
     const double setup_seconds = wall_clock() - t_setup;
-    {
-      const json sz = solver->sizes();
-      log.line("set-up " + std::to_string(setup_seconds) + " s | " + sz.dump());
-    }
-
-    // ---- output files -----------------------------------------------------
-    auto resume_size = [&](const std::string &name) -> std::int64_t {
-      if (!resuming)
-        return -1;
-      const auto it = state.file_sizes.find(name);
-      return it == state.file_sizes.end() ? 0 : it->second;
-    };
-    CsvFile gauges_csv, front_csv, discharge_csv, mass_csv;
-    {
-      std::string header = "t";
-      for (const auto &n : G.names)
-        header += "," + n;
-      gauges_csv.open((out_dir / "gauges.csv").string(), header, root, resume_size("gauges.csv"));
-      discharge_csv.open((out_dir / "discharge.csv").string(), header, root,
-                         resume_size("discharge.csv"));
-      mass_csv.open((out_dir / "mass.csv").string(), "t,fluid,inflow,outflow", root,
-                    resume_size("mass.csv"));
-      front_csv.open((out_dir / "front.csv").string(), "t,x_front", root,
-                     resume_size("front.csv"));
-    }
-    const bool             velocity_on = G.velocity_interval > 0 && prm.mode != "swe";
-    std::vector<CsvFile>   velocity_csv(G.names.size());
-    if (velocity_on)
-      for (std::size_t g = 0; g < G.names.size(); ++g)
-        velocity_csv[g].open((out_dir / ("velocity_" + G.names[g] + ".csv")).string(), "t,z,u",
-                             root, resume_size("velocity_" + G.names[g] + ".csv"));
-
-    const double probe_dx =
-      prm.mode == "swe" ? prm.swe.cell_size : prm.sph.particle_spacing;
-    auto write_profile = [&](const double t) {
-      const double        x0 = -prm.dam_break.reservoir_length, x1 = prm.dam_break.channel_length;
-      const double        dxp = std::max(probe_dx, (x1 - x0) / 20000.0);
-      std::vector<double> xs;
-      for (double x = x0 + 0.5 * dxp; x < x1; x += dxp)
-        xs.push_back(x);
-      const auto h = solver->depths(xs);
-      if (root)
-        {
-          std::ofstream p(out_dir / "profile.csv");
-          p << "x,h\n" << std::setprecision(10);
-          for (std::size_t k = 0; k < xs.size(); ++k)
-            p << xs[k] << "," << h[k] << "\n";
-        }
-      state.profile_written = true;
-      state.profile_time    = t;
-    };
-
-    auto sample_gauges = [&](const double t) {
-      const auto h = solver->depths(G.positions);
-      const auto q = solver->discharges(G.positions);
-      const double xf = solver->front_position();
-      const MassBalance mb = solver->mass_balance();
-      if (root)
-        {
-          mass_csv.stream() << t << "," << mb.current << "," << mb.inflow << "," << mb.outflow
-                            << "\n";
-          auto &o = gauges_csv.stream();
-          o << t;
-          for (const double v : h)
-            o << "," << v;
-          o << "\n";
-          auto &oq = discharge_csv.stream();
-          oq << t;
-          for (const double v : q)
-            oq << "," << v;
-          oq << "\n";
-          front_csv.stream() << t << "," << xf << "\n";
-        }
-      for (std::size_t g = 0; g < h.size(); ++g)
-        {
-          auto &s = state.gauges[g];
-          if (!s.arrived && h[g] > thresh && state.n_gauge_samples > 0)
-            {
-              s.arrived = true;
-              // linear interpolation between the last sample below and this one
-              const double w = (thresh - s.h_prev) / std::max(h[g] - s.h_prev, 1e-300);
-              s.arrival      = s.t_prev + std::clamp(w, 0.0, 1.0) * (t - s.t_prev);
-            }
-          s.h_prev = h[g];
-          s.t_prev = t;
-        }
-      ++state.n_gauge_samples;
-      if (!state.profile_written && !G.names.empty() && state.gauges.back().arrived)
-        write_profile(t);
-    };
-
-    auto sample_velocity = [&](const double t) {
-      if (velocity_on)
-        for (std::size_t g = 0; g < G.names.size(); ++g)
-          {
-            const auto prof = solver->velocity_profile(G.positions[g]);
-            if (root)
-              for (const auto &zu : prof)
-                velocity_csv[g].stream() << t << "," << zu[0] << "," << zu[1] << "\n";
-          }
-      ++state.n_velocity_samples;
-    };
-
-    auto sample_fields = [&]() {
-      if (prm.output.field_interval > 0)
-        solver->write_fields(fields_dir.string());
-      ++state.n_field_samples;
-    };
-
-    auto record_sizes = [&]() {
-      state.file_sizes["gauges.csv"] = gauges_csv.size();
-      state.file_sizes["front.csv"]  = front_csv.size();
-      state.file_sizes["discharge.csv"] = discharge_csv.size();
-      state.file_sizes["mass.csv"]      = mass_csv.size();
-      if (velocity_on)
-        for (std::size_t g = 0; g < G.names.size(); ++g)
-          state.file_sizes["velocity_" + G.names[g] + ".csv"] = velocity_csv[g].size();
-    };
-
-    auto checkpoint = [&]() {
-      record_sizes();
-      write_checkpoint(ckpt_dir, state, *solver, root);
-    };
-
+    log.line("set-up " + std::to_string(setup_seconds) + " s | " + solver->sizes().dump());
+    rec.open_files();
     if (!resuming)
       {
-        sample_gauges(solver->time());
-        sample_velocity(solver->time());
-        sample_fields();
-        checkpoint(); // there is always a checkpoint to go back to
+        const double t0 = solver->time();
+        rec.sample_gauges(t0);
+        rec.sample_velocity(t0);
+        rec.sample_fields();
+        rec.checkpoint(); // there is always a checkpoint to go back to
       }
 
     std::signal(SIGTERM, on_signal);
     std::signal(SIGINT, on_signal);
-
-    // ---- time loop --------------------------------------------------------
-    const double end_time  = prm.end_time;
-    const double loop_start = wall_clock() - state.loop_wall_seconds;
-    double       last_progress = 0, last_log = wall_clock(), last_checkpoint = wall_clock();
-    const auto   work_at_start = solver->work();
-    const double wall_at_start = wall_clock();
-    auto next_time = [](const std::uint64_t n, const double interval) {
-      return interval > 0 ? n * interval : std::numeric_limits<double>::infinity();
-    };
-    const double eps = 1e-12 * std::max(1.0, end_time);
-    bool         interrupted = false;
-    long         steps_this_run = 0;
-    try
-      {
-        while (solver->time() < end_time - eps)
-          {
-            const double t  = solver->time();
-            double       dt = solver->stable_time_step();
-            if (!(dt > 1e-12) || !std::isfinite(dt))
-              throw NumericalFailure("time step collapsed to " + std::to_string(dt) +
-                                     " s (CFL collapse)");
-            const double t_gauge = next_time(state.n_gauge_samples, G.output_interval);
-            const double t_vel   = velocity_on ? next_time(state.n_velocity_samples,
-                                                           G.velocity_interval) :
-                                                 std::numeric_limits<double>::infinity();
-            const double t_field = next_time(state.n_field_samples, prm.output.field_interval);
-            const double t_event = std::min({t_gauge, t_vel, t_field, end_time});
-            if (t + dt >= t_event - eps)
-              dt = t_event - t;
-            solver->advance(dt);
-            ++state.steps;
-            state.min_dt = std::min(state.min_dt, dt);
-            state.max_dt = std::max(state.max_dt, dt);
-            const double tn = solver->time();
-            if (tn >= t_gauge - eps)
-              sample_gauges(tn);
-            if (tn >= t_vel - eps)
-              sample_velocity(tn);
-            if (tn >= t_field - eps)
-              sample_fields();
-
-            const double now = wall_clock();
-            state.loop_wall_seconds = now - loop_start;
-            if (now - last_progress > 0.5 || tn >= end_time - eps)
-              {
-                const double elapsed = now - wall_at_start;
-                const double rate =
-                  (solver->work().steps - work_at_start.steps) / std::max(elapsed, 1e-9);
-                const double sim_rate = (tn - 0) / std::max(state.loop_wall_seconds, 1e-9);
-                std::ostringstream s;
-                s << std::fixed << std::setprecision(3) << "t = " << tn << " s  ("
-                  << std::setprecision(1) << 100.0 * tn / end_time << " %)  " << std::setprecision(0)
-                  << rate << " steps/s  dt " << std::scientific << std::setprecision(2) << dt
-                  << "  ETA " << format_seconds((end_time - tn) / std::max(sim_rate, 1e-30));
-                const bool to_file = now - last_log >= 10.0;
-                if (to_file)
-                  last_log = now;
-                log.progress(s.str(), to_file);
-                last_progress = now;
-              }
-            int stop = stop_requested;
-            if (opt.stop_after_steps > 0 && ++steps_this_run >= opt.stop_after_steps)
-              stop = 1;
-            MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-            int want_ckpt = prm.output.checkpoint_interval > 0 &&
-                            now - last_checkpoint >= prm.output.checkpoint_interval;
-            MPI_Bcast(&want_ckpt, 1, MPI_INT, 0, MPI_COMM_WORLD);
-            if (want_ckpt || stop)
-              {
-                checkpoint();
-                last_checkpoint = now;
-              }
-            if (stop)
-              {
-                interrupted = true;
-                break;
-              }
-          }
-      }
-    catch (const NumericalFailure &e)
-      {
-        log.finish_progress();
-        std::ostringstream s;
-        s << e.what() << " at step " << state.steps + 1 << ", t = " << solver->time()
-          << " s; the last checkpoint (if any) is kept in " << ckpt_dir.string();
-        log.line("numerical failure: " + s.str());
-        throw NumericalFailure(s.str());
-      }
+    const bool interrupted = time_loop(*solver, rec, prm, opt, log);
     log.finish_progress();
     if (interrupted)
       {
         log.line("interrupted at t = " + std::to_string(solver->time()) +
                  " s; checkpoint written; continue with: tsunamix run --resume " +
-                 (out_dir / "checkpoint").string());
+                 rec.checkpoint_dir().string());
         return 130;
       }
+    if (!rec.state.profile_written)
+      rec.write_profile(solver->time());
+    rec.checkpoint();
 
-    if (!state.profile_written)
-      write_profile(solver->time());
-    checkpoint();
-
-    // ---- summary ------------------------------------------------------------
-    const double loop_seconds = state.loop_wall_seconds;
-    const auto  &w            = solver->work();
-    json         arrivals = json::object(), celerity = json::object();
-    for (std::size_t g = 0; g < G.names.size(); ++g)
-      arrivals[G.names[g]] = null_or(state.gauges[g].arrival);
-    for (std::size_t g = 1; g < G.names.size(); ++g)
-      {
-        const double dt_arr = state.gauges[g].arrival - state.gauges[0].arrival;
-        celerity[G.names[g]] =
-          null_or(dt_arr > 0 ? (G.positions[g] - G.positions[0]) / dt_arr :
-                               std::numeric_limits<double>::quiet_NaN());
-      }
-    const MassBalance m  = solver->mass_balance();
-    json              sz = solver->sizes();
-    json summary = {{"mode", prm.mode},
-                    {"dimension", prm.dimension},
-                    {"mpi_ranks", n_ranks},
-                    {"threads_per_rank", omp_get_max_threads()},
-                    {"end_time", solver->time()},
-                    {"particles", sz.value("particles", 0)},
-                    {"cells", sz.value("cells", 0)},
-                    {"steps", w.steps},
-                    {"wall_seconds", loop_seconds},
-                    {"setup_seconds", setup_seconds},
-                    {"particle_steps_per_second", w.particle_steps / std::max(loop_seconds, 1e-9)},
-                    {"interactions_per_second", w.interactions / std::max(loop_seconds, 1e-9)},
-                    {"cell_updates_per_second", w.cell_updates / std::max(loop_seconds, 1e-9)},
-                    {"dof_stage_updates_per_second",
-                     w.dof_stage_updates / std::max(loop_seconds, 1e-9)},
-                    {"arrival_times", arrivals},
-                    {"front_celerity", celerity},
-                    {"front_position", solver->front_position()},
-                    {"profile_time", null_or(state.profile_time)},
-                    {"time_step", {{"min", state.min_dt}, {"max", state.max_dt}}},
-                    {"mass",
-                     {{"initial", m.initial},
-                      {"final", m.current},
-                      {"outflow", m.outflow},
-                      {"inflow", m.inflow},
-                      {"relative_imbalance",
-                       (m.current + m.outflow - m.inflow - m.initial) /
-                         std::max(std::abs(m.initial), 1e-300)}}},
-                    {"sizes", sz},
-                    {"solver", solver->statistics()},
-                    {"version", TSUNAMIX_VERSION}};
+    const json summary = make_summary(*solver, prm, rec.state, n_ranks, setup_seconds);
     if (root)
       std::ofstream(out_dir / "summary.json") << summary.dump(2) << "\n";
     {
-      // ranks, threads, load balance and time per stage, also in log.txt
+      // ranks, threads, load balance (without its history: that stays in
+      // summary.json) and time per stage, also in log.txt
       const json &st = summary["solver"];
       for (const char *key : {"stage_seconds", "load_imbalance", "halo"})
         if (st.contains(key))
           {
-            log.line(std::string(key) + ": " + st[key].dump());
+            json v = st[key];
+            v.erase("history_build_predicted_measured_repartitioned");
+            log.line(std::string(key) + ": " + v.dump());
           }
     }
-
+    const auto        &w = solver->work();
+    const double       loop_seconds = rec.state.loop_wall_seconds;
     std::ostringstream s;
     s << std::setprecision(4) << "done: " << w.steps << " steps in " << loop_seconds << " s";
     if (w.particle_steps > 0)
@@ -707,8 +795,8 @@ namespace tsunamix
       s << " | " << w.cell_updates / loop_seconds << " cell-updates/s";
     log.line(s.str());
     log.line("results:   " + fs::absolute(out_dir).string() +
-             " (gauges.csv, discharge.csv, front.csv, profile.csv, summary.json)");
-    log.line("ParaView:  " + fs::absolute(fields_dir).string() +
+             " (gauges.csv, discharge.csv, mass.csv, front.csv, profile.csv, summary.json)");
+    log.line("ParaView:  " + fs::absolute(rec.fields()).string() +
              (prm.mode == "sph" ? "/particles.xmf" : "/"));
     log.line("plots:     python3 scripts/plot_run.py " + out_dir.string());
     return 0;
