@@ -48,9 +48,10 @@ namespace tsunamix::swe
     std::vector<double> steps(const double length_left, const double length_right,
                               const double h, unsigned &n_left)
     {
-      n_left                = std::max<unsigned>(1, std::lround(length_left / h));
+      // no reservoir (an inlet at x = 0, Reservoir length = 0): no left cells
+      n_left = length_left > 0 ? std::max<unsigned>(1, std::lround(length_left / h)) : 0;
       const unsigned n_right = std::max<unsigned>(1, std::lround(length_right / h));
-      std::vector<double> s(n_left, length_left / n_left);
+      std::vector<double> s(n_left, n_left > 0 ? length_left / n_left : 0.0);
       s.insert(s.end(), n_right, length_right / n_right);
       return s;
     }

@@ -72,15 +72,19 @@ namespace tsunamix::swe
     if (!(s.cell_size > 0) || !std::isfinite(s.cell_size))
       fail("SWE/Cell size", "= " + std::to_string(s.cell_size) + ": must be > 0 m");
     if (prm.dimension == 1 || s.mesh_file.empty())
-      if (s.cell_size > std::min(db.reservoir_length, db.channel_length))
+      if (s.cell_size > (db.reservoir_length > 0 ?
+                           std::min(db.reservoir_length, db.channel_length) :
+                           db.channel_length))
         fail("SWE/Cell size", "= " + std::to_string(s.cell_size) +
                                 " m: must not exceed the reservoir and channel lengths");
     if (!(db.impoundment_depth > 0))
       fail("Dam break/Impoundment depth", "must be > 0 m (a depth cannot be negative)");
     if (!(db.still_water_depth >= 0))
       fail("Dam break/Still water depth", "must be >= 0 m (a depth cannot be negative)");
-    if (!(db.reservoir_length > 0) || !(db.channel_length > 0))
-      fail("Dam break/Reservoir length and Channel length", "must be > 0 m");
+    if (!(db.reservoir_length > 0 || (db.reservoir_length == 0 && db.reservoir_end == "inflow")) ||
+        !(db.channel_length > 0))
+      fail("Dam break/Reservoir length and Channel length",
+           "must be > 0 m (Reservoir length = 0 only with Reservoir end = inflow)");
     if (prm.dimension == 2 && !(db.channel_width > 0))
       fail("Dam break/Channel width", "must be > 0 m in 2D");
     if (!(s.cfl_number > 0 && s.cfl_number <= 1))

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The six dam-break tests of cases/dam_break/ run in SWE mode (1D, 2 cm cells):
+# The six dam-break tests of cases/dam_break/ and of cases/vertical_release/
+# run in SWE mode (1D, 2 cm cells):
 # same output files as SPH mode (CONTRACT §4) and arrival times at the
 # gauges US2..US7 within 2 % of the exact frictionless solution (Stoker for
 # the wet bed, Ritter with the 1 cm threshold for the dry bed).
@@ -8,12 +9,15 @@ exe=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 cd "$w"
 fails=0
-for case in "$src"/cases/dam_break/test*.prm; do
-  name=$(basename "$case" .prm)
+# and the same six tests generated as in the flume (cases/vertical_release/:
+# a critical inflow at x = 0 through the Inflow section): the same exact
+# solution in x > 0
+for case in "$src"/cases/dam_break/test*.prm "$src"/cases/vertical_release/test*.prm; do
+  name=$(basename "$(dirname "$case")")_$(basename "$case" .prm)
   "$exe" run "$case" -o "$name" -s "Mode=swe" -s "Dimension=1" -s "SWE/Cell size=0.02" \
       -s "End time=8" -s "Output/Field interval=4" > "$name.log" 2>&1 ||
     { echo "FAIL $name: exit $?"; tail -20 "$name.log"; fails=$((fails+1)); continue; }
-  for f in run.prm log.txt gauges.csv front.csv summary.json profile.csv; do
+  for f in run.prm log.txt gauges.csv discharge.csv mass.csv front.csv summary.json profile.csv; do
     [ -s "$name/$f" ] || { echo "FAIL $name: no $f"; fails=$((fails+1)); }
   done
   ls "$name"/fields/*.xdmf > /dev/null 2>&1 || { echo "FAIL $name: no fields/*.xdmf"; fails=$((fails+1)); }
