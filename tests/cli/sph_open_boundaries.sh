@@ -8,7 +8,10 @@
 #  - the mass ledger closes: fluid = initial + inflow - outflow;
 #  - a wet dam break whose bore leaves through the outlet against the same
 #    dam break in a long closed channel: reflected height < 5 % of the bore,
-#    gauge depths within 3 % of d0 RMS.
+#    gauge depths within 3 % of d0 RMS;
+#  - a dam break with a 0.5 m reservoir backed by an inlet at rest against the
+#    same with a 3 m reservoir: the negative wave and the reflected bore leave
+#    through the inlet (gauge depths within 3 % of d0 RMS, 5 % of d0 at most).
 set -u
 exe=$(readlink -f "$1"); src=$(readlink -f "$2")
 w=$(mktemp -d); echo "work dir $w"
@@ -56,6 +59,31 @@ for n in a.dtype.names[1:]:
         bad.append("%s: reflected %.3g of the bore" % (n, reflected))
     if rms > 0.03:
         bad.append("%s: RMS %.3g d0" % (n, rms))
+for x in bad:
+    print("FAIL", x)
+raise SystemExit(1 if bad else 0)
+PY
+
+# waves leaving through an inlet: a short reservoir with an inlet at rest
+# against a reservoir long enough that nothing comes back in the time
+cp "$src/tests/cli/open_inlet_wave.prm" inlet.prm
+"$exe" run inlet.prm -o inlet_short > inlet_short.log 2>&1 || fail "inlet_short: exit $?"
+"$exe" run inlet.prm -o inlet_long -s "Dam break/Reservoir length=3.0" -s "Dam break/Reservoir end=wall" \
+  > inlet_long.log 2>&1 || fail "inlet_long: exit $?"
+/usr/bin/python3 - <<'PY' || fail "waves through the inlet"
+import numpy as np
+a = np.genfromtxt("inlet_short/gauges.csv", delimiter=",", names=True)
+b = np.genfromtxt("inlet_long/gauges.csv", delimiter=",", names=True)
+d0 = 0.15
+smooth = lambda v: np.convolve(v, np.ones(10) / 10, mode="same")
+bad = []
+for n in a.dtype.names[1:]:
+    k = (a["t"] > 0.1) & (a["t"] < a["t"][-1] - 0.05)
+    worst = np.abs(smooth(a[n])[k] - smooth(b[n])[k]).max() / d0
+    rms = np.sqrt(np.mean((a[n] - b[n]) ** 2)) / d0
+    print("inlet %s: RMS(short - long) / d0 %.4f, max |0.1 s mean difference| / d0 %.4f" % (n, rms, worst))
+    if rms > 0.03 or worst > 0.05:
+        bad.append("%s: RMS %.3g, max %.3g d0" % (n, rms, worst))
 for x in bad:
     print("FAIL", x)
 raise SystemExit(1 if bad else 0)

@@ -1,0 +1,123 @@
+/**
+ * @file sph_checkpoint.cc
+ * SphSystem, the exact state for a bitwise restart on any number of ranks.
+ */
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "common/errors.h"
+#include "sph/sph_system.h"
+#include "sph/stage_timer.h"
+#include "common/binary_io.h"
+
+namespace tsunamix::sph
+{
+  template <int dim>
+  void SphSystem<dim>::save(std::ostream &o) const
+  {
+    using namespace binary;
+    put(o, outflow.global(comm).v);
+    put(o, inflow.global(comm).v);
+    put(o, births());
+    put(o, interactions);
+    put(o, particle_updates);
+    put(o, last_fluid_count);
+    put(o, v_max);
+    put(o, a_max);
+    put(o, nu_max);
+    put(o, times);
+    put(o, rebuild_next);
+    put(o, list.n_builds());
+    put(o, repartitions);
+    put(o, migrated);
+    put_vector(o, balance_history);
+    // the owned particles of every rank, then the pending births, gathered
+    // field by field to rank 0
+    auto gather = [&](const ParticleSet<dim> &Q, const std::size_t n) {
+      int              n_local = static_cast<int>(n);
+      std::vector<int> counts(size);
+      MPI_Gather(&n_local, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+      Q.for_each_field([&](const auto &field) {
+        using T = typename std::remove_reference_t<decltype(field)>::value_type;
+        std::vector<int> bc(size), bo(size);
+        int              total = 0;
+        for (int r = 0; r < size; ++r)
+          {
+            bc[r] = counts[r] * static_cast<int>(sizeof(T));
+            bo[r] = total;
+            total += bc[r];
+          }
+        std::vector<T> all(rank == 0 ? total / sizeof(T) : 0);
+        MPI_Gatherv(field.data(), n_local * static_cast<int>(sizeof(T)), MPI_BYTE, all.data(),
+                    bc.data(), bo.data(), MPI_BYTE, 0, comm);
+        put_vector(o, all);
+      });
+    };
+    gather(P, owned);
+    gather(pending, pending.size());
+    int near = births_near_plane;
+    MPI_Allreduce(MPI_IN_PLACE, &near, 1, MPI_INT, MPI_MAX, comm);
+    put(o, near);
+  }
+
+  template <int dim>
+  void SphSystem<dim>::load(std::istream &in)
+  {
+    using namespace binary;
+    get(in, outflow.v);
+    get(in, inflow.v);
+    get(in, n_births);
+    get(in, interactions);
+    get(in, particle_updates);
+    get(in, last_fluid_count);
+    get(in, v_max);
+    get(in, a_max);
+    get(in, nu_max);
+    get(in, times);
+    get(in, rebuild_next);
+    unsigned builds = 0;
+    get(in, builds);
+    get(in, repartitions);
+    get(in, migrated);
+    std::vector<BalanceRecord> history;
+    get_vector(in, history);
+    auto read_set = [&](ParticleSet<dim> &Q) {
+      Q.for_each_field([&](auto &field) { get_vector(in, field); });
+      const std::size_t n  = Q.size();
+      bool              ok = true;
+      Q.for_each_field([&](const auto &field) { ok = ok && field.size() == n; });
+      if (!ok)
+        throw InputError("checkpoint: inconsistent particle arrays");
+    };
+    ParticleSet<dim> all, born;
+    read_set(all);
+    read_set(born);
+    int near = 0;
+    get(in, near);
+    if (rank != 0)
+      {
+        // the global sums stay on rank 0
+        times = StageTimes{}, outflow = ExactSum{}, inflow = ExactSum{};
+        n_births = 0;
+      }
+    // the lists come out as at the last build, so the run goes on bit for bit
+    initialise(std::move(all), true);
+    // the births wait on rank 0 for the next rebuild, which sends them to their owners
+    if (rank == 0)
+      pending = std::move(born);
+    int any_near = near;
+    MPI_Allreduce(MPI_IN_PLACE, &any_near, 1, MPI_INT, MPI_MAX, comm);
+    births_near_plane = rank == 0 ? any_near : 0;
+    list.set_builds(builds);
+    balance_history = std::move(history);
+  }
+
+  template void SphSystem<2>::save(std::ostream &) const;
+  template void SphSystem<3>::save(std::ostream &) const;
+  template void SphSystem<2>::load(std::istream &);
+  template void SphSystem<3>::load(std::istream &);
+} // namespace tsunamix::sph

@@ -1,0 +1,277 @@
+/**
+ * @file sph_distribution.cc
+ * SphSystem, the distribution of the particles over the ranks: work weights,
+ * Zoltan parts and migration, ghost selection and halo exchange, the
+ * measured rank speeds and the predicted imbalance (docs/theory.md,
+ * "Parallel SPH"). The passes are in sph_system.cc, the open boundaries in
+ * sph_open_boundaries.cc, checkpoints in sph_checkpoint.cc.
+ */
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "common/errors.h"
+#include "sph/sph_system.h"
+#include "sph/stage_timer.h"
+
+namespace tsunamix::sph
+{
+  using Timer = StageTimer;
+
+  template <int dim>
+  std::vector<float> SphSystem<dim>::work_weights() const
+  {
+    // work of an owned particle: its pairs (a wall pair costs about a third
+    // of a fluid pair) plus a fixed share for the per-particle updates
+    std::vector<float> w(owned);
+    const bool         have = list.offsets.size() == owned + 1;
+    for (std::size_t i = 0; i < owned; ++i)
+      {
+        const double pairs = have ? double(list.offsets[i + 1] - list.offsets[i]) :
+                                    (P.kind[i] == wall ? 20.0 : 50.0);
+        w[i] = static_cast<float>(P.kind[i] == gone ? 0.0 :
+                                                      2.0 + (P.kind[i] == wall ? 0.3 : 1.0) * pairs);
+      }
+    return w;
+  }
+
+  template <int dim>
+  double SphSystem<dim>::local_work() const
+  {
+    double sum = 0;
+    for (const float w : work_weights())
+      sum += w;
+    return sum;
+  }
+
+  template <int dim>
+  void SphSystem<dim>::distribute_and_list(const bool repartition, const std::vector<float> &weight)
+  {
+    const double R = W.support + skin;
+    auto coords = [&](const std::size_t i) {
+      std::array<double, 3> c{0, 0, 0};
+      for (int d = 0; d < dim; ++d)
+        c[d] = P.x_build[d][i];
+      return c;
+    };
+    if (size > 1)
+      {
+        Timer            t{times.balance};
+        std::vector<int> destination(owned, rank);
+        if (repartition)
+          {
+            std::vector<std::array<double, 3>> xs(owned);
+            for (std::size_t i = 0; i < owned; ++i)
+              xs[i] = coords(i);
+            std::vector<float> share(size);
+            double             total = 0;
+            for (int r = 0; r < size; ++r)
+              total += speed[r];
+            for (int r = 0; r < size; ++r)
+              share[r] = static_cast<float>(speed[r] / total);
+            decomposition->set_part_sizes(share);
+            destination = decomposition->partition(xs, weight, P.id);
+            boxes.resize(size);
+            for (int r = 0; r < size; ++r)
+              boxes[r] = decomposition->box(r);
+            // ranks whose part is within R of this one's (a symmetric relation):
+            // the only ones that exchange ghosts or, between repartitions,
+            // migrating particles with this rank
+            neighbour_ranks.clear();
+            for (int r = 0; r < size; ++r)
+              {
+                bool near = r != rank;
+                for (int d = 0; d < dim; ++d)
+                  near = near && boxes[r].first[d] - R <= boxes[rank].second[d] &&
+                         boxes[r].second[d] + R >= boxes[rank].first[d];
+                if (near)
+                  neighbour_ranks.push_back(r);
+              }
+            partitioned = true;
+            ++repartitions;
+          }
+        else
+          {
+            const auto &[lo, hi] = boxes[rank];
+            for (std::size_t i = 0; i < owned; ++i)
+              {
+                const auto c  = coords(i);
+                bool       in = true;
+                for (int d = 0; d < dim; ++d)
+                  in = in && c[d] >= lo[d] && c[d] <= hi[d];
+                if (!in)
+                  destination[i] = decomposition->owner(c);
+              }
+          }
+        // particles that changed rank, and those whose new rank is not a
+        // neighbour (possible only after a repartition): then all ranks use
+        // the collective exchange
+        double counts[2] = {0, 0};
+        for (const int r : destination)
+          if (r != rank)
+            {
+              counts[0] += 1;
+              counts[1] += !std::binary_search(neighbour_ranks.begin(), neighbour_ranks.end(), r);
+            }
+        MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_DOUBLE, MPI_SUM, comm);
+        migrated += counts[0];
+        migrate(P, destination, comm, counts[1] > 0 ? nullptr : &neighbour_ranks);
+        ++(counts[1] > 0 ? collective_migrations : neighbour_migrations);
+        owned = P.size();
+      }
+    {
+      Timer t{times.neighbour_search};
+      list.sort(P, R, false);
+    }
+    // ghosts: every owned particle within R of another rank's part
+    std::vector<std::vector<std::uint32_t>> send(size);
+    if (size > 1)
+      {
+        Timer       t{times.balance};
+        const auto &[mlo, mhi] = boxes[rank];
+        for (std::size_t i = 0; i < owned; ++i)
+          {
+            const auto c        = coords(i);
+            bool       interior = true;
+            for (int d = 0; d < dim; ++d)
+              interior = interior && c[d] - R > mlo[d] && c[d] + R < mhi[d];
+            if (interior)
+              continue;
+            for (int r = 0; r < size; ++r)
+              {
+                if (r == rank)
+                  continue;
+                bool near = true;
+                for (int d = 0; d < dim; ++d)
+                  near = near && c[d] >= boxes[r].first[d] - R && c[d] <= boxes[r].second[d] + R;
+                if (near)
+                  send[r].push_back(static_cast<std::uint32_t>(i));
+              }
+          }
+      }
+    {
+      Timer t{times.exchange};
+      halo.setup(std::move(send), comm, size > 1 ? &neighbour_ranks : nullptr);
+      halo.append_ghosts(P);
+      wall_halo = halo.subset(P.kind, [](const std::uint8_t k) { return k == wall; });
+    }
+    Timer t{times.neighbour_search};
+    list.build(P, owned, R);
+  }
+
+  template <int dim>
+  double SphSystem<dim>::compute_seconds() const
+  {
+    return times.fluid + times.wall + times.integrate + times.neighbour_search;
+  }
+
+  template <int dim>
+  double SphSystem<dim>::predicted_imbalance() const
+  {
+    // time each rank will need: its work over its measured speed
+    return imbalance(local_work() / speed[rank], comm);
+  }
+
+  template <int dim>
+  void SphSystem<dim>::measure_speeds()
+  {
+    // work done and compute time spent per rank since the last rebuild; the
+    // work (pair counts) is fixed between rebuilds, so work / time is the
+    // rank's speed. Cores of one machine need not be equally fast (measured
+    // on the CI machine: one core 23 % slower than the other).
+    if (size == 1 || list.offsets.size() != owned + 1)
+      return;
+    const double mine[2] = {local_work(), compute_seconds() - compute_mark};
+    std::vector<double> all(2 * size);
+    MPI_Allgather(mine, 2, MPI_DOUBLE, all.data(), 2, MPI_DOUBLE, comm);
+    double t_max = 0, t_sum = 0;
+    for (int r = 0; r < size; ++r)
+      {
+        t_max = std::max(t_max, all[2 * r + 1]);
+        t_sum += all[2 * r + 1];
+      }
+    if (t_sum / size < 0.02) // too short to time
+      return;
+    measured_imbalance = t_max / (t_sum / size);
+    // new speeds of the ranks that did measurable work, scaled so that their
+    // mean equals the mean of their old speeds; a rank with (almost) no work
+    // keeps its old speed, so it can never be starved of particles for good
+    std::vector<double> fresh(size, -1.0);
+    double              s_new = 0, s_old = 0;
+    int                 n_valid = 0;
+    for (int r = 0; r < size; ++r)
+      if (all[2 * r] > 0 && all[2 * r + 1] > 1e-3)
+        {
+          fresh[r] = all[2 * r] / all[2 * r + 1];
+          s_new += fresh[r];
+          s_old += speed[r];
+          ++n_valid;
+        }
+    if (n_valid < 2)
+      return;
+    double mean = 0;
+    for (int r = 0; r < size; ++r)
+      {
+        if (fresh[r] > 0)
+          {
+            const double f = fresh[r] * s_old / s_new;
+            speed[r]       = timed ? 0.5 * speed[r] + 0.5 * f : f;
+          }
+        speed[r] = std::clamp(speed[r], 0.2, 5.0);
+        mean += speed[r] / size;
+      }
+    for (auto &v : speed)
+      v /= mean;
+    timed = true;
+  }
+
+  template <int dim>
+  void SphSystem<dim>::exchange_ghosts()
+  {
+    Timer                 t{times.exchange};
+    std::vector<double *> f;
+    for (int d = 0; d < dim; ++d)
+      f.push_back(P.x[d].data());
+    for (int d = 0; d < dim; ++d)
+      f.push_back(P.v[d].data());
+    f.push_back(P.rho.data());
+    f.push_back(P.nu_les.data());
+    // with open boundaries kinds change between rebuilds (buffer <-> fluid,
+    // inlet <-> dormant, gone): the ghosts take their owner's
+    const bool kinds = !boundaries.empty();
+    if (kinds)
+      {
+        kind_f.resize(P.size());
+        for (std::size_t i = 0; i < owned; ++i)
+          kind_f[i] = P.kind[i];
+        f.push_back(kind_f.data());
+      }
+    halo.update(f);
+    if (kinds)
+      for (std::size_t i = owned; i < P.size(); ++i)
+        P.kind[i] = static_cast<std::uint8_t>(kind_f[i]);
+    // a ghost beyond the open end has left (its owner marked it gone)
+    for (std::size_t i = owned; i < P.size(); ++i)
+      if (P.kind[i] == fluid && P.x[0][i] > outflow_x)
+        P.kind[i] = gone;
+  }
+
+
+  template std::vector<float> SphSystem<2>::work_weights() const;
+  template std::vector<float> SphSystem<3>::work_weights() const;
+  template double SphSystem<2>::local_work() const;
+  template double SphSystem<3>::local_work() const;
+  template void SphSystem<2>::distribute_and_list(bool, const std::vector<float> &);
+  template void SphSystem<3>::distribute_and_list(bool, const std::vector<float> &);
+  template double SphSystem<2>::compute_seconds() const;
+  template double SphSystem<3>::compute_seconds() const;
+  template double SphSystem<2>::predicted_imbalance() const;
+  template double SphSystem<3>::predicted_imbalance() const;
+  template void SphSystem<2>::measure_speeds();
+  template void SphSystem<3>::measure_speeds();
+  template void SphSystem<2>::exchange_ghosts();
+  template void SphSystem<3>::exchange_ghosts();
+} // namespace tsunamix::sph
