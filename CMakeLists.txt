@@ -62,14 +62,6 @@ function(tsunamix_use_dealii target)
   endif()
 endfunction()
 
-# ---- version string (git describe) -----------------------------------------
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TSUNAMIX_GIT_VERSION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TSUNAMIX_GIT_VERSION)
-  set(TSUNAMIX_GIT_VERSION "${PROJECT_VERSION}")
-endif()
-
 # Flags for our own hot code (no deal.II headers there).
 set(TSUNAMIX_HOT_FLAGS -O3 -fno-math-errno -Wall -Wextra)
 if(TSUNAMIX_NATIVE)
@@ -80,12 +72,20 @@ endif()
 # common/: plain C++ shared by every solver (parameters as structs, analytic
 # solutions, probes post-processing, output helpers). No deal.II.
 file(GLOB TSUNAMIX_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/*.cc)
-add_library(tsunamix_common STATIC ${TSUNAMIX_COMMON_SOURCES})
+# version.cc: `git describe` at every build (scripts/version.cmake rewrites it
+# only when the version changes)
+set(TSUNAMIX_VERSION_FILE ${CMAKE_BINARY_DIR}/generated/version.cc)
+add_custom_target(tsunamix_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${TSUNAMIX_VERSION_FILE}
+          -DFALLBACK=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/scripts/version.cmake
+  BYPRODUCTS ${TSUNAMIX_VERSION_FILE})
+add_library(tsunamix_common STATIC ${TSUNAMIX_COMMON_SOURCES} ${TSUNAMIX_VERSION_FILE})
+add_dependencies(tsunamix_common tsunamix_version)
 target_include_directories(tsunamix_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(tsunamix_common PRIVATE ${TSUNAMIX_HOT_FLAGS})
 target_link_libraries(tsunamix_common PUBLIC nlohmann_json::nlohmann_json MPI::MPI_CXX
   HDF5::HDF5 OpenMP::OpenMP_CXX)
-target_compile_definitions(tsunamix_common PUBLIC TSUNAMIX_VERSION="${TSUNAMIX_GIT_VERSION}")
+
 
 # sph/: the SPH solver. No deal.II headers: fast to build, free to optimise.
 file(GLOB TSUNAMIX_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sph/*.cc)

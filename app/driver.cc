@@ -1,3 +1,4 @@
+#include "common/version.h"
 #include "app/driver.h"
 
 #include <deal.II/base/revision.h>

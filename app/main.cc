@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "common/version.h"
 #include "app/driver.h"
 #include "app/parameters.h"
 #include "common/errors.h"

@@ -54,9 +54,9 @@ def runs():
     return out
 
 
-def execute(exe, work, r):
+def execute(exe, work, r, force):
     d = os.path.join(work, r["key"])
-    if os.path.exists(os.path.join(d, "summary.json")):
+    if os.path.exists(os.path.join(d, "summary.json")) and not force:
         return r["key"], 0.0
     cmd = [exe, "run", os.path.join(ROOT, r["case"]), "-o", d, "--overwrite"]
     for k, v in r["over"]:
@@ -84,15 +84,18 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--work", default=os.path.join(ROOT, "out", "vertical_release"))
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "tsunamix"))
+    ap.add_argument("--force", action="store_true", help="run again even where results exist")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     rs = runs()
     with cf.ThreadPoolExecutor(a.jobs) as pool:
-        for key, wall in pool.map(lambda r: execute(a.exe, a.work, r), rs):
+        for key, wall in pool.map(lambda r: execute(a.exe, a.work, r, a.force), rs):
             print("%s done (%.0f s)" % (key, wall), flush=True)
 
-    version = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=ROOT,
-                             capture_output=True, text=True).stdout.strip()
+    # the version every run was made with (summary.json), not the tree's now
+    versions = sorted({json.load(open(os.path.join(a.work, r["key"], "summary.json")))["version"]
+                       for r in rs})
+    version = ", ".join(versions)
     names = [n for n, _ in plan.GAUGES]
     xs = [x for _, x in plan.GAUGES]
     rows, summary = [], []
@@ -172,6 +175,9 @@ def main():
             fmt(cd), fmt(cv), fmt(ct), fmt(max(r for r in rms if r is not None), 3), qr))
     md += ["", "![gauges](figures/vertical_release_gauges.png)", "",
            "Per-gauge numbers: `docs/validation/vertical_release.json`.", ""]
+    notes = os.path.join(ROOT, "docs", "validation", "vertical_release_notes.md")
+    if os.path.exists(notes):
+        md += [open(notes).read()]
     open(os.path.join(ROOT, "docs", "validation", "vertical_release.md"), "w").write("\n".join(md))
     print("\n".join(md))
 
