@@ -28,7 +28,20 @@ expect2 "missing case file"      "does not exist"     run nothere.prm -o o8
 mkdir -p taken && echo "precious" > taken/gauges.csv
 expect2 "existing output dir"    "exists and is not empty" run case.prm -o taken
 if [ "$(cat taken/gauges.csv)" != "precious" ]; then echo "FAIL existing output dir was written over"; fails=$((fails+1)); fi
-for d in o1 o2 o3 o3b o4 o5 o6 o7 o8; do
+# open boundaries (issue 9)
+inl=( -s "Dam break/Reservoir end=inflow" -s "Dam break/Channel end=outflow" )
+expect2 "negative inflow depth"  "Inflow/Depth"       run case.prm -o o9 "${inl[@]}" -s "Inflow/Depth=-0.1"
+expect2 "inflow depth < dx"      "Inflow/Depth"       run case.prm -o o10 "${inl[@]}" -s "Inflow/Depth=0.001"
+expect2 "unreadable hydrograph"  "nothere.csv"        run case.prm -o o11 "${inl[@]}" -s "Inflow/Hydrograph file=nothere.csv"
+printf 't,depth\n0,0.2\n0,0.3\n' > backwards.csv
+expect2 "hydrograph times"       "times must increase" run case.prm -o o12 "${inl[@]}" -s "Inflow/Hydrograph file=$w/backwards.csv"
+printf 'time,depth\n0,0.2\n' > header.csv
+expect2 "hydrograph header"      "header must start"  run case.prm -o o13 "${inl[@]}" -s "Inflow/Hydrograph file=$w/header.csv"
+expect2 "buffer thinner than kernel" "SPH/Buffer layers" run case.prm -o o14 "${inl[@]}" -s "SPH/Buffer layers=2"
+expect2 "buffer wider than domain"   "SPH/Buffer layers" run case.prm -o o15 "${inl[@]}" -s "SPH/Buffer layers=100" -s "Dam break/Reservoir length=0.3" -s "Dam break/Channel length=0.3" -s "SPH/Particle spacing=0.01"
+expect2 "bad channel end"        "Channel end"        run case.prm -o o16 -s "Dam break/Channel end=weir"
+expect2 "no reservoir, no inlet" "Reservoir length"   run case.prm -o o17 -s "Dam break/Reservoir length=0"
+for d in o1 o2 o3 o3b o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17; do
   if [ -e "$d" ]; then echo "FAIL bad input still created $d"; fails=$((fails+1)); fi
 done
 mkdir -p nockpt && cp case.prm nockpt/run.prm
