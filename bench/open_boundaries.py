@@ -23,6 +23,8 @@ ap.add_argument("--end", type=float, default=0.3)
 a = ap.parse_args()
 exe = os.path.abspath(os.path.join(a.build, "tsunamix"))
 work = tempfile.mkdtemp(prefix="bench_open_")
+case = os.path.join(work, "channel.prm")
+open(case, "w").write("set Mode = sph\n")  # everything else is set below
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMP_WAIT_POLICY="PASSIVE", OMP_NUM_THREADS="1")
 half = a.length / 2
@@ -42,7 +44,7 @@ variants = {
 def run(name, variant, ranks=1):
     out = os.path.join(work, name)
     cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np",
-           str(ranks), exe, "run", "-o", out]
+           str(ranks), exe, "run", case, "-o", out]
     for s in common + variants[variant]:
         cmd += ["-s", s]
     subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL)
