@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,16 +13,32 @@ namespace tsunamix::sph
 {
   namespace
   {
-    /// One float dataset of @p global_rows x @p cols; this rank writes its
+    template <typename T>
+    struct HdfType;
+    template <>
+    struct HdfType<float>
+    {
+      static hid_t file() { return H5T_IEEE_F32LE; }
+      static hid_t memory() { return H5T_NATIVE_FLOAT; }
+    };
+    template <>
+    struct HdfType<std::int64_t>
+    {
+      static hid_t file() { return H5T_STD_I64LE; }
+      static hid_t memory() { return H5T_NATIVE_INT64; }
+    };
+
+    /// One dataset of @p global_rows x @p cols; this rank writes its
     /// @p rows rows at @p offset (collective transfer).
-    void write_dataset(const hid_t file, const char *name, const std::vector<float> &data,
+    template <typename T>
+    void write_dataset(const hid_t file, const char *name, const std::vector<T> &data,
                        const hsize_t rows, const hsize_t offset, const hsize_t global_rows,
                        const hsize_t cols)
     {
       const int   rank_n   = cols == 1 ? 1 : 2;
       hsize_t     gdims[2] = {global_rows, cols};
       const hid_t fspace   = H5Screate_simple(rank_n, gdims, nullptr);
-      const hid_t set      = H5Dcreate2(file, name, H5T_IEEE_F32LE, fspace, H5P_DEFAULT,
+      const hid_t set      = H5Dcreate2(file, name, HdfType<T>::file(), fspace, H5P_DEFAULT,
                                         H5P_DEFAULT, H5P_DEFAULT);
       if (set < 0)
         throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
@@ -41,9 +58,9 @@ namespace tsunamix::sph
 #ifdef H5_HAVE_PARALLEL
       H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
 #endif
-      const float dummy = 0;
-      const herr_t rc = H5Dwrite(set, H5T_NATIVE_FLOAT, mspace, fspace, xfer,
-                                 rows > 0 ? data.data() : &dummy);
+      const T      dummy = 0;
+      const herr_t rc    = H5Dwrite(set, HdfType<T>::memory(), mspace, fspace, xfer,
+                                    rows > 0 ? data.data() : &dummy);
       H5Pclose(xfer);
       H5Sclose(mspace);
       H5Dclose(set);
@@ -74,22 +91,23 @@ namespace tsunamix::sph
       if (P.kind[i] != gone)
         live.push_back(i);
     const std::size_t  n = live.size();
-    std::vector<float> pos(3 * n), vel(3 * n), rho(n), p(n), kind(n), id(n), nu(n);
+    std::vector<float>        pos(3 * n), vel(3 * n), rho(n), p(n), nu(n);
+    std::vector<std::int64_t> kind(n), id(n), cells(n);
     for (std::size_t k = 0; k < n; ++k)
       {
         const std::size_t i = live[k];
-        // 2D: (x, z) -> (x, 0, z)
-        pos[3 * k + 0] = static_cast<float>(P.x[0][i]);
-        pos[3 * k + 1] = dim == 3 ? static_cast<float>(P.x[1][i]) : 0.f;
-        pos[3 * k + 2] = static_cast<float>(P.x[dim - 1][i]);
-        vel[3 * k + 0] = static_cast<float>(P.v[0][i]);
-        vel[3 * k + 1] = dim == 3 ? static_cast<float>(P.v[1][i]) : 0.f;
-        vel[3 * k + 2] = static_cast<float>(P.v[dim - 1][i]);
-        rho[k]         = static_cast<float>(P.rho[i]);
-        p[k]           = static_cast<float>(P.p[i]);
-        kind[k]        = static_cast<float>(P.kind[i]);
-        id[k]          = static_cast<float>(P.id[i]);
-        nu[k]          = static_cast<float>(P.nu_les[i]);
+        // 2D: (x, z) -> (x, z, 0): ParaView's default view (along -z) then
+        // shows the vertical plane; 3D as it is (z up)
+        for (int d = 0; d < 3; ++d)
+          {
+            pos[3 * k + d] = d < dim ? static_cast<float>(P.x[d][i]) : 0.f;
+            vel[3 * k + d] = d < dim ? static_cast<float>(P.v[d][i]) : 0.f;
+          }
+        rho[k]  = static_cast<float>(P.rho[i]);
+        p[k]    = static_cast<float>(P.p[i]);
+        kind[k] = P.kind[i];
+        id[k]   = static_cast<std::int64_t>(P.id[i]);
+        nu[k]   = static_cast<float>(P.nu_les[i]);
       }
     unsigned long long local = n, offset = 0, total = 0;
     MPI_Exscan(&local, &offset, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
@@ -114,6 +132,10 @@ namespace tsunamix::sph
     write_dataset(file, "/pressure", p, n, offset, total, 1);
     write_dataset(file, "/kind", kind, n, offset, total, 1);
     write_dataset(file, "/id", id, n, offset, total, 1);
+    // one vertex cell per particle (the Polyvertex connectivity)
+    for (std::size_t k = 0; k < n; ++k)
+      cells[k] = static_cast<std::int64_t>(offset + k);
+    write_dataset(file, "/cells", cells, n, offset, total, 1);
     write_dataset(file, "/eddy_viscosity", nu, n, offset, total, 1);
     H5Fclose(file);
 
@@ -135,34 +157,41 @@ namespace tsunamix::sph
         << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
       for (const auto &e : series)
         {
-          auto item = [&](const char *set, const int cols) {
+          auto item = [&](const char *set, const int cols, const bool integer = false) {
             x << "          <DataItem Dimensions=\"" << e.n;
             if (cols > 1)
               x << " " << cols;
-            x << "\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" << e.file << ":"
-              << set << "</DataItem>\n";
+            x << "\" NumberType=\"" << (integer ? "Int\" Precision=\"8" : "Float\" Precision=\"4")
+              << "\" Format=\"HDF\">" << e.file << ":" << set << "</DataItem>\n";
           };
           x << "      <Grid Name=\"particles\" GridType=\"Uniform\">\n"
             << "        <Time Value=\"" << e.time << "\"/>\n"
-            << "        <Topology TopologyType=\"Polyvertex\" Dimensions=\"" << e.n
-            << "\" NodesPerElement=\"1\"/>\n"
+            // with its connectivity and NumberOfElements ParaView's XDMF 3
+            // reader makes one vertex cell per particle (with only
+            // Dimensions it made none, and the default view drew nothing)
+            << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << e.n
+            << "\" NodesPerElement=\"1\">\n";
+          item("/cells", 1, true);
+          x << "        </Topology>\n"
             << "        <Geometry GeometryType=\"XYZ\">\n";
           item("/position", 3);
           x << "        </Geometry>\n";
-          const char *vectors[] = {"velocity"};
-          for (const char *v : vectors)
+          // name, type, columns, unit
+          const char *attributes[][3] = {{"velocity", "Vector", "m/s"},
+                                         {"density", "Scalar", "kg/m^3"},
+                                         {"pressure", "Scalar", "Pa"},
+                                         {"kind", "Scalar",
+                                          "0 fluid, 1 wall, 3 inlet, 4 outlet, 5 dormant inlet"},
+                                         {"id", "Scalar", "1"},
+                                         {"eddy_viscosity", "Scalar", "m^2/s"}};
+          for (const auto &a : attributes)
             {
-              x << "        <Attribute Name=\"" << v
-                << "\" AttributeType=\"Vector\" Center=\"Node\">\n";
-              item((std::string("/") + v).c_str(), 3);
-              x << "        </Attribute>\n";
-            }
-          const char *scalars[] = {"density", "pressure", "kind", "id", "eddy_viscosity"};
-          for (const char *s : scalars)
-            {
-              x << "        <Attribute Name=\"" << s
-                << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-              item((std::string("/") + s).c_str(), 1);
+              x << "        <Attribute Name=\"" << a[0] << "\" AttributeType=\"" << a[1]
+                << "\" Center=\"Node\">\n"
+                << "          <Information Name=\"units\" Value=\"" << a[2] << "\"/>\n";
+              const std::string name = a[0];
+              item(("/" + name).c_str(), std::string(a[1]) == "Vector" ? 3 : 1,
+                   name == "kind" || name == "id");
               x << "        </Attribute>\n";
             }
           x << "      </Grid>\n";

@@ -249,6 +249,20 @@ namespace tsunamix::sph
       return r2 < K.support_squared ? q.volume * K.value(std::sqrt(r2)) : 0.0;
     }
 
+    /// {sum V_j W u_j, sum V_j W} over @p near at @p point (Shepard numerator, denominator).
+    std::pair<double, double> shepard_u(const Vec<dim> &point,
+                                        const std::vector<const Near *> &near) const
+    {
+      double su = 0, sw = 0;
+      for (const Near *p : near)
+        {
+          const double w = weight(point, *p);
+          su += w * p->u;
+          sw += w;
+        }
+      return {su, sw};
+    }
+
     double depth_at(const double x, const std::vector<Near> &gathered) const
     {
       return depth_at(x, 0.5 * prm.dam_break.channel_width, gathered);
@@ -349,13 +363,7 @@ namespace tsunamix::sph
           point[dim - 1] = (m + 0.5) * h / nz;
           if constexpr (dim == 3)
             point[1] = y;
-          double su = 0, sw = 0;
-          for (const Near *p : near)
-            {
-              const double wgt = weight(point, *p);
-              su += wgt * p->u;
-              sw += wgt;
-            }
+          const auto [su, sw] = shepard_u(point, near);
           if (sw > 0)
             q += su / sw * h / nz;
         }
@@ -432,13 +440,7 @@ namespace tsunamix::sph
           point[dim - 1] = z;
           if constexpr (dim == 3)
             point[1] = 0.5 * prm.dam_break.channel_width;
-          double su = 0, sw = 0;
-          for (const Near *q : near)
-            {
-              const double w = weight(point, *q);
-              su += w * q->u;
-              sw += w;
-            }
+          const auto [su, sw] = shepard_u(point, near);
           if (sw > 0.2)
             profile.push_back({z, su / sw});
         }

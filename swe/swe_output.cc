@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 #include "swe/solver_impl.h"
 
@@ -44,6 +46,77 @@ namespace tsunamix::swe
       H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
       H5Dclose(set);
       H5Sclose(space);
+    }
+    /// deal.II writes the velocity components as two scalars: add them as
+    /// one 3-vector dataset "velocity" (z = 0) to snapshot @p h5 and a
+    /// Vector attribute to every grid of swe.xdmf, so ParaView can draw
+    /// glyphs and stream lines (rank 0, after the collective writes).
+    void add_velocity_vector(const std::string &dir, const std::string &h5)
+    {
+      const std::string path = dir + "/" + h5;
+      const hid_t       file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      if (file < 0)
+        throw std::runtime_error("HDF5: cannot reopen " + path);
+      hsize_t n = 0;
+      {
+        // the global node count (every rank's nodes)
+        const hid_t set   = H5Dopen2(file, "velocity_x", H5P_DEFAULT);
+        const hid_t space = H5Dget_space(set);
+        hsize_t     dims[2] = {0, 0};
+        H5Sget_simple_extent_dims(space, dims, nullptr);
+        n = dims[0];
+        H5Sclose(space);
+        H5Dclose(set);
+      }
+      std::vector<double> vx(n), vy(n), v(3 * n, 0.0);
+      for (auto [name, data] : {std::pair{"velocity_x", &vx}, std::pair{"velocity_y", &vy}})
+        {
+          const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+          H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data->data());
+          H5Dclose(set);
+        }
+      for (hsize_t k = 0; k < n; ++k)
+        {
+          v[3 * k]     = vx[k];
+          v[3 * k + 1] = vy[k];
+        }
+      write_dataset(file, "velocity", v, 3);
+      H5Fclose(file);
+      // every <Grid Name="mesh"> gets the attribute of its own snapshot file
+      const std::string xpath = dir + "/swe.xdmf";
+      std::string       text;
+      {
+        std::ifstream     in(xpath);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        text = ss.str();
+      }
+      std::string       out;
+      std::size_t       pos = 0;
+      const std::string end_grid = "</Grid>";
+      while (true)
+        {
+          const std::size_t g = text.find("<Grid Name=\"mesh\"", pos);
+          if (g == std::string::npos)
+            break;
+          const std::size_t e = text.find(end_grid, g);
+          std::string       block = text.substr(g, e - g);
+          const std::size_t f1 = block.find("swe_");
+          const std::size_t f2 = block.find(".h5", f1);
+          const std::size_t d1 = block.find("Dimensions=\"");
+          const std::string file_name = block.substr(f1, f2 + 3 - f1);
+          const std::string nodes     = block.substr(d1 + 12, block.find(' ', d1 + 12) - d1 - 12);
+          out += text.substr(pos, g - pos) + block;
+          if (block.find("Name=\"velocity\"") == std::string::npos)
+            out += "  <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
+                   "          <Information Name=\"units\" Value=\"m/s\"/>\n"
+                   "          <DataItem Dimensions=\"" + nodes + " 3\" NumberType=\"Float\" "
+                   "Precision=\"8\" Format=\"HDF\">" + file_name + ":/velocity</DataItem>\n"
+                   "        </Attribute>\n      ";
+          pos = e;
+        }
+      out += text.substr(pos);
+      std::ofstream(xpath) << out;
     }
   } // namespace
 
@@ -90,32 +163,43 @@ namespace tsunamix::swe
           order[k] = k;
         std::sort(order.begin(), order.end(),
                   [&](std::size_t a, std::size_t b) { return all[5 * a] < all[5 * b]; });
-        std::vector<double> xy(2 * N), h(N), u(N), eta(N), z(N), conn(2 * (N - 1));
+        // The water as a strip of quadrilaterals between the bed and the
+        // surface in the vertical x-z plane (x, z, 0): ParaView's default
+        // view shows the wave profile. Node 2k is (x_k, bed), 2k + 1 is
+        // (x_k, surface); every node carries the column's values.
+        const std::size_t   M = 2 * N;
+        std::vector<double> xyz(3 * M, 0.0), h(M), vel(3 * M, 0.0), eta(M), z(M);
         for (std::size_t k = 0; k < N; ++k)
           {
             const double *r = &all[5 * order[k]];
-            xy[2 * k]       = r[0];
-            xy[2 * k + 1]   = 0.0;
-            h[k]            = r[1];
-            u[k]            = r[2];
-            eta[k]          = r[3];
-            z[k]            = r[4];
+            for (int top = 0; top < 2; ++top)
+              {
+                const std::size_t m = 2 * k + top;
+                xyz[3 * m]          = r[0];
+                xyz[3 * m + 1]      = top ? r[3] : r[4];
+                h[m]                = r[1];
+                vel[3 * m]          = r[2];
+                eta[m]              = r[3];
+                z[m]                = r[4];
+              }
           }
         const std::string path = fields_dir + "/" + h5;
         hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-        write_dataset(file, "xy", xy, 2);
+        write_dataset(file, "xyz", xyz, 3);
         write_dataset(file, "depth", h);
-        write_dataset(file, "velocity", u);
+        write_dataset(file, "velocity", vel, 3);
         write_dataset(file, "surface", eta);
         write_dataset(file, "bed", z);
         {
-          std::vector<int> c(2 * (N - 1));
+          std::vector<int> c(4 * (N - 1));
           for (std::size_t k = 0; k + 1 < N; ++k)
             {
-              c[2 * k]     = int(k);
-              c[2 * k + 1] = int(k + 1);
+              c[4 * k]     = int(2 * k);
+              c[4 * k + 1] = int(2 * k + 2);
+              c[4 * k + 2] = int(2 * k + 3);
+              c[4 * k + 3] = int(2 * k + 1);
             }
-          hsize_t dims[2] = {N - 1, 2};
+          hsize_t dims[2] = {N - 1, 4};
           hid_t   space   = H5Screate_simple(2, dims, nullptr);
           hid_t   set = H5Dcreate2(file, "cells", H5T_NATIVE_INT, space, H5P_DEFAULT,
                                    H5P_DEFAULT, H5P_DEFAULT);
@@ -126,27 +210,34 @@ namespace tsunamix::swe
         H5Fclose(file);
         xdmf_entries_1d.emplace_back(t, h5);
         std::ofstream x(fields_dir + "/swe.xdmf");
-        x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n<Domain>\n"
+        x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
           << "<Grid Name=\"swe\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+        const char *attributes[][3] = {{"depth", "Scalar", "m"},
+                                       {"velocity", "Vector", "m/s"},
+                                       {"surface", "Scalar", "m"},
+                                       {"bed", "Scalar", "m"}};
         for (const auto &[time, file_name] : xdmf_entries_1d)
           {
             x << "<Grid Name=\"mesh\" GridType=\"Uniform\">\n<Time Value=\"" << time
-              << "\"/>\n<Geometry GeometryType=\"XY\"><DataItem Dimensions=\"" << N
-              << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file_name
-              << ":/xy</DataItem></Geometry>\n<Topology TopologyType=\"Polyline\" "
+              << "\"/>\n<Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << M
+              << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file_name
+              << ":/xyz</DataItem></Geometry>\n<Topology TopologyType=\"Quadrilateral\" "
                  "NumberOfElements=\""
-              << N - 1 << "\" NodesPerElement=\"2\"><DataItem Dimensions=\"" << N - 1
-              << " 2\" NumberType=\"Int\" Format=\"HDF\">" << file_name
+              << N - 1 << "\"><DataItem Dimensions=\"" << N - 1
+              << " 4\" NumberType=\"Int\" Format=\"HDF\">" << file_name
               << ":/cells</DataItem></Topology>\n";
-            for (const char *name : {"depth", "velocity", "surface", "bed"})
-              x << "<Attribute Name=\"" << name
-                << "\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"" << N
-                << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file_name
-                << ":/" << name << "</DataItem></Attribute>\n";
+            for (const auto &a : attributes)
+              {
+                const bool vec = std::string(a[1]) == "Vector";
+                x << "<Attribute Name=\"" << a[0] << "\" AttributeType=\"" << a[1]
+                  << "\" Center=\"Node\"><Information Name=\"units\" Value=\"" << a[2]
+                  << "\"/><DataItem Dimensions=\"" << M << (vec ? " 3" : "")
+                  << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file_name
+                  << ":/" << a[0] << "</DataItem></Attribute>\n";
+              }
             x << "</Grid>\n";
           }
         x << "</Grid>\n</Domain>\n</Xdmf>\n";
-        (void)conn;
       }
     else
       {
@@ -175,6 +266,9 @@ namespace tsunamix::swe
         data_out.write_hdf5_parallel(filter, fields_dir + "/" + h5, comm);
         xdmf->entries.push_back(data_out.create_xdmf_entry(filter, h5, t, comm));
         data_out.write_xdmf_file(xdmf->entries, fields_dir + "/swe.xdmf", comm);
+        MPI_Barrier(comm);
+        if (rank == 0)
+          add_velocity_vector(fields_dir, h5);
       }
   }
 

@@ -3,7 +3,7 @@
 #  - still water with an inlet and an outlet at its own depth: surface drift
 #    < 0.5 dx over 10 s, no net creation;
 #  - uniform subcritical (Fr 0.3) and supercritical (Fr 2) flow on a
-#    free-slip bed: after the transient, depth within 1 dx and discharge
+#    free-slip bed, 10 flow-throughs: after the transient, depth within 1 dx and discharge
 #    within 2 % at every gauge, inflow = outflow (no trend in the fluid mass);
 #  - the mass ledger closes: fluid = initial + inflow - outflow;
 #  - a wet dam break whose bore leaves through the outlet against the same
@@ -24,7 +24,7 @@ cp "$src/tests/cli/open_channel.prm" oc.prm
 
 run() { local d=$1; shift; "$exe" run oc.prm -o "$d" "$@" > "$d.log" 2>&1 || fail "$d: exit $?"; }
 run still -s "End time=10"
-run sub -s "End time=12" -s "Inflow/Velocity=0.3" -s "Outflow/Reference velocity=0.3" \
+run sub -s "End time=20" -s "Inflow/Velocity=0.3" -s "Outflow/Reference velocity=0.3" \
     -s "Dam break/Reservoir length=0.3" -s "Dam break/Channel length=0.3" \
     -s "Gauges/Positions=-0.2, -0.1, 0.1, 0.2"
 # supercritical: the inflow enters a dry 1 m channel (no jump to wash out)
@@ -35,10 +35,14 @@ run super -s "End time=5" -s "Inflow/Velocity=2.0" -s "Outflow/Reference velocit
 
 # a bore leaving through the outlet, against the same dam break in a channel
 # long enough to need none
-cp "$src/tests/cli/open_bore.prm" bore.prm
-"$exe" run bore.prm -o bore_short > bore_short.log 2>&1 || fail "bore_short: exit $?"
-"$exe" run bore.prm -o bore_long -s "Dam break/Channel length=4.5" -s "Dam break/Channel end=wall" \
-  > bore_long.log 2>&1 || fail "bore_long: exit $?"
+# pair NAME CASE ARGS...: NAME_short = the case as it is, NAME_long = with ARGS
+pair() {
+  local name=$1 case=$2; shift 2
+  cp "$src/tests/cli/$case" "$name.prm"
+  "$exe" run "$name.prm" -o "${name}_short" > "${name}_short.log" 2>&1 || fail "${name}_short: exit $?"
+  "$exe" run "$name.prm" -o "${name}_long" "$@" > "${name}_long.log" 2>&1 || fail "${name}_long: exit $?"
+}
+pair bore open_bore.prm -s "Dam break/Channel length=4.5" -s "Dam break/Channel end=wall"
 /usr/bin/python3 - <<'PY' || fail "bore through the outlet"
 import numpy as np
 a = np.genfromtxt("bore_short/gauges.csv", delimiter=",", names=True)
@@ -66,10 +70,7 @@ PY
 
 # waves leaving through an inlet: a short reservoir with an inlet at rest
 # against a reservoir long enough that nothing comes back in the time
-cp "$src/tests/cli/open_inlet_wave.prm" inlet.prm
-"$exe" run inlet.prm -o inlet_short > inlet_short.log 2>&1 || fail "inlet_short: exit $?"
-"$exe" run inlet.prm -o inlet_long -s "Dam break/Reservoir length=3.0" -s "Dam break/Reservoir end=wall" \
-  > inlet_long.log 2>&1 || fail "inlet_long: exit $?"
+pair inlet open_inlet_wave.prm -s "Dam break/Reservoir length=3.0" -s "Dam break/Reservoir end=wall"
 /usr/bin/python3 - <<'PY' || fail "waves through the inlet"
 import numpy as np
 a = np.genfromtxt("inlet_short/gauges.csv", delimiter=",", names=True)

@@ -20,7 +20,10 @@ GEOMETRY = {"XYZ", "XY", "X_Y_Z", "VXVYVZ", "ORIGIN_DXDYDZ"}
 NUMBER = {"Char", "UChar", "Float", "Int", "UInt"}
 CENTER = {"Node", "Cell", "Grid", "Face", "Edge", "Other"}
 ATTRIBUTE = {"Scalar", "Vector", "Tensor", "Tensor6", "Matrix"}
+# the DTD's order of a Grid's children; Topology and Geometry share a rank:
+# XDMF 3 does not order them and deal.II's DataOut writes Geometry first
 GRID_CHILDREN = ["Information", "Time", "Grid", "Topology", "Geometry", "Attribute"]
+RANK = {"Information": 0, "Time": 1, "Grid": 2, "Topology": 3, "Geometry": 3, "Attribute": 4}
 
 
 def fail(msg):
@@ -53,8 +56,7 @@ def check_dataitem(item, base):
 
 
 def check_uniform(grid, base):
-    order = [GRID_CHILDREN.index(c.tag) if c.tag in GRID_CHILDREN else fail("bad child " + c.tag)
-             for c in grid]
+    order = [RANK[c.tag] if c.tag in RANK else fail("bad child " + c.tag) for c in grid]
     if order != sorted(order):
         fail("Grid children out of DTD order")
     topo = grid.find("Topology")
@@ -67,8 +69,8 @@ def check_uniform(grid, base):
     if not items:
         fail("Geometry without DataItem")
     n = check_dataitem(items[0], base)[0]
-    if topo.get("TopologyType") == "Polyvertex" and int(topo.get("Dimensions", n)) != n:
-        fail("Polyvertex Dimensions != number of points")
+    if topo.get("TopologyType") == "Polyvertex" and int(topo.get("NumberOfElements", -1)) != n:
+        fail("Polyvertex NumberOfElements != number of points (ParaView's XDMF 3 reader needs it)")
     for a in grid.findall("Attribute"):
         if a.get("Center", "Node") not in CENTER or a.get("AttributeType", "Scalar") not in ATTRIBUTE:
             fail("bad Attribute " + str(a.attrib))
