@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -49,12 +50,35 @@ namespace tsunamix
         .count();
     }
 
-    /// Everything printed goes to stdout (rank 0) and to log.txt.
+    /// Is the user's screen at the other end of stdout? Under mpirun the
+    /// ranks' stdout is whatever Open MPI made of it (a pseudo-terminal even
+    /// when mpirun's own output goes to a file), so ask about the stdout of
+    /// the launcher (the parent process) instead; a singleton run asks its own.
+    bool stdout_is_terminal()
+    {
+      const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") ||
+                            std::getenv("PMIX_RANK");
+      if (!launched)
+        return isatty(STDOUT_FILENO);
+      char        link[512];
+      const auto  fd = "/proc/" + std::to_string(getppid()) + "/fd/1";
+      const auto  n  = readlink(fd.c_str(), link, sizeof(link) - 1);
+      if (n <= 0)
+        return false;
+      link[n] = '\0';
+      const std::string target(link);
+      return target.rfind("/dev/pts/", 0) == 0 || target.rfind("/dev/tty", 0) == 0;
+    }
+
+    /// Everything printed goes to stdout (rank 0) and to log.txt. The
+    /// progress line is rewritten in place on a terminal; elsewhere (a file,
+    /// a pipe) it is printed as a line every 10 s.
     class Log
     {
     public:
       Log(const std::string &path, const bool root, const bool append)
         : root(root)
+        , terminal(root && stdout_is_terminal())
       {
         if (root)
           file.open(path, append ? std::ios::app : std::ios::trunc);
@@ -75,7 +99,7 @@ namespace tsunamix
       {
         if (!root)
           return;
-        if (isatty(STDOUT_FILENO))
+        if (terminal)
           {
             std::cout << "\r" << s << "\033[K" << std::flush;
             progress_shown = true;
@@ -93,7 +117,7 @@ namespace tsunamix
       }
 
     private:
-      bool          root;
+      bool          root, terminal;
       bool          progress_shown = false;
       std::ofstream file;
     };
