@@ -337,6 +337,86 @@ namespace tsunamix
       return std::isfinite(v) ? json(v) : json(nullptr);
     }
   
+    /// What a run will hold, estimated from the parameters before anything
+    /// is allocated (user guide, "Size of a run").
+    struct SizeEstimate
+    {
+      double particles = 0, cells = 0; ///< at most, over the run
+      double bytes_per_node = 0;       ///< with every rank of this node
+      double available = 0;            ///< bytes the node has available now
+      std::string describe() const
+      {
+        std::ostringstream s;
+        s << std::setprecision(3);
+        if (particles > 0)
+          s << particles << " particles";
+        if (cells > 0)
+          s << (particles > 0 ? ", " : "") << cells << " cells";
+        s << ", about " << bytes_per_node / 1048576.0 << " MiB on this node";
+        if (available > 0)
+          s << " of " << available / 1048576.0 << " MiB available";
+        return s.str();
+      }
+    };
+
+    double available_memory()
+    {
+      std::ifstream in("/proc/meminfo");
+      std::string   key;
+      double        kb = 0;
+      while (in >> key >> kb)
+        {
+          if (key == "MemAvailable:")
+            return kb * 1024.0;
+          in.ignore(256, '\n');
+        }
+      return 0; // unknown: no check
+    }
+
+    SizeEstimate estimate_size(const RunParameters &prm)
+    {
+      SizeEstimate e;
+      const auto  &db = prm.dam_break;
+      MPI_Comm     node;
+      MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+      int on_node = 1;
+      MPI_Comm_size(node, &on_node);
+      MPI_Comm_free(&node);
+      if (prm.mode != "swe")
+        {
+          const auto  &s  = prm.sph;
+          const double dx = s.particle_spacing;
+          const double nl = s.wall_layers > 0 ? s.wall_layers : std::ceil(2 * s.smoothing_length_ratio);
+          const double top = s.wall_height_ratio * db.impoundment_depth / dx;
+          const double cols = (db.reservoir_length + db.channel_length) / dx + 4 * nl + 20;
+          const double across = prm.dimension == 3 ? db.channel_width / dx + 2 * nl : 1.0;
+          double fluid = (db.reservoir_length * db.impoundment_depth +
+                          db.channel_length * db.still_water_depth) / (dx * dx);
+          if (db.reservoir_end == "inflow")
+            {
+              // what the inlet can bring in over the run, and its buffer
+              const double q = std::max(std::abs(prm.inflow.discharge),
+                                        std::abs(prm.inflow.velocity) * prm.inflow.depth);
+              fluid += q * prm.end_time / (dx * dx) + 20 * 1.5 * std::max(top, prm.inflow.depth / dx);
+            }
+          const double walls = cols * nl + 2 * nl * top + (prm.dimension == 3 ? 2 * nl * cols * top / across : 0.0);
+          e.particles = (fluid + walls) * across;
+          // state ~200 B per particle on every rank at set-up (each builds the
+          // whole geometry), pair lists ~60 (2D) / ~400 (3D) neighbours of 4 B
+          const double lists = prm.dimension == 3 ? 1700.0 : 300.0;
+          e.bytes_per_node = e.particles * (200.0 * on_node + lists + 200.0);
+        }
+      if (prm.mode != "sph")
+        {
+          const double h = prm.swe.cell_size;
+          e.cells = (db.reservoir_length + db.channel_length) / h *
+                    (prm.dimension == 2 ? std::max(1.0, db.channel_width / h) : 1.0);
+          e.bytes_per_node += e.cells * 3000.0;
+        }
+      e.available = available_memory();
+      return e;
+    }
+
     /// The parameters and the output directory of a run (new or resumed).
     struct RunSetup
     {
@@ -740,6 +820,14 @@ namespace tsunamix
     const RunParameters &prm    = setup.prm;
     const fs::path      &out_dir = setup.out_dir;
     const bool           resuming = setup.resuming;
+    // What the machine cannot hold is bad input, refused before anything is
+    // allocated (a slip of the finger: Reservoir length = 1e6).
+    const SizeEstimate size = estimate_size(prm);
+    if (!(size.bytes_per_node < 1e18) ||
+        (size.available > 0 && size.bytes_per_node > 0.9 * size.available))
+      throw InputError("the run would need " + size.describe() +
+                       ": refused (coarsen SPH/Particle spacing or SWE/Cell size, shorten the "
+                       "domain, or run on more nodes)");
     // The solver first: an input error it finds (boundary type, mesh file, ...)
     // must leave no output directory behind.
     auto solver = make_solver(prm, n_ranks);
@@ -758,6 +846,7 @@ namespace tsunamix
                " | mode " + prm.mode + " | dimension " + std::to_string(prm.dimension) +
                " | end time " + std::to_string(prm.end_time) + " s | output " + out_dir.string());
     }
+    log.line("estimate: " + size.describe());
     if (prm.sph.threads > 0)
       omp_set_num_threads(prm.sph.threads);
 

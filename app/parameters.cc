@@ -5,9 +5,14 @@
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
+#include <functional>
+#include <cctype>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "common/errors.h"
 #include "sph/dam_break_geometry.h"
@@ -268,6 +273,108 @@ namespace tsunamix
       return m;
     }
 
+    std::size_t edit_distance(const std::string &a, const std::string &b)
+    {
+      std::vector<std::size_t> d(b.size() + 1);
+      for (std::size_t j = 0; j <= b.size(); ++j)
+        d[j] = j;
+      for (std::size_t i = 1; i <= a.size(); ++i)
+        {
+          std::size_t prev = d[0]++;
+          for (std::size_t j = 1; j <= b.size(); ++j)
+            {
+              const std::size_t cur = d[j];
+              const bool        same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+              d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (same ? 0 : 1)});
+              prev = cur;
+            }
+        }
+      return d[b.size()];
+    }
+
+    /// Every declared entry as "Section/Sub/Name" and every subsection as
+    /// "Section/Sub/" (from the handler's JSON description).
+    std::vector<std::string> declared_paths(const ParameterHandler &prm)
+    {
+      std::ostringstream s;
+      prm.print_parameters(s, ParameterHandler::JSON);
+      std::vector<std::string> out;
+      auto demangle = [](const std::string &m) {
+        // deal.II mangles names: "_XX" is the character of hex code XX
+        std::string r;
+        for (std::size_t i = 0; i < m.size(); ++i)
+          if (m[i] == '_' && i + 2 < m.size() + 0 && std::isxdigit(m[i + 1]) &&
+              std::isxdigit(m[i + 2]))
+            {
+              r += static_cast<char>(std::stoi(m.substr(i + 1, 2), nullptr, 16));
+              i += 2;
+            }
+          else
+            r += m[i];
+        return r;
+      };
+      std::function<void(const nlohmann::json &, const std::string &)> walk =
+        [&](const nlohmann::json &j, const std::string &path) {
+          for (const auto &[key, value] : j.items())
+            {
+              if (!value.is_object())
+                continue;
+              const std::string name = demangle(key);
+              if (value.contains("value") && !value["value"].is_object())
+                out.push_back(path + name);
+              else
+                {
+                  out.push_back(path + name + "/");
+                  walk(value, path + name + "/");
+                }
+            }
+        };
+      walk(nlohmann::json::parse(s.str()), "");
+      return out;
+    }
+
+    /// " (did you mean 'X'?)" for the declared entry (or subsection) nearest to
+    /// @p name, if one is near enough to be a typo; else "".
+    std::string did_you_mean(const ParameterHandler &prm, const std::string &name,
+                             const bool subsection)
+    {
+      std::string best;
+      std::size_t best_d = std::string::npos;
+      for (const auto &p : declared_paths(prm))
+        {
+          const bool is_sub = !p.empty() && p.back() == '/';
+          if (is_sub != subsection)
+            continue;
+          std::string last = is_sub ? p.substr(0, p.size() - 1) : p;
+          last             = last.substr(last.find_last_of('/') + 1);
+          const std::size_t d = std::min(edit_distance(name, last), edit_distance(name, p));
+          if (d < best_d)
+            best_d = d, best = is_sub ? p.substr(0, p.size() - 1) : p;
+        }
+      const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
+      return best_d <= limit ? " (did you mean '" + best + "'?)" : "";
+    }
+
+    /// The suggestion for a deal.II parse error about an unknown entry or subsection.
+    std::string suggestion(const ParameterHandler &prm, const std::string &message)
+    {
+      const std::string entry = "No entry with name <", sub = "subsection to be entered: ";
+      if (const auto a = message.find(entry); a != std::string::npos)
+        {
+          const auto b = message.find('>', a + entry.size());
+          return did_you_mean(prm, message.substr(a + entry.size(), b - a - entry.size()), false);
+        }
+      if (const auto a = message.find(sub); a != std::string::npos)
+        {
+          std::string name = message.substr(a + sub.size());
+          name             = name.substr(0, name.find_first_of("\n"));
+          while (!name.empty() && (name.back() == ' ' || name.back() == '.'))
+            name.pop_back();
+          return did_you_mean(prm, name, true);
+        }
+      return "";
+    }
+
     void check(bool ok, const std::string &where, const std::string &parameter,
                const std::string &what)
     {
@@ -303,9 +410,16 @@ namespace tsunamix
         {
           for (; entered > 0; --entered)
             prm.leave_subsection();
+          std::string hint;
+          {
+            // a typo in the path: the nearest declared entry
+            ParameterHandler fresh;
+            declare_all(fresh, "all");
+            hint = did_you_mean(fresh, spec.substr(0, eq), false);
+          }
           throw InputError("override '-s " + spec + "': parameter '" + spec.substr(0, eq) +
                            "' does not exist or the value is not allowed: " + deal_message(e) +
-                           " (see 'tsunamix params')");
+                           hint + " (see 'tsunamix params')");
         }
       for (; entered > 0; --entered)
         prm.leave_subsection();
@@ -328,7 +442,8 @@ namespace tsunamix
           }
         catch (const dealii::ExceptionBase &e)
           {
-            throw InputError(case_file + ": " + deal_message(e) +
+            const std::string m = deal_message(e);
+            throw InputError(case_file + ": " + m + suggestion(prm, m) +
                              "\n(see 'tsunamix params' for every parameter and what is allowed)");
           }
       }
@@ -465,6 +580,12 @@ namespace tsunamix
       check(p.dimension == 2 || p.dimension == 3, where, "Dimension",
             "= " + std::to_string(p.dimension) + ": coupled mode allows 2 or 3 (the SPH's)");
     check(p.end_time > 0, where, "End time", "must be > 0 s");
+    // bounds no physical case needs to pass: beyond them the numbers
+    // overflow (a slip of the finger, not a flow)
+    check(db.impoundment_depth <= 1e4, where, "Dam break/Impoundment depth", "must be <= 10 000 m");
+    check(db.reservoir_length <= 1e7 && db.channel_length <= 1e7 && db.channel_width <= 1e7,
+          where, "Dam break/Reservoir length, Channel length and Channel width",
+          "must each be <= 10 000 km");
     check(db.impoundment_depth > 0, where, "Dam break/Impoundment depth", "must be > 0 m");
     check(db.reservoir_length > 0 || (db.reservoir_end == "inflow" && db.reservoir_length == 0),
           where, "Dam break/Reservoir length",
@@ -507,7 +628,16 @@ namespace tsunamix
               "Dam break/Still water depth",
               "must be 0 (dry bed) or at least one particle spacing (" + std::to_string(dx) +
                 " m)");
-        check(s.speed_of_sound > 0, where, "SPH/Speed of sound", "must be > 0 m/s");
+        check(s.speed_of_sound > 0 && s.speed_of_sound <= 1e4, where, "SPH/Speed of sound",
+              "must be in (0, 10 000] m/s");
+        check(s.gravity > 0 && s.gravity <= 1e3, where, "SPH/Gravity", "must be in (0, 1000] m/s^2");
+        check(s.reference_density <= 1e5, where, "SPH/Reference density",
+              "must be <= 100 000 kg/m^3");
+        check(s.kinematic_viscosity <= 10, where, "SPH/Kinematic viscosity",
+              "must be <= 10 m^2/s");
+        check(s.cfl_number > 0, where, "SPH/CFL number", "must be > 0");
+        check(s.force_cfl_number > 0, where, "SPH/Force CFL number", "must be > 0");
+        check(s.viscous_cfl_number > 0, where, "SPH/Viscous CFL number", "must be > 0");
         if (db.reservoir_end == "inflow" || db.channel_end == "outflow")
           {
             SphParameters auto_layers = s;

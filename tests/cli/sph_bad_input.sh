@@ -28,6 +28,12 @@ expect2 "missing case file"      "does not exist"     run nothere.prm -o o8
 mkdir -p taken && echo "precious" > taken/gauges.csv
 expect2 "existing output dir"    "exists and is not empty" run case.prm -o taken
 if [ "$(cat taken/gauges.csv)" != "precious" ]; then echo "FAIL existing output dir was written over"; fails=$((fails+1)); fi
+# typos: the message names the nearest declared parameter
+printf 'subsection SPH\n  set Particle spaceing = 0.01\nend\n' > typo_entry.prm
+expect2 "typo in a name (file)"  "did you mean 'SPH/Particle spacing'" run typo_entry.prm -o o18
+printf 'subsection SHP\n  set Particle spacing = 0.01\nend\n' > typo_section.prm
+expect2 "typo in a subsection"   "did you mean 'SPH'" run typo_section.prm -o o19
+expect2 "typo in a path (-s)"    "did you mean 'Dam break/Channel end'" run case.prm -o o20 -s "Dam brake/Channel end=wall"
 # open boundaries (issue 9)
 inl=( -s "Dam break/Reservoir end=inflow" -s "Dam break/Channel end=outflow" )
 expect2 "negative inflow depth"  "Inflow/Depth"       run case.prm -o o9 "${inl[@]}" -s "Inflow/Depth=-0.1"
@@ -41,7 +47,7 @@ expect2 "buffer thinner than kernel" "SPH/Buffer layers" run case.prm -o o14 "${
 expect2 "buffer wider than domain"   "SPH/Buffer layers" run case.prm -o o15 "${inl[@]}" -s "SPH/Buffer layers=100" -s "Dam break/Reservoir length=0.3" -s "Dam break/Channel length=0.3" -s "SPH/Particle spacing=0.01"
 expect2 "bad channel end"        "Channel end"        run case.prm -o o16 -s "Dam break/Channel end=weir"
 expect2 "no reservoir, no inlet" "Reservoir length"   run case.prm -o o17 -s "Dam break/Reservoir length=0"
-for d in o1 o2 o3 o3b o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17; do
+for d in o1 o2 o3 o3b o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20; do
   if [ -e "$d" ]; then echo "FAIL bad input still created $d"; fails=$((fails+1)); fi
 done
 mkdir -p nockpt && cp case.prm nockpt/run.prm
