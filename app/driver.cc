@@ -109,6 +109,12 @@ namespace tsunamix
         if (to_file)
           file << s << std::endl;
       }
+      /// To log.txt only (details the terminal does not need).
+      void file_only(const std::string &s)
+      {
+        if (root)
+          file << s << std::endl;
+      }
       void finish_progress()
       {
         if (root && progress_shown)
@@ -894,7 +900,13 @@ namespace tsunamix
         if (st.contains(key))
           {
             json v = st[key];
-            v.erase("history_build_predicted_measured_repartitioned");
+            if (v.contains("history_build_predicted_measured_repartitioned"))
+              {
+                log.file_only("load_imbalance history [build, predicted, measured, "
+                              "repartitioned]: " +
+                              v["history_build_predicted_measured_repartitioned"].dump());
+                v.erase("history_build_predicted_measured_repartitioned");
+              }
             log.line(std::string(key) + ": " + v.dump());
           }
     }

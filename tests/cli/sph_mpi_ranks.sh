@@ -64,6 +64,14 @@ assert m[0] == m[1] == m[2], m
 assert abs(m[0]["relative_imbalance"]) <= 2.3e-16, m[0]
 PY
 grep -q "load_imbalance:" np3/log.txt || fail "log.txt lacks the load imbalance"
+# logs a user can read: mpirun's output redirected to a file has no carriage
+# returns and no balance history (log.txt keeps it); on a terminal (script(1)
+# gives mpirun one) the progress line is rewritten in place
+grep -q $'\r' np3.log && fail "redirected mpirun output contains carriage returns"
+grep -q "history" np3.log && fail "the terminal report carries the load-balance history"
+grep -q "load_imbalance history" np3/log.txt || fail "log.txt lacks the load-balance history"
+script -qec "OMP_NUM_THREADS=1 mpirun --oversubscribe --allow-run-as-root -np 2 $exe run tiny.prm -o tty" /dev/null > tty.out 2>&1
+grep -q $'t = [0-9.]* s.*\r' tty.out || grep -q $'\rt = ' tty.out || fail "on a terminal the progress line is not rewritten in place"
 grep -q "MPI ranks 3" np3/log.txt || fail "log.txt lacks the rank count"
 /usr/bin/python3 "$src/tests/tools/check_xdmf.py" np3/fields/particles.xmf || fail "np3 xdmf"
 ls np3/fields/*.h5 | grep -qv particles_0 && fail "one HDF5 file per snapshot expected"
