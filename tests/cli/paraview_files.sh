@@ -16,13 +16,12 @@ export OMP_NUM_THREADS=1
 command -v pvpython > /dev/null && command -v xvfb-run > /dev/null ||
   { echo "FAIL pvpython or xvfb-run missing (scripts/packages.txt: python3-paraview, xvfb)"; exit 1; }
 mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
-# check NAME FILE STEPS POINTS VECTORS
+# check NAME FILE STEPS POINTS VECTORS: queued, then all run under one X
+# server (one xvfb-run per check raced for the display number)
+: > checks.sh
 check() {
   /usr/bin/python3 "$src/tests/tools/check_xdmf.py" "$2" > /dev/null || fail "$1: check_xdmf"
-  xvfb-run -a -s "-screen 0 1024x768x24 +extension GLX" \
-    pvpython "$src/tests/tools/paraview_check.py" "$2" "$3" "$4" "$5" "$1.png" > "$1.pv.log" 2>&1 ||
-    { fail "$1: ParaView"; cat "$1.pv.log"; return; }
-  grep -v "^$" "$1.pv.log" | tail -1
+  echo "pvpython '$src/tests/tools/paraview_check.py' '$2' '$3' '$4' '$5' '$1.png' > '$1.pv.log' 2>&1 || echo 'FAIL $1: ParaView'" >> checks.sh
 }
 # the particles of the last snapshot: every live particle (fluid, wall, buffer)
 live() { /usr/bin/python3 -c "
@@ -46,5 +45,12 @@ check swe1d swe1d/fields/swe.xdmf 3 -1 velocity
 mpi 2 run "$src/cases/swe/channel_2d.prm" -o swe2d -s "End time=0.5" -s "Output/Field interval=0.25" \
   -s "SWE/Cell size=0.1" > swe2d.log 2>&1 || fail "swe2d exit $?"
 check swe2d swe2d/fields/swe.xdmf 3 -1 velocity
+xvfb-run -a -s "-screen 0 1024x768x24 +extension GLX -noreset" bash checks.sh > checks.out 2>&1
+for f in *.pv.log; do grep -v "^$" "$f" | grep -v "^\[" | tail -3; done
+if grep -q FAIL checks.out; then
+  grep FAIL checks.out; fails=$((fails + $(grep -c FAIL checks.out)))
+  for f in *.pv.log; do grep -q "^FAIL" "$f" && cat "$f"; done
+fi
+[ $(ls *.pv.log | wc -l) -eq 6 ] || fail "not every file was checked"
 echo "$fails failures"
 [ $fails -eq 0 ]

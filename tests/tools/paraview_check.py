@@ -1,7 +1,7 @@
 """Open a tsunamix XDMF file in ParaView (pvpython), check it against the
 run and render ParaView's default view offscreen (cli.paraview_files).
 
-    xvfb-run -a -s "-screen 0 1024x768x24 +extension GLX" \
+    xvfb-run -a -s "-screen 0 1024x768x24 +extension GLX -noreset" \
         pvpython paraview_check.py FILE.xmf N_STEPS POINTS_LAST VECTORS PNG
 
 N_STEPS: time steps expected; POINTS_LAST: points of the last step (-1:
