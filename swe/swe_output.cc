@@ -116,6 +116,20 @@ namespace tsunamix::swe
           pos = e;
         }
       out += text.substr(pos);
+      // units of deal.II's scalar attributes
+      for (const auto &[name, unit] : {std::pair{"depth", "m"}, std::pair{"surface", "m"},
+                                      std::pair{"bed", "m"}, std::pair{"velocity_x", "m/s"},
+                                      std::pair{"velocity_y", "m/s"}})
+        {
+          const std::string tag  = std::string("<Attribute Name=\"") + name +
+                                   "\" AttributeType=\"Scalar\" Center=\"Node\">";
+          const std::string info = "\n          <Information Name=\"units\" Value=\"" +
+                                   std::string(unit) + "\"/>";
+          for (std::size_t at = out.find(tag); at != std::string::npos;
+               at = out.find(tag, at + tag.size()))
+            if (out.compare(at + tag.size(), info.size(), info) != 0)
+              out.insert(at + tag.size(), info);
+        }
       std::ofstream(xpath) << out;
     }
   } // namespace
