@@ -103,12 +103,10 @@ for f in $files; do cmp -s "np1/$f" "killed/$f" || fail "after SIGKILL + resume 
 
 # SIGTERM to mpirun: forwarded, every rank joins the checkpoint, log says so;
 # the run then resumes (here on 3 ranks) and carries on from where it stopped
-mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" run tiny.prm -o term -s "End time=30" > term.log 2>&1 &
+mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" run tiny.prm -o term -s "End time=30" \
+  -s "Output/Checkpoint interval=0.5" > term.log 2>&1 &
 pid=$!   # mpirun itself (a shell function in the background would not forward the signal)
-for i in $(seq 1 150); do
-  sleep 0.1
-  grep -q "t = [1-9]\." term.log 2>/dev/null && break
-done
+wait_checkpoint $pid term || fail "SIGTERM: the run ended before the signal"
 kill -TERM $pid; wait $pid
 grep -q "interrupted at t = " term/log.txt || fail "SIGTERM: no 'interrupted' line in log.txt"
 t_stop=$(sed -n 's/.*interrupted at t = \([0-9.]*\) s.*/\1/p' term/log.txt | tail -1)
