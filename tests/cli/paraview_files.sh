@@ -6,12 +6,7 @@
 # and cell counts against the run, the vectors, and that the default view is
 # not empty. The XDMF structure check (check_xdmf.py) runs too.
 set -u
-exe=$(readlink -f "$1"); src=$(readlink -f "$2")
-w=$(mktemp -d); echo "work dir $w"
-trap '[ -n "${KEEP:-}" ] || rm -rf "$w"' EXIT
-cd "$w"
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
+source "$(dirname "$(readlink -f "$0")")/../tools/cli_common.sh"
 export OMP_NUM_THREADS=1
 command -v pvpython > /dev/null && command -v xvfb-run > /dev/null ||
   { echo "FAIL pvpython or xvfb-run missing (scripts/packages.txt: python3-paraview, xvfb)"; exit 1; }

@@ -13,12 +13,7 @@
 #    same with a 3 m reservoir: the negative wave and the reflected bore leave
 #    through the inlet (gauge depths within 3 % of d0 RMS, 5 % of d0 at most).
 set -u
-exe=$(readlink -f "$1"); src=$(readlink -f "$2")
-w=$(mktemp -d); echo "work dir $w"
-trap '[ -n "${KEEP:-}" ] || rm -rf "$w"' EXIT
-cd "$w"
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
+source "$(dirname "$(readlink -f "$0")")/../tools/cli_common.sh"
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
 cp "$src/tests/cli/open_channel.prm" oc.prm
 
