@@ -170,7 +170,6 @@ namespace tsunamix::sph
           b.set_state({ends.inlet_depth, ends.inlet_velocity}, dx);
           b.id_base     = G.particles.size();
           b.n_slots     = static_cast<std::uint64_t>(nW * n_levels);
-          b.z_levels_dx = dx;
           for (const auto &s : inlet_slots)
             {
               const double z      = s.x[dim - 1];

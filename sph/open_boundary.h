@@ -89,7 +89,6 @@ namespace tsunamix::sph
     // inlet births: the particle of slot s, generation g has id
     // id_base + s + n_slots g; when it becomes fluid its replacement is g + layers
     unsigned long long id_base = 0, n_slots = 0;
-    double          z_levels_dx = 0; ///< spacing of the slot levels (dx)
 
     bool in_buffer(const double x) const
     {

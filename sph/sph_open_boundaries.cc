@@ -91,7 +91,6 @@ namespace tsunamix::sph
     const OpenBoundary *in = nullptr, *out = nullptr;
     for (const auto &b : boundaries)
       (b.side == OpenBoundary::upstream ? in : out) = &b;
-    const int         vert = dim - 1;
     const std::size_t n    = owned;
     ExactSum          d_in, d_out;
     ParticleSet<dim>  born;
@@ -113,7 +112,6 @@ namespace tsunamix::sph
       born.id[k] = id;
       set_buffer_state(born, k, *in);
     };
-    (void)vert;
     for (std::size_t i = 0; i < n; ++i)
       {
         const std::uint8_t k = P.kind[i];
@@ -170,11 +168,9 @@ namespace tsunamix::sph
                 // into the fluid; the slot's next generation fills the far end
                 P.kind[i] = fluid;
                 d_in.add(P.mass[i]);
-                const double rho = P.rho[i];
                 rebirth(i, -b.depth, P.id[i] + b.n_slots * static_cast<std::uint64_t>(b.layers));
                 // the newborn's mass: its own hydrostatic density times the cell volume
                 born.mass.back() = born.rho.back() * std::pow(dx, dim);
-                (void)rho;
               }
             else
               {

@@ -140,9 +140,6 @@ namespace tsunamix::sph
                 }
             }
           b.set_state(s, dx, U_particles);
-          if (std::getenv("TSUNAMIX_DEBUG_OB") && system.communicator() != MPI_COMM_NULL &&
-              std::fmod(t, 0.5) < dt)
-            std::fprintf(stderr, "t %.3f side %d fluid h %.5f U %.5f target h %.5f U %.5f state h %.5f U %.5f\n", t, int(b.side), fluid.h, fluid.U, target.h, target.U, b.state.h, b.state.U);
         }
     }
 
