@@ -99,6 +99,9 @@ namespace tsunamix
     double state_depth     = 0.0;  ///< m, prescribed-state boundary depth
     double state_velocity  = 0.0;  ///< m/s, prescribed-state boundary velocity (x)
     double smoothness_power = 1.0; ///< p of the high-order viscosity indicator
+    /// Set by the coupling only: the SWE domain is [-L, Channel length] and
+    /// may end inside the reservoir (Channel length <= 0).
+    bool coupled = false;
   };
 
   struct CouplingParameters

@@ -115,9 +115,71 @@ namespace tsunamix::swe
     sum_neg.assign(graph.n_owned, 0.0);
     for (int c = 0; c < dim; ++c)
       q_low[c].assign(graph.n_owned, 0.0);
-    stage_1.resize(graph.n_relevant);
-    stage_2.resize(graph.n_relevant);
-    stage_e.resize(graph.n_relevant);
+    stage_1.resize(graph.n_relevant, graph.boundary.size());
+    stage_2.resize(graph.n_relevant, graph.boundary.size());
+    stage_e.resize(graph.n_relevant, graph.boundary.size());
+    sum_d_node.assign(graph.n_owned, 0.0);
+    exterior_h.assign(graph.boundary.size(), 0.0);
+    for (int c = 0; c < dim; ++c)
+      exterior_v[c].assign(graph.boundary.size(), 0.0);
+  }
+
+
+  template <int dim>
+  ExteriorState<dim> HyperbolicModule<dim>::exterior_state(const double h_i, const Vec<dim> &v_i,
+                                                           const ExteriorState<dim> &data,
+                                                           const Vec<dim> &n, const double h_eps)
+  {
+    const bool   wet_i = h_i > h_eps, wet_d = data.h > h_eps;
+    const double un_i = dot(v_i, n), c_i = std::sqrt(gravity * std::max(h_i, 0.0));
+    const double un_d = dot(data.v, n), c_d = std::sqrt(gravity * std::max(data.h, 0.0));
+    ExteriorState<dim> e;
+    if (!wet_i && !wet_d)
+      return e; // dry on both sides: nothing crosses
+    if (wet_d && un_d + c_d <= 0.0)
+      return data; // supercritical inflow: both invariants enter
+    if (wet_i && un_i - c_i >= 0.0)
+      {
+        e.h = h_i; // supercritical outflow: both invariants leave
+        e.v = v_i;
+        return e;
+      }
+    // subcritical: the outgoing invariant from inside, the incoming from the data
+    const double R_out = wet_i ? un_i + 2.0 * c_i : un_d + 2.0 * c_d;
+    const double R_in  = un_d - 2.0 * c_d;
+    const double un_e  = 0.5 * (R_out + R_in);
+    const double c_e   = std::max(0.0, 0.25 * (R_out - R_in));
+    e.h                = c_e * c_e / gravity;
+    const Vec<dim> &up = un_e < 0.0 ? data.v : v_i; // tangential velocity from upstream
+    const double    ut = dot(up, n);
+    for (int c = 0; c < dim; ++c)
+      e.v[c] = un_e * n[c] + (up[c] - ut * n[c]);
+    return e;
+  }
+
+
+  template <int dim>
+  void HyperbolicModule<dim>::evaluate_exterior(const StateVectors<dim> &U, const double t)
+  {
+    (void)U;
+    exterior_time = t;
+    for (std::size_t k = 0; k < graph.boundary.size(); ++k)
+      {
+        const auto &b = graph.boundary[k];
+        if (b.kind != BoundaryKind::state)
+          continue;
+        ExteriorState<dim> data;
+        if (boundary_data_.exterior)
+          {
+            Vec<dim> x;
+            for (int c = 0; c < dim; ++c)
+              x[c] = graph.x[c][b.index];
+            data = boundary_data_.exterior(b.boundary_id, t, x);
+          }
+        exterior_h[k] = data.h;
+        for (int c = 0; c < dim; ++c)
+          exterior_v[c][k] = data.v[c];
+      }
   }
 
 
@@ -138,7 +200,14 @@ namespace tsunamix::swe
     const double  h_eps = settings.dry_depth;
     const double *h     = U.h.data();
     const double *z     = graph.z.data();
-    const auto   *gidx  = graph.global_index.data();
+    // canonical pair orientation: by support point (x, then y), the same on
+    // any partition, so d_ij does not depend on the number of ranks
+    auto before = [this](unsigned i, unsigned j) {
+      for (int c = 0; c < dim; ++c)
+        if (graph.x[c][i] != graph.x[c][j])
+          return graph.x[c][i] < graph.x[c][j];
+      return false;
+    };
     double        local_tau = std::numeric_limits<double>::max();
 
     // node pass: regularised inverse depth and velocity (used by passes A and B)
@@ -179,9 +248,9 @@ namespace tsunamix::swe
                   }
                 const double hs_ij = star_depth(h_i, z_i, z_j);
                 const double hs_ji = star_depth(h_j, z_j, z_i);
-                // canonical orientation (smaller global index on the left) makes
-                // d_ij == d_ji bitwise on every rank: exact conservation.
-                const double lambda = gidx[i] < gidx[j] ?
+                // canonical orientation (the point first in (x, y) order on the
+                // left) makes d_ij == d_ji bitwise on every rank: exact conservation.
+                const double lambda = before(i, j) ?
                                         max_wave_speed(hs_ij, un_i, hs_ji, un_j, h_eps) :
                                         max_wave_speed(hs_ji, -un_j, hs_ij, -un_i, h_eps);
                 d_ij = lambda * an;
@@ -194,12 +263,34 @@ namespace tsunamix::swe
             num += deta;
             den += std::abs(deta);
           }
-        if (sum_d > 0.0)
-          local_tau = std::min(local_tau, 0.5 * graph.mass[i] / sum_d);
+        sum_d_node[i] = sum_d;
         const double ratio = den > 0.0 ? std::abs(num) / den : 0.0;
         alpha[i] = settings.smoothness_power == 1.0 ? ratio :
                                                       std::pow(ratio, settings.smoothness_power);
       }
+
+    // the exterior-state boundaries add their own viscosity lambda |N|
+    for (std::size_t k = 0; k < graph.boundary.size(); ++k)
+      {
+        const auto &b = graph.boundary[k];
+        if (b.kind != BoundaryKind::state)
+          continue;
+        const unsigned i = b.index;
+        Vec<dim>       v_i;
+        for (int c = 0; c < dim; ++c)
+          v_i[c] = velocity[c][i];
+        ExteriorState<dim> data;
+        data.h = exterior_h[k];
+        for (int c = 0; c < dim; ++c)
+          data.v[c] = exterior_v[c][k];
+        const auto   e = exterior_state(h[i], v_i, data, b.normal, h_eps);
+        const double lambda =
+          max_wave_speed(h[i], dot(v_i, b.normal), e.h, dot(e.v, b.normal), h_eps);
+        sum_d_node[i] += lambda * std::sqrt(dot(b.N, b.N));
+      }
+    for (unsigned i = 0; i < graph.n_owned; ++i)
+      if (sum_d_node[i] > 0.0)
+        local_tau = std::min(local_tau, 0.5 * graph.mass[i] / sum_d_node[i]);
 
     double *arrays[1] = {alpha.data()};
     const_cast<GhostExchange &>(graph.exchange).exchange(arrays, 1);
@@ -222,8 +313,10 @@ namespace tsunamix::swe
 
   template <int dim>
   bool HyperbolicModule<dim>::euler_step(const StateVectors<dim> &U, StateVectors<dim> &V,
-                                         const double tau, const bool reuse_viscosity)
+                                         const double tau, const bool reuse_viscosity,
+                                         const double t_stage)
   {
+    evaluate_exterior(U, t_stage); // the data may have changed since the last stage
     ++n_stages_;
     const double stage_tau_max =
       reuse_viscosity && cache_valid ? tau_max_cached : compute_viscosity(U);
@@ -323,9 +416,12 @@ namespace tsunamix::swe
         sum_neg[i]   = p_neg;
       }
 
-    // ---- boundary terms: the lumped natural flux -f(U_i) . N_i, eq. (2.6) ---
-    for (const auto &b : graph.boundary)
+    // ---- boundary terms: the lumped natural flux -f(U_i) . N_i, eq. (2.6);
+    //      on "state" boundaries the local Lax-Friedrichs flux against the
+    //      exterior state (weak, conservative), eq. (3.2) ---------------------
+    for (std::size_t kb = 0; kb < graph.boundary.size(); ++kb)
       {
+        const auto    &b      = graph.boundary[kb];
         const unsigned i      = b.index;
         const double   h_i    = h[i];
         const double   factor = tau * graph.mass_inverse[i];
@@ -335,13 +431,35 @@ namespace tsunamix::swe
           q_i[c] = U.q[c][i];
         const double qN = dot(q_i, b.N); // m^3/s leaving through this node's share
         const double vN = qN * hinv_i;
+        if (b.kind == BoundaryKind::state)
+          {
+            Vec<dim> v_i;
+            for (int c = 0; c < dim; ++c)
+              v_i[c] = velocity[c][i];
+            ExteriorState<dim> data;
+            data.h = exterior_h[kb];
+            for (int c = 0; c < dim; ++c)
+              data.v[c] = exterior_v[c][kb];
+            const auto   e     = exterior_state(h_i, v_i, data, b.normal, h_eps);
+            const double area  = std::sqrt(dot(b.N, b.N));
+            const double lam   = max_wave_speed(h_i, dot(v_i, b.normal), e.h,
+                                              dot(e.v, b.normal), h_eps) * area;
+            const double veN   = dot(e.v, b.N);
+            const double F_h   = 0.5 * (qN + e.h * veN) - 0.5 * lam * (e.h - h_i);
+            h_low[i] -= factor * F_h;
+            for (int c = 0; c < dim; ++c)
+              {
+                const double fi = q_i[c] * vN + 0.5 * gravity * h_i * h_i * b.N[c];
+                const double fe = e.h * e.v[c] * veN + 0.5 * gravity * e.h * e.h * b.N[c];
+                q_low[c][i] -= factor * (0.5 * (fi + fe) - 0.5 * lam * (e.h * e.v[c] - q_i[c]));
+              }
+            V.ledger.flux[kb] = U.ledger.flux[kb] + tau * F_h;
+            continue;
+          }
         h_low[i] -= factor * qN;
         for (int c = 0; c < dim; ++c)
           q_low[c][i] -= factor * (q_i[c] * vN + 0.5 * gravity * h_i * h_i * b.N[c]);
-        if (b.kind == BoundaryKind::inflow || b.kind == BoundaryKind::state)
-          V.ledger.inflow -= tau * qN;
-        else
-          V.ledger.outflow += tau * qN;
+        V.ledger.flux[kb] = U.ledger.flux[kb] + tau * qN;
       }
 
     // ---- limiter: Zalesak-form convex limiting of the depth, eq. (2.8) -------
@@ -436,14 +554,7 @@ namespace tsunamix::swe
                 break;
               }
             case BoundaryKind::state:
-              {
-                const double h_b = boundary_data_.state_depth;
-                U.ledger.inflow += graph.mass[i] * (h_b - U.h[i]);
-                U.h[i] = h_b;
-                for (int c = 0; c < dim; ++c)
-                  U.q[c][i] = h_b * boundary_data_.state_velocity[c];
-                break;
-              }
+              break; // weak: the exterior state entered through the flux
           }
       }
     update_ghosts(U);
@@ -459,14 +570,12 @@ namespace tsunamix::swe
     local_failure = false;
 
     // stage 1: U1 = E(U)
-    stage_1.ledger = U.ledger;
-    if (!euler_step(U, stage_1, tau, reuse))
+    if (!euler_step(U, stage_1, tau, reuse, t))
       return false;
     apply_boundary_conditions(stage_1, t + tau);
 
     // stage 2: U2 = 3/4 U + 1/4 E(U1)
-    stage_e.ledger = stage_1.ledger;
-    if (!euler_step(stage_1, stage_e, tau, false))
+    if (!euler_step(stage_1, stage_e, tau, false, t + tau))
       return false;
     for (unsigned i = 0; i < n; ++i)
       {
@@ -474,13 +583,12 @@ namespace tsunamix::swe
         for (int c = 0; c < dim; ++c)
           stage_2.q[c][i] = 0.75 * U.q[c][i] + 0.25 * stage_e.q[c][i];
       }
-    stage_2.ledger.outflow = 0.75 * U.ledger.outflow + 0.25 * stage_e.ledger.outflow;
-    stage_2.ledger.inflow  = 0.75 * U.ledger.inflow + 0.25 * stage_e.ledger.inflow;
+    for (std::size_t k = 0; k < U.ledger.flux.size(); ++k)
+      stage_2.ledger.flux[k] = 0.75 * U.ledger.flux[k] + 0.25 * stage_e.ledger.flux[k];
     apply_boundary_conditions(stage_2, t + 0.5 * tau);
 
     // stage 3: U_new = 1/3 U + 2/3 E(U2)
-    stage_e.ledger = stage_2.ledger;
-    if (!euler_step(stage_2, stage_e, tau, false))
+    if (!euler_step(stage_2, stage_e, tau, false, t + 0.5 * tau))
       return false;
     {
       int bad = local_failure ? 1 : 0, any_bad = 0;
@@ -495,8 +603,8 @@ namespace tsunamix::swe
         for (int c = 0; c < dim; ++c)
           U.q[c][i] = (1.0 / 3.0) * U.q[c][i] + (2.0 / 3.0) * stage_e.q[c][i];
       }
-    U.ledger.outflow = (1.0 / 3.0) * U.ledger.outflow + (2.0 / 3.0) * stage_e.ledger.outflow;
-    U.ledger.inflow  = (1.0 / 3.0) * U.ledger.inflow + (2.0 / 3.0) * stage_e.ledger.inflow;
+    for (std::size_t k = 0; k < U.ledger.flux.size(); ++k)
+      U.ledger.flux[k] = (1.0 / 3.0) * U.ledger.flux[k] + (2.0 / 3.0) * stage_e.ledger.flux[k];
     apply_boundary_conditions(U, t + tau);
     cache_valid = false;
     return true;

@@ -20,11 +20,21 @@
 
 namespace tsunamix::swe
 {
-  /// Mass that crossed the boundary (local to this rank until reduced), m^dim.
+  /// Mass that crossed the boundary, m^dim (1D: m^2), positive out: one
+  /// entry per Graph::boundary node, combined by the Runge-Kutta weights
+  /// like the state, and summed exactly (order-independent) when asked, so
+  /// the ledger does not depend on the number of ranks.
   struct Ledger
   {
-    double outflow = 0.0; ///< through outflow (and wall) boundaries, positive out
-    double inflow  = 0.0; ///< through inflow / prescribed-state boundaries, positive in
+    std::vector<double> flux;
+  };
+
+  /// Exterior state of a "state" boundary (docs/swe.md §3): depth and velocity.
+  template <int dim>
+  struct ExteriorState
+  {
+    double   h = 0.0;
+    Vec<dim> v{};
   };
 
   /// Conserved state on the relevant (owned + ghost) DoFs.
@@ -35,8 +45,9 @@ namespace tsunamix::swe
     std::vector<double> q[dim]; ///< discharge h v, m^2/s
     Ledger              ledger;
 
-    void resize(unsigned n)
+    void resize(unsigned n, std::size_t n_boundary)
     {
+      ledger.flux.assign(n_boundary, 0.0);
       h.assign(n, 0.0);
       for (int d = 0; d < dim; ++d)
         q[d].assign(n, 0.0);
@@ -61,9 +72,24 @@ namespace tsunamix::swe
     {
       std::function<double(double)> inflow_discharge; ///< Q(t), m^3/s (1D: m^2/s)
       double                        inflow_width = 1.0; ///< sum |N_i| over inflow nodes (global), m
-      double                        state_depth  = 0.0; ///< prescribed-state boundary h, m
-      Vec<dim>                      state_velocity{};   ///< prescribed-state boundary v, m/s
+      /// Exterior state of the "state" boundaries: per boundary id, a
+      /// function of time and position, evaluated at the start of every
+      /// Runge-Kutta stage. Only its incoming characteristic enters the
+      /// numerical flux (exterior_state()).
+      std::function<ExteriorState<dim>(int boundary_id, double t, const Vec<dim> &x)> exterior;
     };
+
+    /**
+     * The state outside a "state" boundary node with outward unit normal
+     * @p n, interior state (h_i, v_i) and data @p data: supercritical inflow
+     * takes the data, supercritical outflow the interior; subcritical flow
+     * takes the outgoing Riemann invariant v.n + 2 sqrt(g h) from the
+     * interior and the incoming v.n - 2 sqrt(g h) from the data, the
+     * tangential velocity from upstream (docs/swe.md §3).
+     */
+    static ExteriorState<dim> exterior_state(double h_i, const Vec<dim> &v_i,
+                                             const ExteriorState<dim> &data, const Vec<dim> &n,
+                                             double h_eps);
 
     HyperbolicModule(const Graph<dim> &graph, const Settings &settings);
 
@@ -96,7 +122,10 @@ namespace tsunamix::swe
 
     /// One limited forward-Euler step U -> V (owned part of V); returns false if tau > tau_max.
     bool euler_step(const StateVectors<dim> &U, StateVectors<dim> &V, double tau,
-                    bool reuse_viscosity);
+                    bool reuse_viscosity, double t_stage);
+
+    /// Exterior state of every "state" node at time @p t (into exterior_h, exterior_v).
+    void evaluate_exterior(const StateVectors<dim> &U, double t);
 
     const Graph<dim> &graph;
     Settings          settings;
@@ -116,6 +145,9 @@ namespace tsunamix::swe
     const StateVectors<dim> *cache_state = nullptr;
 
     StateVectors<dim> stage_1, stage_2, stage_e;
+    std::vector<double> sum_d_node; ///< sum_j d_ij (+ boundary lambda |N|), owned
+    std::vector<double> exterior_h, exterior_v[dim]; ///< per boundary node (state kind)
+    double              exterior_time = 0.0; ///< time of the last evaluate_exterior()
     unsigned long long n_stages_ = 0;
   };
 } // namespace tsunamix::swe

@@ -48,6 +48,14 @@ namespace tsunamix::swe
     std::vector<double> steps(const double length_left, const double length_right,
                               const double h, unsigned &n_left)
     {
+      if (length_right <= 0)
+        {
+          // a coupled SWE that ends inside the reservoir: one uniform run of cells
+          n_left = 0;
+          const double   length = length_left + length_right;
+          const unsigned n      = std::max<unsigned>(1, std::lround(length / h));
+          return std::vector<double>(n, length / n);
+        }
       // no reservoir (an inlet at x = 0, Reservoir length = 0): no left cells
       n_left = length_left > 0 ? std::max<unsigned>(1, std::lround(length_left / h)) : 0;
       const unsigned n_right = std::max<unsigned>(1, std::lround(length_right / h));
@@ -328,8 +336,14 @@ namespace tsunamix::swe
     for (unsigned i = 0; i < g.n_owned; ++i)
       {
         auto &row = rows[i];
-        std::sort(row.begin(), row.end(),
-                  [&](const Entry &x, const Entry &y) { return x.j < y.j; });
+        // columns in support-point order (x, then y): every row sum of the
+        // explicit step then runs in the same order on any partition
+        std::sort(row.begin(), row.end(), [&](const Entry &p, const Entry &q) {
+          for (int d = 0; d < dim; ++d)
+            if (g.x[d][p.j] != g.x[d][q.j])
+              return g.x[d][p.j] < g.x[d][q.j];
+          return false;
+        });
         g.row_start[i + 1] = g.row_start[i] + row.size();
         for (const auto &e : row)
           {

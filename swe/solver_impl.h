@@ -52,7 +52,9 @@ namespace tsunamix::swe
     nlohmann::json statistics() const override;
     void save_checkpoint(std::ostream &out) const override;
     void load_checkpoint(std::istream &in) override;
-    void set_boundary_state(double h, double u) override;
+    void   set_exterior_state(int id, ExteriorFunction f) override;
+    double boundary_outflow(int id) const override;
+    double weighted_volume(const std::function<double(double, double)> &w) const override;
 
     // ---- for tests and benchmarks -------------------------------------
     const Graph<dim> &graph() const { return offline.graph; }
@@ -77,6 +79,7 @@ namespace tsunamix::swe
     std::unique_ptr<HyperbolicModule<dim>> hyperbolic;
     StateVectors<dim> U, backup;
     Hydrograph    hydrograph;
+    std::map<int, ExteriorFunction> exterior; ///< per boundary id (state boundaries)
     double        t = 0.0;
     double        initial_mass = 0.0;
     WorkCounters  counters;
@@ -99,8 +102,9 @@ namespace tsunamix::swe
     // windows, so save_checkpoint works whether the driver calls it on rank 0
     // only or on every rank (docs/swe.md §5)
     std::vector<MPI_Win>  windows;
-    std::vector<double>   checkpoint_meta; ///< [outflow, inflow, n_owned]
-    std::vector<double>   global_index_double;
+    std::vector<double>   coordinates[dim]; ///< owned support points (the checkpoint's key)
+    std::vector<double>   ledger_dof[3];    ///< owned: the ledger per boundary id, per DoF
+    void                  scatter_ledger();
     std::vector<unsigned> owned_per_rank;
     void create_windows();
     void free_windows();

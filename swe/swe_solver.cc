@@ -8,6 +8,7 @@
 
 #include "common/binary_io.h"
 #include "common/errors.h"
+#include "sph/exact_sum.h"
 
 namespace tsunamix::swe
 {
@@ -71,7 +72,7 @@ namespace tsunamix::swe
       fail("Dimension", "= " + std::to_string(prm.dimension) + ": SWE mode allows 1 or 2");
     if (!(s.cell_size > 0) || !std::isfinite(s.cell_size))
       fail("SWE/Cell size", "= " + std::to_string(s.cell_size) + ": must be > 0 m");
-    if (prm.dimension == 1 || s.mesh_file.empty())
+    if ((prm.dimension == 1 || s.mesh_file.empty()) && !s.coupled)
       if (s.cell_size > (db.reservoir_length > 0 ?
                            std::min(db.reservoir_length, db.channel_length) :
                            db.channel_length))
@@ -82,7 +83,7 @@ namespace tsunamix::swe
     if (!(db.still_water_depth >= 0))
       fail("Dam break/Still water depth", "must be >= 0 m (a depth cannot be negative)");
     if (!(db.reservoir_length > 0 || (db.reservoir_length == 0 && db.reservoir_end == "inflow")) ||
-        !(db.channel_length > 0))
+        !(db.channel_length > 0 || s.coupled))
       fail("Dam break/Reservoir length and Channel length",
            "must be > 0 m (Reservoir length = 0 only with Reservoir end = inflow)");
     if (prm.dimension == 2 && !(db.channel_width > 0))
@@ -155,13 +156,14 @@ namespace tsunamix::swe
   template <int dim>
   void SweSolver<dim>::create_windows()
   {
-    // collective (prepare): expose h, q, global indices and the ledger
+    // collective (prepare): expose the owned coordinates, h, q and ledger
     free_windows();
     const auto &g = offline.graph;
-    global_index_double.resize(g.n_owned);
-    for (unsigned i = 0; i < g.n_owned; ++i)
-      global_index_double[i] = double(g.global_index[i]);
-    checkpoint_meta.assign(3, 0.0);
+    for (int c = 0; c < dim; ++c)
+      coordinates[c].assign(g.x[c].begin(), g.x[c].begin() + g.n_owned);
+    for (auto &l : ledger_dof)
+      l.assign(g.n_owned, 0.0);
+    scatter_ledger();
     owned_per_rank.resize(n_ranks);
     unsigned n = g.n_owned;
     MPI_Allgather(&n, 1, MPI_UNSIGNED, owned_per_rank.data(), 1, MPI_UNSIGNED, comm);
@@ -173,11 +175,26 @@ namespace tsunamix::swe
                      &w);
       windows.push_back(w);
     };
-    expose(checkpoint_meta.data(), checkpoint_meta.size());
-    expose(global_index_double.data(), global_index_double.size());
+    for (int c = 0; c < dim; ++c)
+      expose(coordinates[c].data(), g.n_owned);
     expose(U.h.data(), g.n_owned);
     for (int c = 0; c < dim; ++c)
       expose(U.q[c].data(), g.n_owned);
+    for (auto &l : ledger_dof)
+      expose(l.data(), g.n_owned);
+  }
+
+
+  template <int dim>
+  void SweSolver<dim>::scatter_ledger()
+  {
+    const auto &g = offline.graph;
+    for (std::size_t k = 0; k < g.boundary.size(); ++k)
+      {
+        const auto &b = g.boundary[k];
+        if (b.boundary_id >= 0 && b.boundary_id < 3)
+          ledger_dof[b.boundary_id][b.index] = U.ledger.flux[k];
+      }
   }
 
 
@@ -187,7 +204,7 @@ namespace tsunamix::swe
     const auto  &g  = offline.graph;
     const auto  &db = prm.dam_break;
     const bool   lake = prm.swe.initial_state == "lake at rest";
-    U.resize(g.n_relevant);
+    U.resize(g.n_relevant, g.boundary.size());
     for (unsigned i = 0; i < g.n_relevant; ++i)
       {
         const double x     = std::abs(g.x[0][i]) < 1e-8 * prm.swe.cell_size ? 0.0 : g.x[0][i];
@@ -199,8 +216,7 @@ namespace tsunamix::swe
                                        0.5 * (db.impoundment_depth + db.still_water_depth);
         U.h[i] = std::max(0.0, level - g.z[i]);
       }
-    U.ledger = Ledger{};
-    t        = 0.0;
+    t = 0.0;
   }
 
 
@@ -226,13 +242,29 @@ namespace tsunamix::swe
     MPI_Allreduce(MPI_IN_PLACE, &width, 1, MPI_DOUBLE, MPI_SUM, comm);
     bd.inflow_width     = width > 0 ? width : 1.0;
     bd.inflow_discharge = [this](double time) { return hydrograph(time); };
-    bd.state_depth      = prm.swe.state_depth;
-    bd.state_velocity   = Vec<dim>{};
-    bd.state_velocity[0] = prm.swe.state_velocity;
+    // SWE-only runs: the constant SWE/State depth and velocity on every
+    // state boundary until a coupling sets a function per boundary id
+    const double h_s = prm.swe.state_depth, u_s = prm.swe.state_velocity;
+    bd.exterior = [this, h_s, u_s](int id, double time, const Vec<dim> &x) {
+      ExteriorState<dim> e;
+      const auto it = exterior.find(id);
+      if (it == exterior.end())
+        {
+          e.h    = h_s;
+          e.v[0] = u_s;
+          return e;
+        }
+      const auto s = it->second(time, x[0], dim > 1 ? x[dim - 1] : 0.0);
+      e.h = s[0];
+      for (int c = 0; c < dim; ++c)
+        e.v[c] = s[1 + c];
+      return e;
+    };
 
     set_initial_state();
     hyperbolic->apply_boundary_conditions(U, 0.0);
-    U.ledger     = Ledger{};
+    for (auto &f : U.ledger.flux)
+      f = 0.0;
     initial_mass = mass_balance().current;
     create_windows();
 
@@ -314,8 +346,7 @@ namespace tsunamix::swe
     if (dt > 0)
       advance_recursive(dt, 0);
     ++counters.steps;
-    checkpoint_meta[0] = U.ledger.outflow;
-    checkpoint_meta[1] = U.ledger.inflow;
+    scatter_ledger();
     advance_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -409,16 +440,24 @@ namespace tsunamix::swe
   template <int dim>
   MassBalance SweSolver<dim>::mass_balance() const
   {
-    const auto &g = offline.graph;
-    double      v[3] = {0.0, U.ledger.outflow, U.ledger.inflow};
+    // exact (order-independent) sums: the same bits on any number of ranks
+    const auto    &g = offline.graph;
+    sph::ExactSum volume, out, in;
     for (unsigned i = 0; i < g.n_owned; ++i)
-      v[0] += g.mass[i] * U.h[i];
-    MPI_Allreduce(MPI_IN_PLACE, v, 3, MPI_DOUBLE, MPI_SUM, comm);
+      volume.add(g.mass[i] * U.h[i]);
+    for (std::size_t k = 0; k < g.boundary.size(); ++k)
+      {
+        const auto kind = g.boundary[k].kind;
+        if (kind == BoundaryKind::inflow || kind == BoundaryKind::state)
+          in.add(-U.ledger.flux[k]);
+        else
+          out.add(U.ledger.flux[k]);
+      }
     MassBalance m;
     m.initial = initial_mass;
-    m.current = v[0];
-    m.outflow = v[1];
-    m.inflow  = v[2];
+    m.current = volume.global(comm).value();
+    m.outflow = out.global(comm).value();
+    m.inflow  = in.global(comm).value();
     return m;
   }
 
@@ -543,61 +582,64 @@ namespace tsunamix::swe
     // Not collective: rank 0 reads every rank's owned part through the
     // one-sided windows (passive target). The other ranks are blocked in the
     // driver's next collective meanwhile, so their state does not change.
+    // The state is written keyed by support point, in (x, y) order, so that
+    // any number of ranks can resume it.
     if (rank != 0)
       return;
-    const auto         &g        = offline.graph;
-    const std::uint64_t n_global = g.n_global_dofs;
-    std::vector<double> h(n_global), q(n_global * dim);
-    double              ledger[2] = {0, 0};
-    std::vector<double> buf, idx, meta(3);
+    constexpr int n_fields = dim + 1 + dim + 3; // x, h, q, ledger per id
+    std::vector<std::vector<double>> all(n_fields);
+    const double *own[n_fields];
+    for (int c = 0; c < dim; ++c)
+      own[c] = coordinates[c].data();
+    own[dim] = U.h.data();
+    for (int c = 0; c < dim; ++c)
+      own[dim + 1 + c] = U.q[c].data();
+    for (int l = 0; l < 3; ++l)
+      own[2 * dim + 1 + l] = ledger_dof[l].data();
+    std::vector<double> buf;
     for (int r = 0; r < n_ranks; ++r)
       {
         const unsigned n = owned_per_rank[r];
-        idx.resize(n);
-        buf.resize(std::size_t(n) * (1 + dim));
-        const double *own[3 + dim] = {checkpoint_meta.data(), global_index_double.data(),
-                                      U.h.data()};
-        for (int c = 0; c < dim; ++c)
-          own[3 + c] = U.q[c].data();
-        int which = 0;
-        auto get = [&](MPI_Win w, double *dst, int count) {
-          const double *src = own[which++];
-          if (r == 0)
-            {
-              std::copy(src, src + count, dst);
-              return;
-            }
-          MPI_Win_lock(MPI_LOCK_SHARED, r, 0, w);
-          MPI_Get(dst, count, MPI_DOUBLE, r, 0, count, MPI_DOUBLE, w);
-          MPI_Win_unlock(r, w);
-        };
-        auto win = [&](int k) { return windows.empty() ? MPI_WIN_NULL : windows[k]; };
-        get(win(0), meta.data(), 2);
-        get(win(1), idx.data(), int(n));
-        for (int c = 0; c < 1 + dim; ++c)
-          get(win(2 + c), buf.data() + std::size_t(c) * n, int(n));
-        ledger[0] += meta[0];
-        ledger[1] += meta[1];
-        for (unsigned k = 0; k < n; ++k)
+        buf.resize(n);
+        for (int f = 0; f < n_fields; ++f)
           {
-            const auto gi = std::uint64_t(idx[k]);
-            h[gi]         = buf[k];
-            for (int c = 0; c < dim; ++c)
-              q[gi * dim + c] = buf[std::size_t(1 + c) * n + k];
+            if (r == 0)
+              buf.assign(own[f], own[f] + n);
+            else
+              {
+                MPI_Win_lock(MPI_LOCK_SHARED, r, 0, windows[f]);
+                MPI_Get(buf.data(), int(n), MPI_DOUBLE, r, 0, int(n), MPI_DOUBLE, windows[f]);
+                MPI_Win_unlock(r, windows[f]);
+              }
+            all[f].insert(all[f].end(), buf.begin(), buf.end());
           }
       }
+    const std::size_t n_global = all[0].size();
+    std::vector<std::size_t> order(n_global);
+    for (std::size_t k = 0; k < n_global; ++k)
+      order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      for (int c = 0; c < dim; ++c)
+        if (all[c][a] != all[c][b])
+          return all[c][a] < all[c][b];
+      return false;
+    });
     binary::put(out, swe_magic);
     binary::put(out, std::int32_t(dim));
     binary::put(out, std::int32_t(n_ranks));
     binary::put(out, t);
     binary::put(out, initial_mass);
-    binary::put(out, ledger[0]);
-    binary::put(out, ledger[1]);
     binary::put(out, counters);
     binary::put(out, advance_seconds);
     binary::put(out, n_substeps);
-    binary::put_vector(out, h);
-    binary::put_vector(out, q);
+    binary::put(out, std::uint64_t(n_global));
+    for (int f = 0; f < n_fields; ++f)
+      {
+        std::vector<double> sorted(n_global);
+        for (std::size_t k = 0; k < n_global; ++k)
+          sorted[k] = all[f][order[k]];
+        binary::put_vector(out, sorted);
+      }
   }
 
 
@@ -608,54 +650,104 @@ namespace tsunamix::swe
     // the driver resumes without prepare(): build mesh and graph first (collective)
     if (!hyperbolic)
       prepare();
-    std::uint64_t magic = 0;
+    std::uint64_t magic = 0, n_global = 0;
     std::int32_t  d = 0, ranks = 0;
     binary::get(in, magic);
     if (magic != swe_magic)
-      throw InputError("--resume: the checkpoint is not an SWE checkpoint");
+      throw InputError("--resume: the checkpoint is not an SWE checkpoint of this version");
     binary::get(in, d);
     binary::get(in, ranks);
     if (d != dim)
       throw InputError("--resume: the checkpoint has Dimension = " + std::to_string(d));
-    if (ranks != n_ranks)
-      throw InputError("--resume: the SWE checkpoint was written by " + std::to_string(ranks) +
-                       " MPI ranks; resume with mpirun -np " + std::to_string(ranks));
-    double ledger[2];
     binary::get(in, t);
     binary::get(in, initial_mass);
-    binary::get(in, ledger[0]);
-    binary::get(in, ledger[1]);
     binary::get(in, counters);
     binary::get(in, advance_seconds);
     binary::get(in, n_substeps);
-    std::vector<double> h, q;
-    binary::get_vector(in, h);
-    binary::get_vector(in, q);
+    binary::get(in, n_global);
+    constexpr int n_fields = dim + 1 + dim + 3;
+    std::vector<std::vector<double>> all(n_fields);
+    for (auto &f : all)
+      binary::get_vector(in, f);
     const auto &g = offline.graph;
-    if (h.size() != g.n_global_dofs)
-      throw InputError("--resume: the SWE checkpoint has " + std::to_string(h.size()) +
+    if (n_global != g.n_global_dofs || all[0].size() != n_global)
+      throw InputError("--resume: the SWE checkpoint has " + std::to_string(n_global) +
                        " DoFs, this mesh " + std::to_string(g.n_global_dofs) +
                        " (same SWE/Cell size needed)");
+    // the file is sorted by support point: binary search each relevant node
+    auto less = [&](std::size_t k, const double *x) {
+      for (int c = 0; c < dim; ++c)
+        if (all[c][k] != x[c])
+          return all[c][k] < x[c];
+      return false;
+    };
+    std::vector<std::size_t> idx(n_global);
+    for (std::size_t k = 0; k < n_global; ++k)
+      idx[k] = k;
+    for (auto &l : ledger_dof)
+      std::fill(l.begin(), l.end(), 0.0);
     for (unsigned i = 0; i < g.n_relevant; ++i)
       {
-        const auto gi = g.global_index[i];
-        U.h[i]        = h[gi];
+        double x[dim];
         for (int c = 0; c < dim; ++c)
-          U.q[c][i] = q[gi * dim + c];
+          x[c] = g.x[c][i];
+        const auto it = std::lower_bound(idx.begin(), idx.end(), x,
+                                         [&](std::size_t k, const double *p) { return less(k, p); });
+        bool found = it != idx.end();
+        for (int c = 0; found && c < dim; ++c)
+          found = all[c][*it] == x[c];
+        if (!found)
+          throw InputError("--resume: the SWE checkpoint's mesh differs from this run's");
+        const std::size_t k = *it;
+        U.h[i]              = all[dim][k];
+        for (int c = 0; c < dim; ++c)
+          U.q[c][i] = all[dim + 1 + c][k];
+        if (i < g.n_owned)
+          for (int l = 0; l < 3; ++l)
+            ledger_dof[l][i] = all[2 * dim + 1 + l][k];
       }
-    U.ledger = Ledger{rank == 0 ? ledger[0] : 0.0, rank == 0 ? ledger[1] : 0.0};
-    checkpoint_meta[0] = U.ledger.outflow;
-    checkpoint_meta[1] = U.ledger.inflow;
+    for (std::size_t k = 0; k < g.boundary.size(); ++k)
+      {
+        const auto &b     = g.boundary[k];
+        U.ledger.flux[k]  = b.boundary_id >= 0 && b.boundary_id < 3 ?
+                              ledger_dof[b.boundary_id][b.index] :
+                              0.0;
+      }
     hyperbolic->invalidate_cache();
   }
 
 
   template <int dim>
-  void SweSolver<dim>::set_boundary_state(const double h, const double u)
+  void SweSolver<dim>::set_exterior_state(const int id, ExteriorFunction f)
   {
-    auto &bd             = hyperbolic->boundary_data();
-    bd.state_depth       = h;
-    bd.state_velocity[0] = u;
+    exterior[id] = std::move(f);
+  }
+
+
+  template <int dim>
+  double SweSolver<dim>::boundary_outflow(const int id) const
+  {
+    const auto   &g = offline.graph;
+    sph::ExactSum s;
+    for (std::size_t k = 0; k < g.boundary.size(); ++k)
+      if (g.boundary[k].boundary_id == id)
+        s.add(U.ledger.flux[k]);
+    return s.global(comm).value();
+  }
+
+
+  template <int dim>
+  double SweSolver<dim>::weighted_volume(const std::function<double(double, double)> &w) const
+  {
+    const auto   &g = offline.graph;
+    sph::ExactSum s;
+    for (unsigned i = 0; i < g.n_owned; ++i)
+      {
+        const double wi = w(g.x[0][i], dim > 1 ? g.x[dim - 1][i] : 0.0);
+        if (wi != 0.0)
+          s.add(wi * g.mass[i] * U.h[i]);
+      }
+    return s.global(comm).value();
   }
 
 

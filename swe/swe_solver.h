@@ -7,6 +7,8 @@
  */
 #include <mpi.h>
 
+#include <array>
+#include <functional>
 #include <memory>
 
 #include "common/run_parameters.h"
@@ -23,15 +25,28 @@ namespace tsunamix::swe
    */
   std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm);
 
+  /// Boundary ids of the generated meshes (and physical curves of a Gmsh
+  /// mesh): 1 = upstream end x = -L, 2 = downstream end, 0 = side walls.
+  constexpr int upstream_boundary_id = 1, downstream_boundary_id = 2;
+
   /**
-   * The SWE-specific face a coupling drives: the state imposed on the
-   * boundaries of type "state" (docs/swe.md §3).
+   * The SWE-specific face a coupling drives (docs/swe.md §3): the exterior
+   * state of the boundaries of type "state", per boundary id and as a
+   * function of time and position, evaluated at the start of every
+   * Runge-Kutta stage; and the exact mass ledgers the coupling needs.
    */
   class PrescribedStateBoundary
   {
   public:
     virtual ~PrescribedStateBoundary() = default;
-    /// Depth @p h (m) and velocity @p u (m/s, along x) imposed from the next stage on.
-    virtual void set_boundary_state(double h, double u) = 0;
+    /// (h, u_x, u_y) outside the boundary at time t and point (x, y).
+    using ExteriorFunction = std::function<std::array<double, 3>(double t, double x, double y)>;
+    /// The exterior state of boundary @p id from the next stage on.
+    virtual void set_exterior_state(int id, ExteriorFunction f) = 0;
+    /// Volume (m^dim; 1D: m^2) that left through boundary @p id since t = 0,
+    /// negative when it came in; an exact (order-independent) sum. Collective.
+    virtual double boundary_outflow(int id) const = 0;
+    /// sum_i m_i h_i w(x_i, y_i) over the nodes, exact sum. Collective.
+    virtual double weighted_volume(const std::function<double(double, double)> &w) const = 0;
   };
 } // namespace tsunamix::swe

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# SWE: 1, 2 and 3 MPI ranks give the same gauges, front and mass (1D and 2D).
-# Agreement is to round-off: sums over a row may be ordered differently on
-# another partition, nothing else differs.
+# SWE: 1, 2 and 3 MPI ranks give bitwise the same gauges, discharge, front
+# and mass (1D and 2D): rows are summed in support-point order, pairs are
+# oriented by support point, and the mass and ledger are exact sums.
 set -u
 exe=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
@@ -27,9 +27,12 @@ one_d=(  "$src/cases/swe/stoker_1d.prm" -s "SWE/Cell size=0.02" -s "End time=3" 
 two_d=(  "$src/cases/swe/channel_2d.prm" -s "SWE/Cell size=0.1" -s "End time=1.5" -s "Dam break/Reservoir length=10" -s "Output/Field interval=0.5" )
 for np in 1 2 3; do run d1_$np $np "${one_d[@]}"; run d2_$np $np "${two_d[@]}"; done
 for np in 2 3; do
-  compare d1_1 d1_$np gauges.csv 1e-11
-  compare d1_1 d1_$np front.csv 1e-9
-  compare d2_1 d2_$np gauges.csv 1e-11
+  for f in gauges.csv discharge.csv front.csv mass.csv; do
+    for d in d1 d2; do
+      if cmp -s ${d}_1/$f ${d}_$np/$f; then echo "ok   ${d}_1/$f == ${d}_$np/$f (bitwise)"
+      else echo "FAIL ${d}_1/$f differs from ${d}_$np/$f"; compare ${d}_1 ${d}_$np $f 0; fails=$((fails+1)); fi
+    done
+  done
 done
 for d in d1_1 d1_2 d1_3 d2_1 d2_2 d2_3; do
   python3 - "$d/summary.json" <<'PY' || fails=$((fails+1))

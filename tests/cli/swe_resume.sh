@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# SWE --resume on 2 MPI ranks: a run killed (SIGKILL) after a checkpoint and
-# resumed ends with the same gauges.csv and mass balance as an uninterrupted run.
+# SWE --resume: a run on 2 MPI ranks killed (SIGKILL) after a checkpoint and
+# resumed on 3 ranks ends with bitwise the same gauges.csv, discharge.csv and
+# mass.csv as an uninterrupted run (the checkpoint is keyed by support point).
 set -u
 exe=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
@@ -24,7 +25,7 @@ kill -9 $pid $ranks 2>/dev/null; wait $pid 2>/dev/null
 rows_cut=$(wc -l < cut/gauges.csv); rows_full=$(wc -l < full/gauges.csv)
 [ "$rows_cut" -lt "$rows_full" ] || { echo "FAIL: the cut run has all $rows_full rows"; exit 1; }
 echo "killed with $rows_cut of $rows_full gauge rows written"
-mpirun --oversubscribe -np 2 "$exe" run --resume cut/checkpoint > resume.log 2>&1 || { echo "FAIL resume"; tail -20 resume.log; exit 1; }
+mpirun --oversubscribe -np 3 "$exe" run --resume cut/checkpoint > resume.log 2>&1 || { echo "FAIL resume"; tail -20 resume.log; exit 1; }
 grep -q "^resuming" cut/log.txt || { echo "FAIL: log.txt does not show the resume"; exit 1; }
 python3 - <<'PY' || fails=$((fails+1))
 import csv, json
@@ -37,5 +38,9 @@ ok = ok and worst <= 1e-12 and dm < 1e-12
 print(("ok  " if ok else "FAIL"), "resumed vs uninterrupted: rows %d/%d, max |diff| %.2e, mass diff %.2e" % (len(a), len(b), worst, dm))
 raise SystemExit(0 if ok else 1)
 PY
+for f in gauges.csv discharge.csv mass.csv; do
+  cmp -s full/$f cut/$f && echo "ok   $f bitwise after resume on 3 ranks" ||
+    { echo "FAIL $f differs after resume on 3 ranks"; fails=$((fails+1)); }
+done
 echo "$fails failures"
 [ $fails -eq 0 ]
