@@ -118,7 +118,7 @@ file(GLOB TSUNAMIX_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc
   ${CMAKE_SOURCE_DIR}/coupling/*.cc)
 list(REMOVE_ITEM TSUNAMIX_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cc)
 add_library(tsunamix_app STATIC ${TSUNAMIX_APP_SOURCES})
-target_link_libraries(tsunamix_app PUBLIC tsunamix_sph tsunamix_common CLI11::CLI11)
+target_link_libraries(tsunamix_app PUBLIC tsunamix_sph tsunamix_common CLI11::CLI11 CGAL::CGAL)
 if(TARGET tsunamix_swe)
   target_link_libraries(tsunamix_app PUBLIC tsunamix_swe)
   target_compile_definitions(tsunamix_app PUBLIC TSUNAMIX_HAVE_SWE=1)

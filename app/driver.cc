@@ -30,6 +30,7 @@
 #include "sph/sph_solver.h"
 
 #if defined(TSUNAMIX_HAVE_SWE) && __has_include("swe/swe_solver.h")
+#  include "coupling/coupled_solver.h"
 #  include "swe/swe_solver.h"
 #  define TSUNAMIX_SWE_AVAILABLE 1
 #endif
@@ -334,8 +335,12 @@ namespace tsunamix
           throw InputError("Mode = swe: this build has no shallow-water solver yet");
 #endif
         }
-      throw InputError("Mode = " + prm.mode + ": coupled mode is not available in this version "
-                       "(allowed now: sph, swe)");
+#ifdef TSUNAMIX_SWE_AVAILABLE
+      return coupling::make_solver(prm, MPI_COMM_WORLD);
+#else
+      throw InputError("Mode = coupled: this build has no shallow-water solver "
+                       "(configure with TSUNAMIX_WITH_SWE=ON)");
+#endif
     }
 
     json null_or(const double v)
@@ -379,9 +384,18 @@ namespace tsunamix
       return 0; // unknown: no check
     }
 
-    SizeEstimate estimate_size(const RunParameters &prm)
+    SizeEstimate estimate_size(const RunParameters &prm_in)
     {
       SizeEstimate e;
+      RunParameters prm = prm_in;
+#ifdef TSUNAMIX_SWE_AVAILABLE
+      if (prm.mode == "coupled")
+        {
+          // the SPH covers [x_i, Channel length] only, the SWE [-L, x_R]
+          const auto p_sph = coupling::sph_parameters(prm_in);
+          prm.dam_break.reservoir_length = std::max(0.0, p_sph.dam_break.reservoir_length);
+        }
+#endif
       const auto  &db = prm.dam_break;
       MPI_Comm     node;
       MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
@@ -415,8 +429,9 @@ namespace tsunamix
       if (prm.mode != "sph")
         {
           const double h = prm.swe.cell_size;
-          e.cells = (db.reservoir_length + db.channel_length) / h *
-                    (prm.dimension == 2 ? std::max(1.0, db.channel_width / h) : 1.0);
+          const int swe_dim = prm.mode == "coupled" ? prm.dimension - 1 : prm.dimension;
+          e.cells = (prm_in.dam_break.reservoir_length + db.channel_length) / h *
+                    (swe_dim == 2 ? std::max(1.0, db.channel_width / h) : 1.0);
           e.bytes_per_node += e.cells * 3000.0;
         }
       e.available = available_memory();
@@ -782,6 +797,10 @@ namespace tsunamix
       const MassBalance m  = solver.mass_balance();
       json              sz = solver.sizes();
       const double      per_s = 1.0 / std::max(loop_seconds, 1e-9);
+      json              stats = solver.statistics();
+      json              coupling_ledger = nullptr;
+      if (stats.contains("coupling"))
+        coupling_ledger = stats["coupling"];
       return {{"mode", prm.mode},
               {"dimension", prm.dimension},
               {"mpi_ranks", n_ranks},
@@ -810,7 +829,8 @@ namespace tsunamix
                                          std::max(std::abs(m.initial) + std::abs(m.inflow),
                                                   1e-300)}}},
               {"sizes", sz},
-              {"solver", solver.statistics()},
+              {"coupling", coupling_ledger},
+              {"solver", stats},
               {"version", TSUNAMIX_VERSION}};
     }
   } // namespace

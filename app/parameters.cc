@@ -212,8 +212,19 @@ namespace tsunamix
     {
       prm.enter_subsection("Coupling");
       prm.declare_entry("Interface position", "8.0", Double(),
-                        "m: x where SPH takes over (2D/1D coupled case).");
-      prm.declare_entry("Overlap width", "0.5", Double(0), "m.");
+                        "m: x_i, where the SPH takes over: the SPH's inlet plane (its buffer "
+                        "lies upstream of it) in 2D/1D and 3D/2D alike. A multiple of "
+                        "SPH/Particle spacing; x_i < 0 puts the dam in the SPH.");
+      prm.declare_entry("Overlap width", "0.5", Double(0),
+                        "m: the SWE goes on to x_R = x_i + overlap width, where the SPH's "
+                        "section state (sampled there, averaged over the SWE step) is the "
+                        "exterior state of the SWE's weak boundary. At least 2 l + "
+                        "buffer layers x dx (kernel support plus the inlet buffer).");
+      prm.declare_entry("Overlap polygon file", "", Anything(),
+                        "Optional: the overlap as a closed plan-view polygon, 'x y' per line "
+                        "(m; the last vertex repeats the first; '#' comments), relative to "
+                        "the case file. It must be the strip [x_i, x_R] x [0, W] (2D/1D: "
+                        "any y range); it overrides Interface position and Overlap width.");
       prm.leave_subsection();
     }
 
@@ -551,6 +562,12 @@ namespace tsunamix
     prm.enter_subsection("Coupling");
     p.coupling.interface_position = prm.get_double("Interface position");
     p.coupling.overlap_width      = prm.get_double("Overlap width");
+    p.coupling.overlap_polygon_file = prm.get("Overlap polygon file");
+    if (!p.coupling.overlap_polygon_file.empty() &&
+        std::filesystem::path(p.coupling.overlap_polygon_file).is_relative() && !case_file.empty())
+      p.coupling.overlap_polygon_file =
+        (std::filesystem::path(case_file).parent_path() / p.coupling.overlap_polygon_file)
+          .string();
     prm.leave_subsection();
 
     prm.enter_subsection("Gauges");

@@ -106,8 +106,9 @@ namespace tsunamix
 
   struct CouplingParameters
   {
-    double interface_position = 8.0; ///< m
-    double overlap_width      = 0.5; ///< m
+    double interface_position = 8.0; ///< m: x_i, the SPH inlet plane (2D/1D and 3D/2D)
+    double overlap_width      = 0.5; ///< m: the SWE ends at x_i + overlap width
+    std::string overlap_polygon_file; ///< closed "x y" polygon (absolute path); empty = strip
   };
 
   struct GaugeParameters

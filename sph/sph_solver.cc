@@ -25,13 +25,13 @@ namespace tsunamix::sph
   using binary::put_vector;
 
   template <int dim>
-  class SphSolver : public Solver
+  class SphSolver : public Solver, public CouplingFace
   {
   public:
-    explicit SphSolver(const RunParameters &p)
+    explicit SphSolver(const RunParameters &p, MPI_Comm comm)
       : prm(p)
       , dx(p.sph.particle_spacing)
-      , system(p.sph, p.sph.particle_spacing)
+      , system(p.sph, p.sph.particle_spacing, comm)
     {
       if (p.sph.threads > 0)
         omp_set_num_threads(p.sph.threads);
@@ -94,7 +94,14 @@ namespace tsunamix::sph
       std::vector<double> xs;
       for (const auto &b : B)
         xs.push_back(station(b));
+      xs.insert(xs.end(), coupling_x.begin(), coupling_x.end());
       const auto   sec = sections(xs);
+      for (std::size_t k = 0; k < coupling_x.size(); ++k)
+        {
+          coupling_sum[k][0] += dt * sec[B.size() + k][0];
+          coupling_sum[k][1] += dt * sec[B.size() + k][1];
+        }
+      coupling_time += dt;
       const double g   = prm.sph.gravity;
       const double w   = dt / (prm.sph.boundary_relaxation_time + dt);
       for (std::size_t k = 0; k < B.size(); ++k)
@@ -102,10 +109,14 @@ namespace tsunamix::sph
           auto              &b = B[k];
           const SectionState fluid{sec[k][0], sec[k][0] > 0.5 * dx ? sec[k][1] / sec[k][0] : 0.0};
           SectionState       target;
+          std::array<double, 2> src{};
+          if (source && b.side == OpenBoundary::upstream)
+            src = source(t);
+          const double hp = source ? src[0] : inflow.depth_at(t);
+          const double Up = source ? src[1] : inflow.velocity_at(t);
           if (b.side == OpenBoundary::upstream)
-            target = inflow.type == InflowData::state ?
-                       Characteristics::inlet_state({inflow.depth_at(t), inflow.velocity_at(t)},
-                                                    fluid, g) :
+            target = source || inflow.type == InflowData::state ?
+                       Characteristics::inlet_state({hp, Up}, fluid, g) :
                        Characteristics::inlet_discharge(inflow.discharge_at(t), inflow.depth_at(t),
                                                         fluid, g);
           else
@@ -128,10 +139,9 @@ namespace tsunamix::sph
               // invariant U + 2 sqrt(g h) of a subcritical state, the
               // discharge of a discharge or supercritical inflow)
               const double h_d = OpenBoundary::levels_below(s.h, dx) * dx;
-              const double hp = inflow.depth_at(t), Up = inflow.velocity_at(t);
               if (h_d > 0)
                 {
-                  if (inflow.type == InflowData::discharge)
+                  if (!source && inflow.type == InflowData::discharge)
                     U_particles = inflow.discharge_at(t) / h_d;
                   else if (Up < std::sqrt(g * hp))
                     U_particles = Up + 2.0 * std::sqrt(g * hp) - 2.0 * std::sqrt(g * h_d);
@@ -143,8 +153,45 @@ namespace tsunamix::sph
         }
     }
 
+    // ---- CouplingFace --------------------------------------------------
+    void set_inflow_source(Source s) override { source = std::move(s); }
+
+    void set_coupling_stations(const std::vector<double> &x) override
+    {
+      coupling_x = x;
+      coupling_sum.assign(x.size(), {0.0, 0.0});
+      coupling_time = 0.0;
+    }
+
+    std::vector<std::array<double, 2>> take_station_means() override
+    {
+      std::vector<std::array<double, 2>> m(coupling_x.size());
+      if (coupling_time > 0)
+        for (std::size_t k = 0; k < m.size(); ++k)
+          m[k] = {coupling_sum[k][0] / coupling_time, coupling_sum[k][1] / coupling_time};
+      else
+        {
+          const auto sec = sections(coupling_x);
+          for (std::size_t k = 0; k < m.size(); ++k)
+            m[k] = {sec[k][0], sec[k][1]};
+        }
+      coupling_sum.assign(coupling_x.size(), {0.0, 0.0});
+      coupling_time = 0.0;
+      return m;
+    }
+
     void advance(const double dt) override
     {
+      if (system.boundaries.empty() && !coupling_x.empty())
+        {
+          const auto sec = sections(coupling_x);
+          for (std::size_t k = 0; k < coupling_x.size(); ++k)
+            {
+              coupling_sum[k][0] += dt * sec[k][0];
+              coupling_sum[k][1] += dt * sec[k][1];
+            }
+          coupling_time += dt;
+        }
       update_boundaries(dt);
       system.step(dt);
       t += dt;
@@ -645,6 +692,10 @@ namespace tsunamix::sph
     double              dx;
     SphSystem<dim>      system;
     InflowData          inflow;
+    Source              source; ///< coupling: the inlet's prescribed state in time
+    std::vector<double> coupling_x; ///< coupling stations
+    std::vector<std::array<double, 2>> coupling_sum; ///< sum of dt (h, q) at them
+    double              coupling_time = 0; ///< sum of dt
     ParticleFieldWriter writer;
     WorkCounters        counters;
     double              t               = 0;
@@ -653,12 +704,12 @@ namespace tsunamix::sph
     std::size_t         n_fluid_initial = 0, n_wall = 0;
   };
 
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm)
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm)
   {
     if (prm.dimension == 2)
-      return std::make_unique<SphSolver<2>>(prm);
+      return std::make_unique<SphSolver<2>>(prm, comm);
     if (prm.dimension == 3)
-      return std::make_unique<SphSolver<3>>(prm);
+      return std::make_unique<SphSolver<3>>(prm, comm);
     throw InputError("Dimension = " + std::to_string(prm.dimension) +
                      ": SPH runs in 2 (x-z plane) or 3 dimensions");
   }

@@ -5,14 +5,42 @@
  * system, probes (gauge depth, front, velocity profiles), field output and
  * checkpoints. The factory is the only thing the driver needs.
  */
+#include <mpi.h>
+
+#include <array>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include "common/run_parameters.h"
 #include "common/solver.h"
 
 namespace tsunamix::sph
 {
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm);
+  /// The SPH solver on @p comm (all ranks of it take part in every call).
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm = MPI_COMM_WORLD);
+
+  /**
+   * What the two-way coupling (coupling/) needs of the SPH besides the
+   * Solver face; the SPH solver implements it (dynamic_cast).
+   */
+  class CouplingFace
+  {
+  public:
+    virtual ~CouplingFace() = default;
+    /// (h, U): depth and depth-mean velocity the inlet's prescribed state
+    /// takes at time t (only its incoming invariant enters while the inflow
+    /// is subcritical), replacing the Inflow section's constants.
+    using Source = std::function<std::array<double, 2>(double t)>;
+    virtual void set_inflow_source(Source source) = 0;
+    /// Sections sampled at the start of every step (with the open
+    /// boundaries' own stations, one gather).
+    virtual void set_coupling_stations(const std::vector<double> &x) = 0;
+    /// Time means of (h, q) at the coupling stations since the last call
+    /// (the step-length-weighted sum over the steps taken); resets them.
+    /// Empty means (no step taken) give the current section.
+    virtual std::vector<std::array<double, 2>> take_station_means() = 0;
+  };
 
   /**
    * Depth probe (documented in docs/theory.md, "Probes"): the free surface

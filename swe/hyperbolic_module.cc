@@ -302,8 +302,9 @@ namespace tsunamix::swe
 
 
   template <int dim>
-  double HyperbolicModule<dim>::tau_max(const StateVectors<dim> &U)
+  double HyperbolicModule<dim>::tau_max(const StateVectors<dim> &U, const double t)
   {
+    evaluate_exterior(U, t);
     tau_max_cached = compute_viscosity(U);
     cache_valid    = true;
     cache_state    = &U;

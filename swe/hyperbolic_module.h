@@ -95,8 +95,9 @@ namespace tsunamix::swe
 
     BoundaryData &boundary_data() { return boundary_data_; }
 
-    /// Largest stable forward-Euler step tau_max for @p U (global, collective). Caches d_ij.
-    double tau_max(const StateVectors<dim> &U);
+    /// Largest stable forward-Euler step tau_max for @p U at time @p t (global,
+    /// collective; the exterior states are evaluated at @p t). Caches d_ij.
+    double tau_max(const StateVectors<dim> &U, double t);
 
     /**
      * One SSPRK(3,3) step of size @p tau from time @p t (collective).

@@ -289,7 +289,7 @@ namespace tsunamix::swe
   double SweSolver<dim>::stable_time_step()
   {
     const auto   start = std::chrono::steady_clock::now();
-    const double tau   = hyperbolic->tau_max(U);
+    const double tau   = hyperbolic->tau_max(U, t);
     // the viscosity computed here is reused by the first stage: count it as stepping time
     advance_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,0 +1,389 @@
+#include "coupling/coupled_solver.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <sstream>
+
+#include "common/binary_io.h"
+#include "common/errors.h"
+#include "coupling/overlap.h"
+#include "sph/sph_solver.h"
+#include "swe/swe_solver.h"
+
+namespace tsunamix::coupling
+{
+  using binary::get;
+  using binary::put;
+
+  RunParameters swe_parameters(const RunParameters &prm)
+  {
+    const Overlap o = Overlap::from(prm);
+    RunParameters s = prm;
+    s.mode          = "swe";
+    s.dimension     = prm.dimension - 1;
+    s.dam_break.channel_length = o.x_swe;
+    s.dam_break.channel_end    = "outflow";
+    s.swe.right_boundary       = "state";
+    s.swe.coupled              = true;
+    return s;
+  }
+
+  RunParameters sph_parameters(const RunParameters &prm)
+  {
+    const Overlap o = Overlap::from(prm);
+    RunParameters p = prm;
+    p.mode          = "sph";
+    // the SPH's "reservoir" starts at its inlet x_i (a negative length puts
+    // the inlet downstream of the dam, in the channel)
+    p.dam_break.reservoir_length = -o.x_inlet;
+    p.dam_break.reservoir_end    = "inflow";
+    p.inflow                     = InflowParameters{};
+    p.inflow.type                = "state";
+    p.inflow.depth   = o.x_inlet < 0 ? prm.dam_break.impoundment_depth :
+                                       prm.dam_break.still_water_depth;
+    p.inflow.velocity = 0.0;
+    // the inlet slots must reach the highest state the SWE may hand over
+    p.inflow.depth = std::max(p.inflow.depth, 0.0);
+    return p;
+  }
+
+  namespace
+  {
+    constexpr std::uint32_t coupled_magic = 0x54435031; // "TCP1"
+
+    class CoupledSolver final : public Solver
+    {
+    public:
+      CoupledSolver(const RunParameters &p, MPI_Comm world)
+        : prm(p)
+        , overlap(Overlap::from(p))
+        , rho0(p.sph.reference_density)
+      {
+        MPI_Comm_dup(world, &swe_comm);
+        MPI_Comm_dup(world, &sph_comm);
+        swe_prm = swe_parameters(p);
+        sph_prm = sph_parameters(p);
+        swe     = swe::make_solver(swe_prm, swe_comm);
+        sph     = sph::make_solver(sph_prm, sph_comm);
+        swe_face = dynamic_cast<swe::PrescribedStateBoundary *>(swe.get());
+        sph_face = dynamic_cast<sph::CouplingFace *>(sph.get());
+        if (!swe_face || !sph_face)
+          throw std::logic_error("coupling: the solvers lack their coupling faces");
+      }
+
+      ~CoupledSolver() override
+      {
+        swe.reset();
+        sph.reset();
+        int finalized = 0;
+        MPI_Finalized(&finalized);
+        if (!finalized)
+          {
+            MPI_Comm_free(&swe_comm);
+            MPI_Comm_free(&sph_comm);
+          }
+      }
+
+      void prepare() override
+      {
+        swe->prepare();
+        sph->prepare();
+        connect();
+        level_a = swe_state_at_inlet();
+        level_b = level_a;
+        t_a = t_b = 0.0;
+        exterior = sph_face->take_station_means()[0];
+        initial = ledger_masses();
+      }
+
+      double time() const override { return t; }
+
+      double stable_time_step() override { return swe->stable_time_step(); }
+
+      void advance(const double dt) override
+      {
+        // 1. SWE over [t, t + dt], its interface boundary's exterior state the
+        //    SPH's section state at x_R averaged over the previous step
+        swe->advance(dt);
+        // 2. the SWE state at the inlet plane at the new level
+        level_a = level_b;
+        t_a     = t;
+        level_b = swe_state_at_inlet();
+        t_b     = t + dt;
+        // 3. SPH sub-steps to t + dt, its inlet fed with the SWE state
+        //    interpolated linearly in time between the two levels
+        const double target = t + dt;
+        double       ts     = sph->time();
+        while (ts < target)
+          {
+            double       h_s  = sph->stable_time_step();
+            const double left = target - ts;
+            if (h_s >= left)
+              h_s = left;
+            else if (2.0 * h_s > left)
+              h_s = 0.5 * left; // two even sub-steps rather than a sliver
+            sph->advance(h_s);
+            ts += h_s;
+            ++sph_substeps;
+          }
+        // 4. the SPH's mean section state at x_R over the step: the SWE's
+        //    exterior state for the next step
+        exterior = sph_face->take_station_means()[0];
+        t        = target;
+        ++counters.steps;
+        const auto &ws = sph->work();
+        const auto &wf = swe->work();
+        counters.particle_steps    = ws.particle_steps;
+        counters.interactions      = ws.interactions;
+        counters.cell_updates      = wf.cell_updates;
+        counters.dof_stage_updates = wf.dof_stage_updates;
+      }
+
+      std::vector<double> depths(const std::vector<double> &x) const override
+      {
+        return split(x, [](const Solver &s, const std::vector<double> &xs) { return s.depths(xs); });
+      }
+
+      std::vector<double> discharges(const std::vector<double> &x) const override
+      {
+        return split(x,
+                     [](const Solver &s, const std::vector<double> &xs) { return s.discharges(xs); });
+      }
+
+      double front_position() const override
+      {
+        const double f_sph = sph->front_position();
+        const double f_swe = swe->front_position();
+        return f_sph > overlap.x_inlet ? f_sph : std::min(f_swe, overlap.x_inlet);
+      }
+
+      std::vector<std::array<double, 2>> velocity_profile(const double x) const override
+      {
+        return sph->velocity_profile(x); // collective on the SPH; empty upstream of x_i
+      }
+
+      MassBalance mass_balance() const override
+      {
+        const auto  m = ledger_masses();
+        MassBalance b;
+        b.initial = initial.counted;
+        b.current = m.counted;
+        b.inflow  = m.external_in;
+        b.outflow = m.external_out;
+        return b;
+      }
+
+      void write_fields(const std::string &dir) override
+      {
+        sph->write_fields(dir);
+        swe->write_fields(dir);
+      }
+
+      nlohmann::json sizes() const override
+      {
+        auto s = sph->sizes();
+        const auto f = swe->sizes();
+        s["cells"] = f.value("cells", 0);
+        s["dofs"]  = f.value("dofs", 0);
+        return s;
+      }
+
+      const WorkCounters &work() const override { return counters; }
+
+      nlohmann::json statistics() const override
+      {
+        const auto m = ledger_masses();
+        nlohmann::json c;
+        const double counted_imbalance =
+          m.counted - (initial.counted + m.external_in - m.external_out);
+        c["units"] = prm.dimension == 2 ? "kg per m of width" : "kg";
+        c["overlap"] = {{"x_inlet", overlap.x_inlet},
+                        {"x_swe", overlap.x_swe},
+                        {"source", overlap.source},
+                        {"swe_cells_in_overlap", swe_cells_in_overlap()}};
+        c["swe"] = {{"initial", initial.swe},
+                    {"final", m.swe},
+                    {"upstream_inflow", m.external_in},
+                    {"interface_outflow", m.swe_interface_out},
+                    {"residual", m.swe - (initial.swe + m.external_in - m.swe_interface_out)}};
+        c["sph"] = {{"initial", initial.sph},
+                    {"final", m.sph},
+                    {"inlet_net_inflow", m.sph_inlet_in},
+                    {"outflow", m.external_out},
+                    {"residual", m.sph - (initial.sph + m.sph_inlet_in - m.external_out)},
+                    {"particles_created", sph->sizes().value("particles_created", 0)}};
+        c["exchange"] = {{"swe_to_sph", m.swe_interface_out},
+                         {"sph_received", m.sph_inlet_in},
+                         {"difference", m.swe_interface_out - m.sph_inlet_in}};
+        c["counted_once"] = {
+          {"rule", "SPH fluid everywhere plus the SWE water upstream of x_inlet (lumped "
+                   "control volumes split at x_inlet); the overlap's water is the SPH's"},
+          {"initial", initial.counted},
+          {"final", m.counted},
+          {"inflow", m.external_in},
+          {"outflow", m.external_out},
+          {"imbalance", counted_imbalance},
+          {"relative_imbalance",
+           counted_imbalance / std::max(std::abs(initial.counted) + m.external_in, 1e-300)}};
+        c["time"] = {{"swe_steps", counters.steps},
+                     {"sph_substeps", sph_substeps},
+                     {"sph_substeps_per_swe_step",
+                      counters.steps ? double(sph_substeps) / double(counters.steps) : 0.0}};
+        nlohmann::json s;
+        s["coupling"] = c;
+        s["sph"]      = sph->statistics();
+        s["swe"]      = swe->statistics();
+        return s;
+      }
+
+      void save_checkpoint(std::ostream &out) const override
+      {
+        put(out, coupled_magic);
+        put(out, t);
+        put(out, t_a);
+        put(out, t_b);
+        put(out, level_a);
+        put(out, level_b);
+        put(out, exterior);
+        put(out, initial);
+        put(out, counters);
+        put(out, sph_substeps);
+        swe->save_checkpoint(out);
+        sph->save_checkpoint(out);
+      }
+
+      void load_checkpoint(std::istream &in) override
+      {
+        std::uint32_t magic = 0;
+        get(in, magic);
+        if (magic != coupled_magic)
+          throw InputError("--resume: the checkpoint is not a coupled-mode checkpoint");
+        get(in, t);
+        get(in, t_a);
+        get(in, t_b);
+        get(in, level_a);
+        get(in, level_b);
+        get(in, exterior);
+        get(in, initial);
+        get(in, counters);
+        get(in, sph_substeps);
+        swe->load_checkpoint(in);
+        sph->load_checkpoint(in);
+        connect();
+      }
+
+    private:
+      struct Masses
+      {
+        double swe = 0, sph = 0, counted = 0;
+        double external_in = 0, external_out = 0;
+        double swe_interface_out = 0, sph_inlet_in = 0;
+      };
+
+      /// Hook the solvers to each other (after prepare or load).
+      void connect()
+      {
+        swe_face->set_exterior_state(swe::downstream_boundary_id,
+                                     [this](double, double, double) {
+                                       const double h_s = exterior[0];
+                                       const double u = h_s > 0.5 * prm.sph.particle_spacing ?
+                                                          exterior[1] / h_s :
+                                                          0.0;
+                                       const double h = h_s;
+                                       return std::array<double, 3>{h, u, 0.0};
+                                     });
+        sph_face->set_inflow_source([this](const double time) {
+          const double span = t_b - t_a;
+          const double w = span > 0 ? std::clamp((time - t_a) / span, 0.0, 1.0) : 1.0;
+          return std::array<double, 2>{level_a[0] + w * (level_b[0] - level_a[0]),
+                                       level_a[1] + w * (level_b[1] - level_a[1])};
+        });
+        sph_face->set_coupling_stations({overlap.x_swe});
+      }
+
+      /// (h, U) of the SWE at the inlet plane (centre line). Collective (SWE).
+      std::array<double, 2> swe_state_at_inlet() const
+      {
+        const double h = swe->depths({overlap.x_inlet})[0];
+        const double q = swe->discharges({overlap.x_inlet})[0];
+        return {h, h > prm.swe.dry_depth ? q / h : 0.0};
+      }
+
+      /// Gauges: the SPH's from x_i on, the SWE's upstream. Collective (both).
+      template <typename F>
+      std::vector<double> split(const std::vector<double> &x, F f) const
+      {
+        std::vector<double> xs_sph, xs_swe;
+        for (const double v : x)
+          (v >= overlap.x_inlet ? xs_sph : xs_swe).push_back(v);
+        const auto a = f(*sph, xs_sph);
+        const auto b = f(*swe, xs_swe);
+        std::vector<double> r;
+        std::size_t         i = 0, j = 0;
+        for (const double v : x)
+          r.push_back(v >= overlap.x_inlet ? a[i++] : b[j++]);
+        return r;
+      }
+
+      double swe_cell_size() const
+      {
+        // the generated SWE mesh is uniform between its ends
+        const double L = prm.dam_break.reservoir_length, Lr = overlap.x_swe;
+        if (Lr <= 0)
+          return (L + Lr) / std::max(1L, std::lround((L + Lr) / prm.swe.cell_size));
+        return L / std::max(1L, std::lround(L / prm.swe.cell_size));
+      }
+
+      long swe_cells_in_overlap() const
+      {
+        return std::lround((overlap.x_swe - overlap.x_inlet) / swe_cell_size());
+      }
+
+      /// Every ledger term, kg (2D: kg/m). Collective (both).
+      Masses ledger_masses() const
+      {
+        Masses       m;
+        const double dxs = swe_cell_size();
+        const auto   sw  = swe->mass_balance();
+        const auto   sp  = sph->mass_balance();
+        const double upstream =
+          swe_face->weighted_volume([&](double x, double) { return overlap.swe_weight(x, dxs); });
+        m.swe               = rho0 * sw.current;
+        m.sph               = sp.current;
+        m.counted           = rho0 * upstream + sp.current;
+        m.external_in       = -rho0 * swe_face->boundary_outflow(swe::upstream_boundary_id);
+        m.external_out      = sp.outflow;
+        m.swe_interface_out = rho0 * swe_face->boundary_outflow(swe::downstream_boundary_id);
+        m.sph_inlet_in      = sp.inflow;
+        return m;
+      }
+
+      RunParameters prm, swe_prm, sph_prm;
+      Overlap       overlap;
+      double        rho0;
+      MPI_Comm      swe_comm = MPI_COMM_NULL, sph_comm = MPI_COMM_NULL;
+      std::unique_ptr<Solver> swe, sph;
+      swe::PrescribedStateBoundary *swe_face = nullptr;
+      sph::CouplingFace            *sph_face = nullptr;
+
+      double                t = 0, t_a = 0, t_b = 0;
+      std::array<double, 2> level_a{}, level_b{}; ///< SWE (h, U) at x_i at t_a, t_b
+      std::array<double, 2> exterior{};           ///< SPH mean (h, q) at x_R
+      Masses                initial;
+      WorkCounters          counters;
+      unsigned long long    sph_substeps = 0;
+    };
+  } // namespace
+
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm world)
+  {
+    if (prm.dimension != 2 && prm.dimension != 3)
+      throw InputError("Dimension = " + std::to_string(prm.dimension) +
+                       ": coupled mode allows 2 (SPH x-z plane + 1D SWE) or 3 (3D SPH + 2D "
+                       "plan-view SWE)");
+    return std::make_unique<CoupledSolver>(prm, world);
+  }
+} // namespace tsunamix::coupling

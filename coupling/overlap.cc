@@ -1,0 +1,186 @@
+#include "coupling/overlap.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/errors.h"
+
+namespace tsunamix::coupling
+{
+  namespace
+  {
+    using Kernel  = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using Point   = Kernel::Point_2;
+    using Polygon = CGAL::Polygon_2<Kernel>;
+
+    Polygon to_cgal(const std::vector<std::array<double, 2>> &p)
+    {
+      Polygon poly;
+      for (const auto &v : p)
+        poly.push_back(Point(v[0], v[1]));
+      return poly;
+    }
+
+    std::string str(const double v)
+    {
+      std::ostringstream o;
+      o << v;
+      return o.str();
+    }
+  } // namespace
+
+
+  std::vector<std::array<double, 2>> read_polygon(const std::string &file,
+                                                  const std::string &parameter)
+  {
+    const std::string where = "parameter " + parameter + " = '" + file + "': ";
+    if (!std::filesystem::is_regular_file(file))
+      throw InputError(where + "file not found");
+    std::ifstream in(file);
+    if (!in)
+      throw InputError(where + "cannot be read");
+    std::vector<std::array<double, 2>> p;
+    std::string                        line;
+    int                                n = 0;
+    while (std::getline(in, line))
+      {
+        ++n;
+        const auto hash = line.find('#');
+        if (hash != std::string::npos)
+          line.erase(hash);
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream l(line);
+        double             x, y;
+        if (!(l >> x))
+          continue; // blank
+        std::string rest;
+        if (!(l >> y) || (l >> rest) || !std::isfinite(x) || !std::isfinite(y))
+          throw InputError(where + "line " + std::to_string(n) +
+                           " is not 'x y' (two finite numbers, m)");
+        p.push_back({x, y});
+      }
+    if (p.size() < 4 || p.front() != p.back())
+      throw InputError(where + "the polygon is open: its last vertex must repeat the first (" +
+                       std::to_string(p.size()) + " vertices read)");
+    p.pop_back();
+    return p;
+  }
+
+
+  std::string polygon_fault(const std::vector<std::array<double, 2>> &polygon)
+  {
+    if (polygon.size() < 3)
+      return "fewer than 3 vertices";
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+      if (polygon[k] == polygon[(k + 1) % polygon.size()])
+        return "vertex " + std::to_string(k + 1) + " repeats the next one";
+    const Polygon poly = to_cgal(polygon);
+    if (!poly.is_simple())
+      return "the polygon intersects itself";
+    if (poly.area() == 0)
+      return "the polygon has zero area";
+    return {};
+  }
+
+
+  Overlap Overlap::from(const RunParameters &prm)
+  {
+    const auto  &c  = prm.coupling;
+    const auto  &db = prm.dam_break;
+    Overlap      o;
+    o.width         = db.channel_width;
+    const double W  = prm.dimension == 3 ? db.channel_width : 1.0;
+    if (c.overlap_polygon_file.empty())
+      {
+        const double x0 = c.interface_position, x1 = x0 + c.overlap_width;
+        o.polygon       = {{x0, 0.0}, {x1, 0.0}, {x1, W}, {x0, W}};
+        o.source        = "default strip";
+        if (!(c.overlap_width > 0))
+          throw InputError("parameter Coupling/Overlap width = " + str(c.overlap_width) +
+                           ": must be > 0 m");
+      }
+    else
+      {
+        o.polygon = read_polygon(c.overlap_polygon_file, "Coupling/Overlap polygon file");
+        o.source  = c.overlap_polygon_file;
+      }
+    const std::string what = c.overlap_polygon_file.empty() ?
+                               "parameters Coupling/Interface position and Overlap width" :
+                               "parameter Coupling/Overlap polygon file = '" +
+                                 c.overlap_polygon_file + "'";
+    if (const auto fault = polygon_fault(o.polygon); !fault.empty())
+      throw InputError(what + ": " + fault);
+    double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+    for (const auto &v : o.polygon)
+      {
+        xmin = std::min(xmin, v[0]);
+        xmax = std::max(xmax, v[0]);
+        ymin = std::min(ymin, v[1]);
+        ymax = std::max(ymax, v[1]);
+      }
+    o.x_inlet = xmin;
+    o.x_swe   = xmax;
+    // The SPH inlet is a plane x = const and the SWE's interface a mesh
+    // boundary x = const: the overlap must be the strip between them.
+    const double area = std::abs(to_cgal(o.polygon).area());
+    if (std::abs(area - (xmax - xmin) * (ymax - ymin)) > 1e-9 * area)
+      throw InputError(what + ": the overlap must be a rectangle [x_i, x_R] x [0, W] across the "
+                              "channel (the SPH inlet is a plane x = x_i, the SWE interface the "
+                              "mesh boundary x = x_R)");
+    if (prm.dimension == 3 && (std::abs(ymin) > 1e-9 || std::abs(ymax - W) > 1e-9 * (1 + W)))
+      throw InputError(what + ": the overlap spans y in [" + str(ymin) + ", " + str(ymax) +
+                       "] but must span the channel width [0, " + str(W) + "] m");
+    if (xmin <= -db.reservoir_length || xmax >= db.channel_length)
+      throw InputError(what + ": the overlap [" + str(xmin) + ", " + str(xmax) +
+                       "] m lies outside the domain (-Reservoir length, Channel length) = (" +
+                       str(-db.reservoir_length) + ", " + str(db.channel_length) + ") m");
+    const double dx   = prm.sph.particle_spacing;
+    const double l    = prm.sph.smoothing_length_ratio * dx;
+    const double skin = prm.sph.neighbour_skin_ratio * 2.0 * l;
+    const int    nb   = prm.sph.buffer_layers > 0 ?
+                          prm.sph.buffer_layers :
+                          static_cast<int>(std::ceil((2.0 * l + skin) / dx - 1e-9));
+    const double w_min = 2.0 * l + nb * dx;
+    if (xmax - xmin < w_min * (1 - 1e-9))
+      throw InputError(what + ": the overlap is " + str(xmax - xmin) +
+                       " m wide, narrower than the kernel support plus the inlet buffer, 2 l + " +
+                       std::to_string(nb) + " dx = " + str(w_min) +
+                       " m (the SPH sampling station for the SWE must lie in the fluid beyond "
+                       "the buffer's reach)");
+    if (xmin + db.reservoir_length < 2.0 * prm.swe.cell_size)
+      throw InputError(what + ": the SWE keeps less than two cells upstream of the overlap");
+    const double k = xmin / dx;
+    if (std::abs(k - std::round(k)) > 1e-6)
+      throw InputError(what + ": the SPH inlet x_i = " + str(xmin) +
+                       " m must be a multiple of SPH/Particle spacing = " + str(dx) +
+                       " m (so the dam at x = 0 lies between lattice columns)");
+    return o;
+  }
+
+
+  int Overlap::side(const double x, const double y) const
+  {
+    const Polygon poly = to_cgal(polygon);
+    switch (poly.bounded_side(Point(x, y)))
+      {
+        case CGAL::ON_BOUNDED_SIDE:
+          return 1;
+        case CGAL::ON_BOUNDARY:
+          return 0;
+        default:
+          return -1;
+      }
+  }
+
+
+  double Overlap::swe_weight(const double x, const double dx) const
+  {
+    return std::clamp((x_inlet - (x - 0.5 * dx)) / dx, 0.0, 1.0);
+  }
+} // namespace tsunamix::coupling
