@@ -524,13 +524,15 @@ namespace tsunamix
     prm.leave_subsection();
 
     parse_swe_parameters(prm, p.swe);
-    if (p.mode == "swe" && p.dam_break.reservoir_end == "inflow")
+    if (p.mode != "sph" && p.dam_break.reservoir_end == "inflow")
       {
         // one Inflow section for both solvers: the SWE's left boundary takes it
+        // (coupled mode: the SWE holds the upstream end)
         check(p.swe.left_boundary == "wall", where, "SWE/Left boundary",
               "= " + p.swe.left_boundary + " conflicts with Dam break/Reservoir end = inflow "
               "(leave it at wall: the Inflow section sets the boundary)");
-        const double width = p.dimension == 2 ? p.dam_break.channel_width : 1.0;
+        const int    swe_dim = p.mode == "coupled" ? p.dimension - 1 : p.dimension;
+        const double width   = swe_dim == 2 ? p.dam_break.channel_width : 1.0;
         if (p.inflow.type == "discharge")
           {
             p.swe.left_boundary = "inflow";

@@ -197,6 +197,46 @@ namespace tsunamix::sph
   }
 
   template <int dim>
+  void SphSystem<dim>::absorb_overlapped_fluid()
+  {
+    // In reverse flow the buffer moves upstream and its particles that pass
+    // the far end are reborn at the near end, where fluid that followed the
+    // buffer may sit within the half-spacing tolerance: such a pair would
+    // overlap, and the pressure spike throws the fluid particle through the
+    // floor. The fluid particle joins the buffer instead (the owner decides
+    // from positions alone, so any rank count decides the same).
+    const OpenBoundary *in = nullptr;
+    for (const auto &b : boundaries)
+      if (b.side == OpenBoundary::upstream)
+        in = &b;
+    if (!in || !(in->U_buffer < -0.01 * std::sqrt(prm.gravity * std::max(in->state.h, 0.0))))
+      return;
+    const double r2_min = 0.36 * dx * dx;
+    ExactSum     removed;
+    for (std::size_t i = 0; i < owned; ++i)
+      {
+        if (P.kind[i] != fluid || P.x[0][i] > in->plane + 1.5 * dx)
+          continue;
+        for (std::uint64_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
+          {
+            const std::uint32_t j = list.neighbours[k];
+            if (P.kind[j] != inlet)
+              continue;
+            double r2 = 0;
+            for (int d = 0; d < dim; ++d)
+              r2 += (P.x[d][i] - P.x[d][j]) * (P.x[d][i] - P.x[d][j]);
+            if (r2 < r2_min)
+              {
+                P.kind[i] = gone;
+                removed.add(-P.mass[i]);
+                break;
+              }
+          }
+      }
+    inflow += removed;
+  }
+
+  template <int dim>
   unsigned long long SphSystem<dim>::births() const
   {
     unsigned long long n = n_births;
@@ -211,4 +251,6 @@ namespace tsunamix::sph
   template void SphSystem<3>::open_boundary_pass(double);
   template unsigned long long SphSystem<2>::births() const;
   template unsigned long long SphSystem<3>::births() const;
+  template void SphSystem<2>::absorb_overlapped_fluid();
+  template void SphSystem<3>::absorb_overlapped_fluid();
 } // namespace tsunamix::sph

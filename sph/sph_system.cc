@@ -156,6 +156,7 @@ namespace tsunamix::sph
       }
     balance_history.push_back({double(list.n_builds()), imb, measured_imbalance, rep ? 1.0 : 0.0});
     compute_mark = compute_seconds();
+    absorb_overlapped_fluid();
   }
 
   template <int dim>

@@ -157,6 +157,10 @@ namespace tsunamix::sph
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
     /// Buffer motion and the fluid <-> buffer transitions after a drift by @p dt.
     void open_boundary_pass(double dt);
+    /// After a rebuild, in reverse flow at the inlet: fluid within 0.6 dx
+    /// of an inlet particle (one reborn at the buffer's near end) joins the
+    /// buffer (gone, inflow -= m), so that no two particles overlap.
+    void absorb_overlapped_fluid();
     /// Set the state of buffer particle @p i of boundary @p b (velocity, density).
     void set_buffer_state(ParticleSet<dim> &Q, std::size_t i, const OpenBoundary &b) const;
     void rebuild_if_needed();
