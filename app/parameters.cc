@@ -220,6 +220,13 @@ namespace tsunamix
                         "section state (sampled there, averaged over the SWE step) is the "
                         "exterior state of the SWE's weak boundary. At least 2 l + "
                         "buffer layers x dx (kernel support plus the inlet buffer).");
+      prm.declare_entry("Inlet condition", "discharge", Selection("discharge|characteristic"),
+                        "What the SPH inlet takes from the SWE state at x_i (interpolated in "
+                        "time between two SWE levels): discharge imposes q = h u, the depth "
+                        "follows from the SPH's outgoing invariant (the SPH receives what the "
+                        "SWE passes: the ledger has no trend); characteristic imposes the "
+                        "incoming invariant u + 2 sqrt(g h) only. Supercritical inflow "
+                        "imposes both.");
       prm.declare_entry("Overlap polygon file", "", Anything(),
                         "Optional: the overlap as a closed plan-view polygon, 'x y' per line "
                         "(m; the last vertex repeats the first; '#' comments), relative to "
@@ -565,6 +572,7 @@ namespace tsunamix
     p.coupling.interface_position = prm.get_double("Interface position");
     p.coupling.overlap_width      = prm.get_double("Overlap width");
     p.coupling.overlap_polygon_file = prm.get("Overlap polygon file");
+    p.coupling.inlet_condition      = prm.get("Inlet condition");
     if (!p.coupling.overlap_polygon_file.empty() &&
         std::filesystem::path(p.coupling.overlap_polygon_file).is_relative() && !case_file.empty())
       p.coupling.overlap_polygon_file =

@@ -115,7 +115,9 @@ namespace tsunamix::sph
           const double hp = source ? src[0] : inflow.depth_at(t);
           const double Up = source ? src[1] : inflow.velocity_at(t);
           if (b.side == OpenBoundary::upstream)
-            target = source || inflow.type == InflowData::state ?
+            target = source && source_discharge ?
+                       Characteristics::inlet_discharge(hp * Up, hp, fluid, g) :
+                     source || inflow.type == InflowData::state ?
                        Characteristics::inlet_state({hp, Up}, fluid, g) :
                        Characteristics::inlet_discharge(inflow.discharge_at(t), inflow.depth_at(t),
                                                         fluid, g);
@@ -143,6 +145,8 @@ namespace tsunamix::sph
                 {
                   if (!source && inflow.type == InflowData::discharge)
                     U_particles = inflow.discharge_at(t) / h_d;
+                  else if (source && source_discharge)
+                    U_particles = hp * Up / h_d;
                   else if (Up < std::sqrt(g * hp))
                     U_particles = Up + 2.0 * std::sqrt(g * hp) - 2.0 * std::sqrt(g * h_d);
                   else
@@ -154,7 +158,11 @@ namespace tsunamix::sph
     }
 
     // ---- CouplingFace --------------------------------------------------
-    void set_inflow_source(Source s) override { source = std::move(s); }
+    void set_inflow_source(Source s, const bool impose_discharge) override
+    {
+      source           = std::move(s);
+      source_discharge = impose_discharge;
+    }
 
     void set_coupling_stations(const std::vector<double> &x) override
     {
@@ -693,6 +701,7 @@ namespace tsunamix::sph
     SphSystem<dim>      system;
     InflowData          inflow;
     Source              source; ///< coupling: the inlet's prescribed state in time
+    bool                source_discharge = true; ///< coupling: impose q (else R+)
     std::vector<double> coupling_x; ///< coupling stations
     std::vector<std::array<double, 2>> coupling_sum; ///< sum of dt (h, q) at them
     double              coupling_time = 0; ///< sum of dt

@@ -29,10 +29,13 @@ namespace tsunamix::sph
   public:
     virtual ~CouplingFace() = default;
     /// (h, U): depth and depth-mean velocity the inlet's prescribed state
-    /// takes at time t (only its incoming invariant enters while the inflow
-    /// is subcritical), replacing the Inflow section's constants.
+    /// takes at time t, replacing the Inflow section's constants. With
+    /// @p impose_discharge the inlet imposes q = h U (its depth follows from
+    /// the outgoing invariant of the fluid), so the SPH receives exactly the
+    /// discharge it is given; otherwise the incoming invariant U + 2 sqrt(g h).
+    /// Supercritical inflow imposes both either way.
     using Source = std::function<std::array<double, 2>(double t)>;
-    virtual void set_inflow_source(Source source) = 0;
+    virtual void set_inflow_source(Source source, bool impose_discharge) = 0;
     /// Sections sampled at the start of every step (with the open
     /// boundaries' own stations, one gather).
     virtual void set_coupling_stations(const std::vector<double> &x) = 0;
