@@ -41,7 +41,7 @@ def run(name, np_, threads, overrides):
     for s in base + overrides:
         cmd += ["-s", s]
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-    cmd.insert(cmd.index("run") + 1, os.path.join(root, "cases", "default.prm"))
+    cmd.insert(cmd.index("run") + 1, os.path.join(root, "tests", "cli", "coarse_sph.prm"))
     t = time.time()
     r = subprocess.run(cmd, env=env, capture_output=True, text=True)
     if r.returncode != 0:

@@ -48,18 +48,18 @@ $py "$checks" steady steady S2 P1 0.1 || fails=$((fails+1))
 # (plateau change), not the 3 % and 5 % the issue asks for (docs/coupling.md §6).
 $py "$src/tests/tools/bore_reflection.py" bore -7.0 -4.0 0.07 0.08 || fails=$((fails+1))
 
-# coupled against SPH-only, dry and wet; the SPH-only reservoir is the SWE's
-vs=( -s "Dam break/Reservoir length=3" -s "Dam break/Channel length=4" -s "End time=4"
-     -s "Gauges/Names=A,B,C" -s "Gauges/Positions=0.5,2.0,3.5" -s "Coupling/Interface position=-0.6" )
+# coupled against SPH-only, dry and wet; the SPH-only reservoir is the SWE's;
+# the interface 3 d0 upstream of the dam, out of the dam's non-hydrostatic
+# zone (at 1.5 d0 the dry front at C came 5 % late)
+vs=( -s "Dam break/Reservoir length=3" -s "Dam break/Channel length=4" -s "End time=3"
+     -s "Gauges/Names=A,B,C" -s "Gauges/Positions=0.5,2.0,3.5" -s "Coupling/Interface position=-1.2" )
 run dry_cpl "${vs[@]}" &
 run dry_sph "${vs[@]}" -s "Mode=sph"
 wait
 run wet_cpl "${vs[@]}" -s "Dam break/Still water depth=0.1" &
 run wet_sph "${vs[@]}" -s "Dam break/Still water depth=0.1" -s "Mode=sph"
 wait
-# dry: the arrival level 1.5 dx = 3 cm (a 1 cm level sits inside the one
-# particle layer of the front's tip, where single particles decide it)
-$py "$checks" versus dry_cpl dry_sph 0.4 0.03 || fails=$((fails+1))
+$py "$checks" versus dry_cpl dry_sph 0.4 0.01 || fails=$((fails+1))
 $py "$checks" versus wet_cpl wet_sph 0.4 0.11 || fails=$((fails+1))
 echo "$fails failures"
 [ $fails -eq 0 ]

@@ -97,5 +97,10 @@ printf -- '-1 0\n-0.7 0\n-0.7 1\n-1 1\n-1 0\n' > strip.txt
 "$exe" run "$src/cases/multiscale/test1_dry_d040.prm" -o poly -s "Coupling/Overlap polygon file=$w/strip.txt" \
   -s "End time=0.05" -s "Output/Field interval=0" > poly.log 2>&1 && grep -q '"source": *"[^"]*strip.txt"' poly/summary.json &&
   echo "ok   a polygon file of the strip runs" || fail "polygon file run: $(tail -2 poly.log)"
+# every coupling parameter is documented by `params coupled`
+"$exe" params coupled > params.txt || fail "params coupled"
+for name in "Interface position" "Overlap width" "Overlap polygon file" "Inlet condition" "Cell size" "Particle spacing"; do
+  grep -q "set $name" params.txt && echo "ok   params coupled documents '$name'" || fail "params coupled lacks $name"
+done
 echo "$fails failures"
 [ $fails -eq 0 ]

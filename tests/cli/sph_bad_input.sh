@@ -4,7 +4,7 @@ set -u
 exe=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 cd "$w"
-cp "$src/cases/default.prm" case.prm
+cp "$src/tests/cli/coarse_sph.prm" case.prm
 fails=0
 expect2() { # name, pattern, args...
   local name=$1 pattern=$2; shift 2

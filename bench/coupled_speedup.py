@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Coupled against SPH-only, side by side (docs/performance.md, "Coupled mode").
+
+Runs the seed's test 1 (dry bed, d0 = 0.40 m) for --end seconds at spacing
+--dx twice, each on one OpenMP thread and both at once (they share the
+machine alike): coupled (cases/multiscale/test1_dry_d040.prm: the 50 m
+reservoir in the SWE) and SPH-only (cases/dam_break/test1_dry_d040.prm with
+the same spacing and speed of sound and the full 50 m reservoir). Prints the
+wall times, their ratio, the gauge RMS difference and the sustained
+arrivals, and writes bench/results/coupled_speedup.json.
+
+    bench/coupled_speedup.py                 # 2 cm, 10 s: about 27 min on this machine
+    bench/coupled_speedup.py --end 2         # a quick look
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(root, "tests", "tools"))
+import coupled_checks as cc  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--dx", type=float, default=0.02)
+    ap.add_argument("--c0", type=float, default=40.0)
+    ap.add_argument("--end", type=float, default=10.0)
+    ap.add_argument("--exe", default=os.path.join(root, "build", "tsunamix"))
+    ap.add_argument("--out", default="/tmp/tsunamix_coupled_speedup")
+    a = ap.parse_args()
+    common = ["-s", "SPH/Particle spacing=%g" % a.dx, "-s", "SPH/Speed of sound=%g" % a.c0,
+              "-s", "End time=%g" % a.end, "-s", "Output/Field interval=0", "--overwrite"]
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
+    runs = {"coupled": os.path.join(root, "cases", "multiscale", "test1_dry_d040.prm"),
+            "sph": os.path.join(root, "cases", "dam_break", "test1_dry_d040.prm")}
+    procs = {}
+    for name, case in runs.items():
+        d = os.path.join(a.out, name)
+        procs[name] = subprocess.Popen([a.exe, "run", case, "-o", d] + common, env=env,
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    for name, p in procs.items():
+        if p.wait() != 0:
+            sys.exit("%s run failed" % name)
+    s = {n: json.load(open(os.path.join(a.out, n, "summary.json"))) for n in runs}
+    res = {"dx": a.dx, "c0": a.c0, "end_time": a.end,
+           "wall_seconds": {n: s[n]["wall_seconds"] for n in runs},
+           "particles": {n: s[n]["particles"] for n in runs},
+           "speedup": s["sph"]["wall_seconds"] / s["coupled"]["wall_seconds"],
+           "machine": os.uname().nodename + ", " + str(os.cpu_count()) + " cores",
+           "version": s["coupled"]["version"]}
+    print("coupled %.1f s, SPH-only %.1f s: %.1f x" % (res["wall_seconds"]["coupled"],
+                                                       res["wall_seconds"]["sph"], res["speedup"]))
+    cc.versus(os.path.join(a.out, "coupled"), os.path.join(a.out, "sph"), 0.4, 0.01)
+    os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
+    with open(os.path.join(root, "bench", "results", "coupled_speedup.json"), "w") as f:
+        json.dump(res, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
