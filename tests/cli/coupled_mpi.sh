@@ -15,7 +15,7 @@ cd "$w"
 fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
 export OMP_NUM_THREADS=1
-mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
+mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np "$np" "$exe" "$@"; }
 wait_checkpoint() {
   local first="" now i
   for i in $(seq 1 1200); do
