@@ -805,6 +805,7 @@ namespace tsunamix
               {"dimension", prm.dimension},
               {"mpi_ranks", n_ranks},
               {"threads_per_rank", omp_get_max_threads()},
+              {"omp_wait_policy", std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : ""},
               {"end_time", solver.time()},
               {"particles", sz.value("particles", 0)},
               {"cells", sz.value("cells", 0)},
@@ -865,7 +866,8 @@ namespace tsunamix
       std::ostringstream s;
       s << "tsunamix " << TSUNAMIX_VERSION << " | deal.II " << DEAL_II_PACKAGE_VERSION
         << " | HDF5 " << H5_VERS_MAJOR << "." << H5_VERS_MINOR << "." << H5_VERS_RELEASE
-        << " | MPI ranks " << n_ranks << " | threads per rank " << omp_get_max_threads();
+        << " | MPI ranks " << n_ranks << " | threads per rank " << omp_get_max_threads()
+        << " | OpenMP wait " << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "?");
       log.line(s.str());
       log.line(std::string(resuming ? "resuming " : "case ") +
                (resuming ? opt.resume : (opt.case_file.empty() ? "(defaults)" : opt.case_file)) +
