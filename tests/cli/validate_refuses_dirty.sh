@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# scripts/validate refuses to write the committed report (docs/validation)
+# from a tree with uncommitted changes, or from runs made with another
+# version than the tree's (issue 14, item 1); --report DIR or --allow-dirty
+# writes elsewhere or a draft.
+set -u
+source "$(dirname "$0")/../tools/cli_common.sh"
+git clone -q --no-hardlinks "$src" tree 2>/dev/null || { echo "SKIP: $src is not a git work tree"; exit 0; }
+cd tree
+git config user.email t@t; git config user.name t
+# a clean clone passes the check (nothing to report from: no runs)
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" > clean.log 2>&1
+grep -q "refusing" clean.log && fail "a clean tree was refused: $(tail -2 clean.log)" || echo "ok   a clean tree is not refused"
+# a tracked file changed: refused with exit 2
+echo "# local change" >> README.md
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" > dirty.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "uncommitted changes" dirty.log && echo "ok   a dirty tree is refused (exit 2)" ||
+  fail "dirty tree: exit $rc, $(tail -2 dirty.log)"
+# ... unless the report goes elsewhere
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" --report "$w/draft" > else.log 2>&1
+grep -q "refusing" else.log && fail "--report elsewhere was refused" || echo "ok   --report DIR from a dirty tree is allowed"
+git checkout -q README.md
+# runs made with another version than the tree's: refused
+mkdir -p "$w/runs/swe_test1_dry_d040" && cd "$w/runs/swe_test1_dry_d040" &&
+  echo '{"status": "ok"}' > validate.json && echo '{"version": "0000000", "mode": "swe"}' > summary.json && cd "$w/tree"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > old.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "one report stamps one version" old.log && echo "ok   runs of another version are refused (exit 2)" ||
+  fail "old runs: exit $rc, $(tail -2 old.log)"
+echo "$fails failures"
+[ $fails -eq 0 ]
