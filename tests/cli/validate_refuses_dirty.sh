@@ -10,6 +10,7 @@ cd tree
 git config user.email t@t; git config user.name t
 # a clean clone passes the check (nothing to report from: no runs)
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" > clean.log 2>&1
+git checkout -q -- .   # the report-only run rewrote docs/validation
 grep -q "refusing" clean.log && fail "a clean tree was refused: $(tail -2 clean.log)" || echo "ok   a clean tree is not refused"
 # a tracked file changed: refused with exit 2
 echo "# local change" >> README.md
@@ -19,7 +20,7 @@ echo "# local change" >> README.md
 # ... unless the report goes elsewhere
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" --report "$w/draft" > else.log 2>&1
 grep -q "refusing" else.log && fail "--report elsewhere was refused" || echo "ok   --report DIR from a dirty tree is allowed"
-git checkout -q README.md
+git checkout -q -- . && git status --porcelain --untracked-files=no | grep -q . && fail "could not restore the clone"
 # runs made with another version than the tree's: refused
 mkdir -p "$w/runs/swe_test1_dry_d040" && cd "$w/runs/swe_test1_dry_d040" &&
   echo '{"status": "ok"}' > validate.json && echo '{"version": "0000000", "mode": "swe"}' > summary.json && cd "$w/tree"
