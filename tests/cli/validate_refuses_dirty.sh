@@ -22,7 +22,7 @@ echo "# local change" >> README.md
 grep -q "refusing" else.log && fail "--report elsewhere was refused" || echo "ok   --report DIR from a dirty tree is allowed"
 git checkout -q -- . && git status --porcelain --untracked-files=no | grep -q . && fail "could not restore the clone"
 # runs made with another version than the tree's: refused
-mkdir -p "$w/runs/swe_test1_dry_d040" && cd "$w/runs/swe_test1_dry_d040" &&
+mkdir -p "$w/runs/swe-t1" && cd "$w/runs/swe-t1" &&
   echo '{"status": "ok"}' > validate.json && echo '{"version": "0000000", "mode": "swe"}' > summary.json && cd "$w/tree"
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > old.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "one report stamps one version" old.log && echo "ok   runs of another version are refused (exit 2)" ||
