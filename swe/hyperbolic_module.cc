@@ -159,6 +159,26 @@ namespace tsunamix::swe
 
 
   template <int dim>
+  typename HyperbolicModule<dim>::Exterior
+  HyperbolicModule<dim>::exterior_at(const std::size_t k, const double h_i) const
+  {
+    const auto    &b = graph.boundary[k];
+    Vec<dim>       v_i;
+    for (int c = 0; c < dim; ++c)
+      v_i[c] = velocity[c][b.index];
+    ExteriorState<dim> data;
+    data.h = exterior_h[k];
+    for (int c = 0; c < dim; ++c)
+      data.v[c] = exterior_v[c][k];
+    Exterior x;
+    x.state  = exterior_state(h_i, v_i, data, b.normal, settings.dry_depth);
+    x.lambda = max_wave_speed(h_i, dot(v_i, b.normal), x.state.h, dot(x.state.v, b.normal),
+                              settings.dry_depth);
+    return x;
+  }
+
+
+  template <int dim>
   void HyperbolicModule<dim>::evaluate_exterior(const StateVectors<dim> &U, const double t)
   {
     (void)U;
@@ -276,17 +296,7 @@ namespace tsunamix::swe
         if (b.kind != BoundaryKind::state)
           continue;
         const unsigned i = b.index;
-        Vec<dim>       v_i;
-        for (int c = 0; c < dim; ++c)
-          v_i[c] = velocity[c][i];
-        ExteriorState<dim> data;
-        data.h = exterior_h[k];
-        for (int c = 0; c < dim; ++c)
-          data.v[c] = exterior_v[c][k];
-        const auto   e = exterior_state(h[i], v_i, data, b.normal, h_eps);
-        const double lambda =
-          max_wave_speed(h[i], dot(v_i, b.normal), e.h, dot(e.v, b.normal), h_eps);
-        sum_d_node[i] += lambda * std::sqrt(dot(b.N, b.N));
+        sum_d_node[i] += exterior_at(k, h[i]).lambda * std::sqrt(dot(b.N, b.N));
       }
     for (unsigned i = 0; i < graph.n_owned; ++i)
       if (sum_d_node[i] > 0.0)
@@ -434,17 +444,9 @@ namespace tsunamix::swe
         const double vN = qN * hinv_i;
         if (b.kind == BoundaryKind::state)
           {
-            Vec<dim> v_i;
-            for (int c = 0; c < dim; ++c)
-              v_i[c] = velocity[c][i];
-            ExteriorState<dim> data;
-            data.h = exterior_h[kb];
-            for (int c = 0; c < dim; ++c)
-              data.v[c] = exterior_v[c][kb];
-            const auto   e     = exterior_state(h_i, v_i, data, b.normal, h_eps);
-            const double area  = std::sqrt(dot(b.N, b.N));
-            const double lam   = max_wave_speed(h_i, dot(v_i, b.normal), e.h,
-                                              dot(e.v, b.normal), h_eps) * area;
+            const auto   x     = exterior_at(kb, h_i);
+            const auto  &e     = x.state;
+            const double lam   = x.lambda * std::sqrt(dot(b.N, b.N));
             const double veN   = dot(e.v, b.N);
             const double F_h   = 0.5 * (qN + e.h * veN) - 0.5 * lam * (e.h - h_i);
             h_low[i] -= factor * F_h;

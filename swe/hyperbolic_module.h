@@ -125,6 +125,15 @@ namespace tsunamix::swe
     bool euler_step(const StateVectors<dim> &U, StateVectors<dim> &V, double tau,
                     bool reuse_viscosity, double t_stage);
 
+    /// The exterior state of boundary node @p k (kind state) against depth
+    /// @p h_i and the cached velocity there, and the wave-speed bound between them.
+    struct Exterior
+    {
+      ExteriorState<dim> state;
+      double             lambda = 0;
+    };
+    Exterior exterior_at(std::size_t k, double h_i) const;
+
     /// Exterior state of every "state" node at time @p t (into exterior_h, exterior_v).
     void evaluate_exterior(const StateVectors<dim> &U, double t);
 

@@ -16,19 +16,7 @@ fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
 export OMP_NUM_THREADS=1
 mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np "$np" "$exe" "$@"; }
-wait_checkpoint() {
-  local first="" now i
-  for i in $(seq 1 1200); do
-    sleep 0.05
-    kill -0 "$1" 2>/dev/null || return 1
-    [ -f "$2/checkpoint/state.bin" ] || continue
-    now=$(stat -c %.9Y "$2/checkpoint/state.bin")
-    [ -z "$first" ] && first=$now
-    [ "$now" != "$first" ] && return 0
-  done
-  return 1
-}
-kill_run() { local ranks; ranks=$(pgrep -P "$1"); kill -9 "$1" $ranks 2>/dev/null; wait "$1" 2>/dev/null; }
+source "$src/tests/tools/run_control.sh"
 
 case=( "$src/cases/multiscale/test1_dry_d040.prm" -s "Dam break/Reservoir length=5"
        -s "Dam break/Channel length=3" -s "End time=1.2" -s "Output/Field interval=0.6"

@@ -17,22 +17,7 @@ fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
 export OMP_NUM_THREADS=1
 mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
-# wait_checkpoint PID DIR: until the run PID has written a periodic checkpoint
-# (a state.bin newer than the one of t = 0) and is still running
-wait_checkpoint() {
-  local first="" now i
-  for i in $(seq 1 600); do
-    sleep 0.05
-    kill -0 "$1" 2>/dev/null || return 1
-    [ -f "$2/checkpoint/state.bin" ] || continue
-    now=$(stat -c %.9Y "$2/checkpoint/state.bin")
-    [ -z "$first" ] && first=$now
-    [ "$now" != "$first" ] && return 0
-  done
-  return 1
-}
-# kill_run PID: SIGKILL mpirun and the ranks it started (their PIDs only)
-kill_run() { local ranks; ranks=$(pgrep -P "$1"); kill -9 "$1" $ranks 2>/dev/null; wait "$1" 2>/dev/null; }
+source "$src/tests/tools/run_control.sh"
 cp "$src/tests/cli/tiny_sph.prm" tiny.prm
 files="gauges.csv front.csv profile.csv velocity_A.csv velocity_B.csv velocity_C.csv"
 for np in 1 2 3; do
