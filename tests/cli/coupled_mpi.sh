@@ -7,13 +7,7 @@
 #  - the coupling ledger closes: the SPH's exactly, the SWE's to round-off;
 #  - bad overlap geometry exits 2 naming the parameter or file and the fault.
 set -u
-exe=$(readlink -f "$1"); src=$(readlink -f "$2")
-w=$(mktemp -d); echo "work dir $w"
-cleanup() { local j; for j in $(jobs -p); do kill -9 "$j" 2>/dev/null; done; [ -n "${KEEP:-}" ] || rm -rf "$w"; }
-trap cleanup EXIT
-cd "$w"
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
+source "$(dirname "$0")/../tools/cli_common.sh"
 export OMP_NUM_THREADS=1
 mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np "$np" "$exe" "$@"; }
 source "$src/tests/tools/run_control.sh"

@@ -7,14 +7,7 @@
 #  - a numerical failure on 2 ranks exits 3; a corrupt or missing
 #    checkpoint exits 2 with a message.
 set -u
-exe=$(readlink -f "$1"); src=$(readlink -f "$2")
-w=$(mktemp -d); echo "work dir $w"
-# on exit: stop any background run left behind, then remove the work dir
-cleanup() { local j; for j in $(jobs -p); do kill -9 "$j" 2>/dev/null; done; [ -n "${KEEP:-}" ] || rm -rf "$w"; }
-trap cleanup EXIT
-cd "$w"
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
+source "$(dirname "$0")/../tools/cli_common.sh"
 export OMP_NUM_THREADS=1
 mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
 source "$src/tests/tools/run_control.sh"
