@@ -45,8 +45,6 @@ namespace tsunamix::coupling
     p.inflow.depth   = o.x_inlet < 0 ? prm.dam_break.impoundment_depth :
                                        prm.dam_break.still_water_depth;
     p.inflow.velocity = 0.0;
-    // the inlet slots must reach the highest state the SWE may hand over
-    p.inflow.depth = std::max(p.inflow.depth, 0.0);
     return p;
   }
 
@@ -288,11 +286,10 @@ namespace tsunamix::coupling
       {
         swe_face->set_exterior_state(swe::downstream_boundary_id,
                                      [this](double, double, double) {
-                                       const double h_s = exterior[0];
-                                       const double u = h_s > 0.5 * prm.sph.particle_spacing ?
-                                                          exterior[1] / h_s :
+                                       const double h = exterior[0];
+                                       const double u = h > 0.5 * prm.sph.particle_spacing ?
+                                                          exterior[1] / h :
                                                           0.0;
-                                       const double h = h_s;
                                        return std::array<double, 3>{h, u, 0.0};
                                      });
         sph_face->set_inflow_source([this](const double time) {

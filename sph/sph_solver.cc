@@ -89,7 +89,7 @@ namespace tsunamix::sph
     void update_boundaries(const double dt)
     {
       auto &B = system.boundaries;
-      if (B.empty())
+      if (B.empty() && coupling_x.empty())
         return;
       std::vector<double> xs;
       for (const auto &b : B)
@@ -190,16 +190,6 @@ namespace tsunamix::sph
 
     void advance(const double dt) override
     {
-      if (system.boundaries.empty() && !coupling_x.empty())
-        {
-          const auto sec = sections(coupling_x);
-          for (std::size_t k = 0; k < coupling_x.size(); ++k)
-            {
-              coupling_sum[k][0] += dt * sec[k][0];
-              coupling_sum[k][1] += dt * sec[k][1];
-            }
-          coupling_time += dt;
-        }
       update_boundaries(dt);
       system.step(dt);
       t += dt;

@@ -179,10 +179,8 @@ namespace tsunamix::swe
 
 
   template <int dim>
-  void HyperbolicModule<dim>::evaluate_exterior(const StateVectors<dim> &U, const double t)
+  void HyperbolicModule<dim>::evaluate_exterior(const double t)
   {
-    (void)U;
-    exterior_time = t;
     for (std::size_t k = 0; k < graph.boundary.size(); ++k)
       {
         const auto &b = graph.boundary[k];
@@ -314,7 +312,7 @@ namespace tsunamix::swe
   template <int dim>
   double HyperbolicModule<dim>::tau_max(const StateVectors<dim> &U, const double t)
   {
-    evaluate_exterior(U, t);
+    evaluate_exterior(t);
     tau_max_cached = compute_viscosity(U);
     cache_valid    = true;
     cache_state    = &U;
@@ -327,7 +325,7 @@ namespace tsunamix::swe
                                          const double tau, const bool reuse_viscosity,
                                          const double t_stage)
   {
-    evaluate_exterior(U, t_stage); // the data may have changed since the last stage
+    evaluate_exterior(t_stage); // the data may have changed since the last stage
     ++n_stages_;
     const double stage_tau_max =
       reuse_viscosity && cache_valid ? tau_max_cached : compute_viscosity(U);

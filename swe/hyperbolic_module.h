@@ -135,7 +135,7 @@ namespace tsunamix::swe
     Exterior exterior_at(std::size_t k, double h_i) const;
 
     /// Exterior state of every "state" node at time @p t (into exterior_h, exterior_v).
-    void evaluate_exterior(const StateVectors<dim> &U, double t);
+    void evaluate_exterior(double t);
 
     const Graph<dim> &graph;
     Settings          settings;
@@ -157,7 +157,6 @@ namespace tsunamix::swe
     StateVectors<dim> stage_1, stage_2, stage_e;
     std::vector<double> sum_d_node; ///< sum_j d_ij (+ boundary lambda |N|), owned
     std::vector<double> exterior_h, exterior_v[dim]; ///< per boundary node (state kind)
-    double              exterior_time = 0.0; ///< time of the last evaluate_exterior()
     unsigned long long n_stages_ = 0;
   };
 } // namespace tsunamix::swe
