@@ -121,10 +121,19 @@ namespace tsunamix
                         "Layers of wall particles; 0 = enough to cover the kernel support.");
       prm.declare_entry("Wall height ratio", "2.0", Double(1, 10),
                         "Height of the reservoir back wall and closed channel end, / d0.");
-      prm.declare_entry("Wall condition", "no-slip", Selection("no-slip|free-slip"),
+      prm.declare_entry("Wall condition", "no-slip", Selection("no-slip|free-slip|log-law"),
                         "no-slip: wall particles carry the mirrored fluid velocity (Adami et "
                         "al. 2012); free-slip: they carry the fluid's own velocity, so walls "
-                        "exert no shear (frictionless bed, as Ritter's theory assumes).");
+                        "exert no shear (frictionless bed, as Ritter's theory assumes); "
+                        "log-law: free-slip plus the equilibrium wall-law stress with "
+                        "Nikuradse roughness k_s (Equivalent sand roughness), smooth to "
+                        "rough (docs/theory.md, Wall model).");
+      prm.declare_entry("Wall model sampling height", "0.01", Double(0),
+                        "m (log-law): the tangential velocity is sampled at this height above "
+                        "the wall, capped at l - dx/2 (the pair list's reach).");
+      prm.declare_entry("Smagorinsky filter width ratio", "1", Double(0, 10),
+                        "Delta / l in eq. (6): nu_LES = (Cs Delta)^2 |S|; the seed takes "
+                        "Delta = l (= 2.1 dx).");
       prm.declare_entry("Threads", "0", Integer(0, 1024),
                         "Threads per rank; 0 = OMP_NUM_THREADS or every core.");
       prm.declare_entry("Buffer layers", "0", Integer(0, 100),
@@ -135,7 +144,8 @@ namespace tsunamix
                         "s: the open-boundary state (h_b, U_b) follows its target with this "
                         "first-order lag (filters the SPH noise of the sampled section).");
       prm.declare_entry("Equivalent sand roughness", "0", Double(0),
-                        "k_s, m: used by the log-law inflow profile (z0 = k_s / 30).");
+                        "k_s, m: Nikuradse equivalent sand roughness of the walls (log-law "
+                        "wall condition) and of the log-law inflow profile (z0 = k_s / 30).");
       prm.declare_entry("Load imbalance threshold", "1.05", Double(1.0),
                         "MPI: repartition the particles (Zoltan RCB on the pair-count work) "
                         "when max/mean of the per-rank work passes this, checked at every "
@@ -524,7 +534,14 @@ namespace tsunamix
     s.wall_height_ratio    = prm.get_double("Wall height ratio");
     s.threads              = prm.get_integer("Threads");
     s.imbalance_threshold  = prm.get_double("Load imbalance threshold");
-    s.no_slip_walls        = prm.get("Wall condition") == "no-slip";
+    {
+      const std::string wc = prm.get("Wall condition");
+      s.wall_condition     = wc == "no-slip"   ? WallCondition::no_slip :
+                             wc == "free-slip" ? WallCondition::free_slip :
+                                                 WallCondition::log_law;
+    }
+    s.wall_sampling_height     = prm.get_double("Wall model sampling height");
+    s.smagorinsky_filter_ratio = prm.get_double("Smagorinsky filter width ratio");
     s.buffer_layers        = prm.get_integer("Buffer layers");
     s.boundary_relaxation_time  = prm.get_double("Boundary relaxation time");
     s.equivalent_sand_roughness = prm.get_double("Equivalent sand roughness");

@@ -43,6 +43,14 @@ namespace tsunamix
     double reference_velocity = 0.0;  ///< m/s
   };
 
+  /// SPH/Wall condition: the wall particles' ghost velocity and the wall stress.
+  enum class WallCondition
+  {
+    no_slip,   ///< mirrored ghost velocity (Adami et al. 2012); the viscous term gives the stress
+    free_slip, ///< ghost velocity = the fluid's Shepard mean: no wall stress
+    log_law    ///< free-slip ghost velocity + the equilibrium wall-law stress (sph/wall_law.h)
+  };
+
   enum class TimeIntegrator
   {
     symplectic_euler, ///< the seed paper's scheme: kick, then drift
@@ -69,12 +77,17 @@ namespace tsunamix
     double neighbour_skin_ratio   = 0.15;  ///< Verlet skin / (2 l)
     int    wall_layers            = 0;     ///< 0 = enough to cover the kernel support
     double wall_height_ratio      = 2.0;   ///< end/back wall height / d0
-    bool   no_slip_walls          = true;  ///< false: free-slip (mirror-free ghost velocity)
+    WallCondition wall_condition  = WallCondition::no_slip;
+    /// log-law: height above the wall where the tangential velocity is
+    /// sampled (capped at l - dx/2 by the pair-list reach), m
+    double wall_sampling_height   = 0.01;
+    /// Smagorinsky filter width Delta / l (the seed: Delta = l)
+    double smagorinsky_filter_ratio = 1.0;
     int    threads                = 0;     ///< 0 = OMP_NUM_THREADS or every core
     double imbalance_threshold    = 1.05;  ///< MPI: repartition when max/mean work passes this
     int    buffer_layers          = 0;     ///< open-boundary buffers; 0 = ceil((2 l + skin) / dx)
     double boundary_relaxation_time = 0.05; ///< s: low-pass time of the open-boundary state
-    double equivalent_sand_roughness = 0.0; ///< k_s, m (log-law inflow profile: z0 = k_s / 30)
+    double equivalent_sand_roughness = 0.0; ///< k_s, m (log-law wall and inflow profile: k_s / 30)
   };
 
   /// Shallow-water solver (CONTRACT §3, "SWE").

@@ -114,6 +114,20 @@ namespace tsunamix::sph
                   if (k >= ntop)
                     continue;
                   G.particles.add(x, eos.rho0, eos.rho0 * Vp, wall);
+                  // the surface layer's normal (into the fluid); corner particles
+                  // of two walls get none (docs/theory.md, Wall model)
+                  const bool closed_back = back && !ends.inlet;
+                  const bool closed_end  = end && !open_end && !ends.outlet;
+                  const bool lateral_in  = !closed_back && !closed_end;
+                  auto      &n           = G.particles.normal;
+                  if (k == -1 && !side && lateral_in)
+                    n[dim - 1].back() = 1.0;
+                  else if (k >= 0 && !side && closed_back && i == -1)
+                    n[0].back() = 1.0;
+                  else if (k >= 0 && !side && closed_end && i == nL + nC)
+                    n[0].back() = -1.0;
+                  else if (dim == 3 && k >= 0 && lateral_in && !floor && (j == -1 || j == nW))
+                    n[1 % dim].back() = j == -1 ? 1.0 : -1.0;
                   continue;
                 }
               if (in_buf && back)

@@ -46,6 +46,9 @@ namespace tsunamix::sph
     std::array<std::vector<double>, dim> a;      ///< acceleration at the last evaluation
     std::array<std::vector<double>, dim> v_half; ///< leapfrog half-step velocity
     std::array<std::vector<double>, dim> x_build; ///< position at the last pair-list build
+    /// Wall particles of the surface layer: unit normal into the fluid (the
+    /// surface lies dx/2 from the particle along it); 0 for every other particle.
+    std::array<std::vector<double>, dim> normal;
     std::vector<double>        rho;              ///< density, kg/m^3
     std::vector<double>        rho_half;         ///< leapfrog half-step density
     std::vector<double>        drho;             ///< d rho / dt at the last evaluation
@@ -74,6 +77,7 @@ namespace tsunamix::sph
           a[d].push_back(0.0);
           v_half[d].push_back(0.0);
           x_build[d].push_back(position[d]);
+          normal[d].push_back(0.0);
         }
       rho.push_back(density);
       rho_half.push_back(density);
@@ -98,6 +102,7 @@ namespace tsunamix::sph
           f(a[d]);
           f(v_half[d]);
           f(x_build[d]);
+          f(normal[d]);
         }
       f(rho);
       f(rho_half);

@@ -160,6 +160,26 @@ namespace tsunamix::sph
     }
     Timer t{times.neighbour_search};
     list.build(P, owned, R);
+    // log-law walls: which owned particles have a surface wall particle in
+    // their list (only those evaluate the wall terms, fluid_pass)
+    near_wall.assign(owned, 0);
+    if (prm.wall_condition == WallCondition::log_law)
+      {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < owned; ++i)
+          for (std::uint64_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
+            {
+              const std::uint32_t j = list.neighbours[k];
+              bool                surface = false;
+              for (int d = 0; d < dim; ++d)
+                surface |= P.normal[d][j] != 0.0;
+              if (P.kind[j] == wall && surface)
+                {
+                  near_wall[i] = 1;
+                  break;
+                }
+            }
+      }
   }
 
   template <int dim>

@@ -10,6 +10,7 @@
 #include "common/errors.h"
 #include "sph/pair_physics.h"
 #include "sph/stage_timer.h"
+#include "sph/wall_law.h"
 
 namespace tsunamix::sph
 {
@@ -224,6 +225,9 @@ namespace tsunamix::sph
         std::vector<double *> f{P.p.data(), P.rho.data()};
         for (int d = 0; d < dim; ++d)
           f.push_back(P.v[d].data());
+        if (prm.wall_condition == WallCondition::log_law)
+          for (int d = 0; d < dim; ++d)
+            f.push_back(traction[d].data());
         wall_halo.update(f);
       }
     fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
@@ -234,23 +238,59 @@ namespace tsunamix::sph
   // head between them (static walls, so the wall acceleration is zero), and
   // the mirrored (no-slip) velocity. Negative wall pressure is clipped to 0
   // so that fluid is not sucked onto the wall.
+  //
+  // Log-law walls (docs/theory.md, Wall model): the ghost velocity is the
+  // free-slip one, and every surface-layer wall particle w (normal n) also
+  // samples the fluid velocity at the height y_s above its surface point
+  // (Shepard mean with a Wendland kernel of support l around
+  // x_w + (dx/2 + y_s) n, which lies within the pair list's guaranteed
+  // reach 2 l), takes the wall-law friction velocity from its tangential
+  // part at the sample's kernel-weighted mean height, and turns the stress
+  // rho0 u_tau^2 over its area dx^(dim-1) into the force T_w against that
+  // velocity. The fluid neighbours receive T_w in the shares
+  // -F(r_iw) / sum_j -F(r_jw) (fluid_pass), so sum_i m_i a_i = sum_w T_w
+  // exactly and the wall takes -T_w.
   template <int dim>
   void SphSystem<dim>::wall_pass()
   {
-    const std::size_t n     = owned;
-    const int         vert  = dim - 1;
-    const double      g     = prm.gravity;
-    const double      supp2 = W.support_squared;
-#pragma omp parallel for schedule(static)
+    const std::size_t n       = owned;
+    const int         vert    = dim - 1;
+    const double      g       = prm.gravity;
+    const double      supp2   = W.support_squared;
+    const bool        log_law = prm.wall_condition == WallCondition::log_law;
+    const double      sign    = prm.wall_condition == WallCondition::no_slip ? -1.0 : 1.0;
+    const double      half    = 0.5 * dx;
+    // the sample: Wendland kernel with support l (smoothing length l/2)
+    const WendlandKernel<dim> Ks(0.5 * W.l);
+    const double              ys = std::min(prm.wall_sampling_height, W.l - half);
+    const double              nu = prm.kinematic_viscosity, ks = prm.equivalent_sand_roughness;
+    const double              rho0 = eos_.rho0;
+    const double              area = std::pow(dx, dim - 1);
+    const double              alpha_g = W.alpha_g, inv_l = W.inv_l;
+    if (log_law)
+      for (int d = 0; d < dim; ++d)
+        traction[d].assign(P.size(), 0.0);
+    double force[3] = {0, 0, 0};
+#pragma omp parallel for schedule(static) reduction(+ : force[:3])
     for (std::size_t i = 0; i < n; ++i)
       {
         if (P.kind[i] != wall)
           continue;
         double   sw = 0, sp = 0, sr = 0;
         Vec<dim> sv{};
-        Vec<dim> xi;
+        Vec<dim> xi, ni, xs;
+        bool     surface = false;
         for (int d = 0; d < dim; ++d)
-          xi[d] = P.x[d][i];
+          {
+            xi[d] = P.x[d][i];
+            ni[d] = P.normal[d][i];
+            surface |= ni[d] != 0.0;
+          }
+        surface = surface && log_law;
+        for (int d = 0; d < dim; ++d)
+          xs[d] = xi[d] + (half + ys) * ni[d];
+        double   s_w = 0, s_y = 0, s_f = 0;
+        Vec<dim> s_u{};
         for (std::uint64_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
           {
             const std::uint32_t j = list.neighbours[k];
@@ -271,13 +311,29 @@ namespace tsunamix::sph
             sr += P.rho[j] * r[vert] * w;
             for (int d = 0; d < dim; ++d)
               sv[d] += P.v[d][j] * w;
+            if (surface && P.kind[j] == fluid)
+              {
+                // the shares of the wall force (the same F as the fluid pass's)
+                s_f -= pair::gradient_factor(std::sqrt(r2) * inv_l, alpha_g);
+                double rs2 = 0, y = 0;
+                for (int d = 0; d < dim; ++d)
+                  {
+                    const double e = P.x[d][j] - xs[d];
+                    rs2 += e * e;
+                    y -= ni[d] * r[d];
+                  }
+                const double ws = Ks.value(std::sqrt(rs2));
+                s_w += ws;
+                s_y += ws * (y - half);
+                for (int d = 0; d < dim; ++d)
+                  s_u[d] += ws * P.v[d][j];
+              }
           }
         if (sw > 0)
           {
             const double pw = pair::wall_pressure(sw, sp, sr, g);
             P.p[i]          = pw;
             P.rho[i]        = eos_.density(pw);
-            const double sign = prm.no_slip_walls ? -1.0 : 1.0;
             for (int d = 0; d < dim; ++d)
               P.v[d][i] = sign * sv[d] / sw;
           }
@@ -288,7 +344,39 @@ namespace tsunamix::sph
             for (int d = 0; d < dim; ++d)
               P.v[d][i] = 0;
           }
+        if (surface && s_w > 0 && s_f > 0)
+          {
+            // tangential part of the sampled velocity, at the sample's mean height
+            Vec<dim> u;
+            double   un = 0;
+            for (int d = 0; d < dim; ++d)
+              {
+                u[d] = s_u[d] / s_w;
+                un += u[d] * ni[d];
+              }
+            double ut2 = 0;
+            for (int d = 0; d < dim; ++d)
+              {
+                u[d] -= un * ni[d];
+                ut2 += u[d] * u[d];
+              }
+            const double ut = std::sqrt(ut2);
+            const double y  = std::max(s_y / s_w, 0.25 * dx);
+            const double ut_ = wall_law::friction_velocity(ut, y, nu, ks);
+            if (ut > 0)
+              {
+                // T_w = -rho0 u_tau^2 A u_t / |u_t|; stored as -T_w / s_f (fluid_pass)
+                const double c = rho0 * ut_ * ut_ * area / ut;
+                for (int d = 0; d < dim; ++d)
+                  {
+                    traction[d][i] = c * u[d] / s_f;
+                    force[d] += c * u[d]; // the force on the wall, +rho0 u_tau^2 A along u_t
+                  }
+              }
+          }
       }
+    for (int d = 0; d < dim; ++d)
+      wall_shear_force_[d] = force[d];
   }
 
   template <int dim>
@@ -315,10 +403,33 @@ namespace tsunamix::sph
         nu_eff[i]   = nu_k + P.nu_les[i];
         is_fluid[i] = acts_as_fluid(P.kind[i]) ? 1.0 : 0.0;
       }
+    if (prm.wall_condition == WallCondition::log_law)
+      {
+        wall_offset.resize(n);
+        const double half = 0.5 * dx;
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            bool surface = false;
+            for (int d = 0; d < dim; ++d)
+              surface |= P.normal[d][i] != 0.0;
+            wall_offset[i] = P.kind[i] == wall && surface ? -half : 1e30;
+          }
+      }
   }
 
   template <int dim>
   void SphSystem<dim>::fluid_pass()
+  {
+    if (prm.wall_condition == WallCondition::log_law)
+      fluid_pass_impl<true>();
+    else
+      fluid_pass_impl<false>();
+  }
+
+  template <int dim>
+  template <bool log_law>
+  void SphSystem<dim>::fluid_pass_impl()
   {
     const double t_start = omp_get_wtime();
     prepare_pair_data();
@@ -328,7 +439,7 @@ namespace tsunamix::sph
     const double      inv_l   = W.inv_l;
     const double      alpha_g = W.alpha_g;
     const double      nu_k    = prm.kinematic_viscosity;
-    const double      cs_l    = prm.smagorinsky_constant * W.l;
+    const double      cs_l    = prm.smagorinsky_constant * prm.smagorinsky_filter_ratio * W.l;
     const double      cs_l2   = cs_l * cs_l;
     const double      eta2_   = eta2;
     // delta-SPH (Fourtakas et al. 2019): D_i = delta l c0 sum_j psi_ij . grad W V_j with the
@@ -351,6 +462,18 @@ namespace tsunamix::sph
     const double *const NU  = nu_eff.data();
     const double *const FL  = is_fluid.data();
     const std::uint32_t *const NB = list.neighbours.data();
+    // log-law walls: the wall force shares (wall_pass) and the wall distance
+    // n_j . r_ij + OFF_j (OFF = -dx/2 for surface walls, 1e30 otherwise)
+    // that caps the Smagorinsky length at kappa (y + k_s / 30)
+    const double *const TX  = log_law ? traction[0].data() : nullptr;
+    const double *const TY  = log_law ? traction[1].data() : nullptr;
+    const double *const TZ  = log_law ? traction[vert].data() : nullptr;
+    const double *const NXW = P.normal[0].data();
+    const double *const NYW = P.normal[1].data();
+    const double *const NZW = P.normal[vert].data();
+    const double *const OFF = wall_offset.data();
+    const double        ks30 = prm.equivalent_sand_roughness / 30.0;
+    const double        kappa = wall_law::kappa;
 
     double             vmax = 0, amax = 0, numax = 0, reach = 0;
     unsigned long long n_int = 0, n_upd = 0;
@@ -366,39 +489,24 @@ namespace tsunamix::sph
     if (births_near_plane)
       reach = std::numeric_limits<double>::infinity();
     births_near_plane = 0;
-#pragma omp parallel for schedule(static) reduction(max : vmax, amax, numax, reach) \
-  reduction(+ : n_int, n_upd) reduction(| : bad)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        if (P.kind[i] != fluid)
-          {
-            nu_next[i] = 0;
-            if (is_buffer(P.kind[i]))
-              {
-                // moves with the boundary state, which changes slowly: bound
-                // the next drift by twice the present speed
-                double d2 = 0, v2 = 0;
-                for (int d = 0; d < dim; ++d)
-                  {
-                    const double dd = P.x[d][i] - P.x_build[d][i];
-                    d2 += dd * dd;
-                    v2 += P.v[d][i] * P.v[d][i];
-                  }
-                const double speed = std::max(2.0 * std::sqrt(v2), buffer_bound);
-                reach = std::max(reach, std::sqrt(d2) + (nm.moves ? dtc * speed : 0.0));
-                vmax = std::max(vmax, v2);
-              }
-            continue;
-          }
+    struct PairSums
+    {
+      double ax, ay, az, drho, inside, nf, tx, ty, tz, yw;
+      double gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz;
+    };
+    // the pair sums of fluid particle i; with_wall: also the log-law wall
+    // terms (only for particles with a wall in their list, near_wall)
+    auto pair_sums = [&](const std::size_t i, auto with_wall) -> PairSums {
         const double xi = X[i], yi = Y[i], zi = Z[i];
         // in 2D VY aliases VZ (v[1] is the vertical): y terms only in 3D
         const double vxi = VX[i], vyi = dim == 3 ? VY[i] : 0.0, vzi = VZ[i];
         const double rhoi = RHO[i], pr_i = PR[i], nui = NU[i];
         double ax = 0, ay = 0, az = 0, drho = 0, inside = 0, nf = 0;
+        double tx = 0, ty = 0, tz = 0, yw = 1e30;
         double gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
         const std::uint64_t k0 = list.offsets[i], k1 = list.offsets[i + 1];
 #pragma omp simd reduction(+ : ax, ay, az, drho, inside, nf, gxx, gxy, gxz, gyx, gyy, gyz, gzx, \
-                             gzy, gzz)
+                             gzy, gzz, tx, ty, tz) reduction(min : yw)
         for (std::uint64_t k = k0; k < k1; ++k)
           {
             const std::uint32_t j  = NB[k];
@@ -451,6 +559,63 @@ namespace tsunamix::sph
               }
             inside += in * (mj > 0.0 ? 1.0 : 0.0);
             nf += in * fj;
+            if constexpr (decltype(with_wall)::value)
+              {
+                // the wall force's share (F = 0 beyond the support)
+                tx += F * TX[j];
+                tz += F * TZ[j];
+                double dn = NXW[j] * rx + NZW[j] * rz;
+                if constexpr (dim == 3)
+                  {
+                    ty += F * TY[j];
+                    dn += NYW[j] * ry;
+                  }
+                yw = std::min(yw, dn + OFF[j]);
+              }
+          }
+      return {ax, ay, az, drho, inside, nf, tx, ty, tz, yw,
+              gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz};
+    };
+#pragma omp parallel for schedule(static) reduction(max : vmax, amax, numax, reach) \
+  reduction(+ : n_int, n_upd) reduction(| : bad)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (P.kind[i] != fluid)
+          {
+            nu_next[i] = 0;
+            if (is_buffer(P.kind[i]))
+              {
+                // moves with the boundary state, which changes slowly: bound
+                // the next drift by twice the present speed
+                double d2 = 0, v2 = 0;
+                for (int d = 0; d < dim; ++d)
+                  {
+                    const double dd = P.x[d][i] - P.x_build[d][i];
+                    d2 += dd * dd;
+                    v2 += P.v[d][i] * P.v[d][i];
+                  }
+                const double speed = std::max(2.0 * std::sqrt(v2), buffer_bound);
+                reach = std::max(reach, std::sqrt(d2) + (nm.moves ? dtc * speed : 0.0));
+                vmax = std::max(vmax, v2);
+              }
+            continue;
+          }
+        const PairSums S_ = log_law && near_wall[i] ? pair_sums(i, std::true_type{}) :
+                                                      pair_sums(i, std::false_type{});
+        const double   vxi = VX[i], vyi = dim == 3 ? VY[i] : 0.0, vzi = VZ[i];
+        double ax = S_.ax, ay = S_.ay, az = S_.az;
+        const double drho = S_.drho, inside = S_.inside, nf = S_.nf;
+        const double tx = S_.tx, ty = S_.ty, tz = S_.tz, yw = S_.yw;
+        const double gxx = S_.gxx, gxy = S_.gxy, gxz = S_.gxz, gyx = S_.gyx, gyy = S_.gyy,
+                     gyz = S_.gyz, gzx = S_.gzx, gzy = S_.gzy, gzz = S_.gzz;
+        (void)tx, (void)ty, (void)tz, (void)yw;
+        if constexpr (log_law)
+          {
+            const double inv_m = 1.0 / P.mass[i];
+            ax += tx * inv_m;
+            az += tz * inv_m;
+            if constexpr (dim == 3)
+              ay += ty * inv_m;
           }
         az -= g;
 
@@ -464,7 +629,13 @@ namespace tsunamix::sph
         double ss = gxx * gxx + gzz * gzz + 0.5 * (gxz + gzx) * (gxz + gzx);
         if constexpr (dim == 3)
           ss += gyy * gyy + 0.5 * (gxy + gyx) * (gxy + gyx) + 0.5 * (gyz + gzy) * (gyz + gzy);
-        const double nu_les = pair::smagorinsky(cs_l2, ss);
+        double lm2 = cs_l2;
+        if constexpr (log_law)
+          {
+            const double lm = std::min(cs_l, kappa * (std::max(yw, 0.0) + ks30));
+            lm2             = lm * lm;
+          }
+        const double nu_les = pair::smagorinsky(lm2, ss);
         nu_next[i]          = nu_les;
         const double a2 = ax * ax + ay * ay + az * az;
         // how far from its build position this particle can be after the next drift

@@ -34,6 +34,7 @@
  */
 #include <mpi.h>
 
+#include <array>
 #include <iosfwd>
 #include <limits>
 #include <memory>
@@ -142,6 +143,11 @@ namespace tsunamix::sph
 
     double max_speed() const { return v_max; }
 
+    /// Log-law walls: the wall-law shear force on this rank's owned wall
+    /// particles at the last evaluation (N, 2D: N/m; minus the force on the
+    /// fluid). Not collective; zero for the other wall conditions.
+    const std::array<double, 3> &wall_shear_force() const { return wall_shear_force_; }
+
     /// Exact state for a bitwise restart on any rank count: the owned
     /// particles of all ranks (with x_build) and the global counters. Collective;
     /// the stream of rank 0 holds the state.
@@ -153,6 +159,8 @@ namespace tsunamix::sph
   private:
     void wall_pass();
     void fluid_pass();
+    template <bool log_law>
+    void fluid_pass_impl();
     void prepare_pair_data();
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
     /// Buffer motion and the fluid <-> buffer transitions after a drift by @p dt.
@@ -221,6 +229,11 @@ namespace tsunamix::sph
 
     double v_max = 0, a_max = 0, nu_max = 0;
     std::vector<double> nu_next;
+    /// log-law walls: -T_w / s_f of every surface wall particle (wall_pass), 0 elsewhere
+    std::array<std::vector<double>, dim> traction;
+    std::vector<double>                  wall_offset; ///< -dx/2 (surface wall) or 1e30
+    std::vector<std::uint8_t>            near_wall; ///< owned: a surface wall in the list
+    std::array<double, 3>                wall_shear_force_{};
     std::vector<double> pr, vol, m_eff, nu_eff, is_fluid; ///< per-particle pair factors
     unsigned long long last_fluid_count = 0;
   };
