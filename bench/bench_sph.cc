@@ -1,6 +1,9 @@
 // SPH throughput benchmark: a 2D dry-bed dam break, particle-steps/s and
 // particle-neighbour interactions/s, one force evaluation per step.
 //   build/bench/bench_sph --benchmark_counters_tabular=true
+// BM_WallCondition2D: the same step with each SPH/Wall condition (0 no-slip,
+// 1 free-slip, 2 log-law), for the cost of the log-law wall model:
+//   build/bench/bench_sph --benchmark_filter=WallCondition --benchmark_repetitions=5
 // Threads: OMP_NUM_THREADS (default every core). One MPI rank (the MPI
 // scaling benchmark is bench/sph_scaling.py).
 #include <benchmark/benchmark.h>
@@ -11,7 +14,7 @@
 
 using namespace tsunamix;
 
-static void BM_DamBreak2D(benchmark::State &state)
+static void dam_break_steps(benchmark::State &state, const WallCondition wc)
 {
   // Reservoir of d0 = 0.4 m; the spacing sets the particle count.
   const double        dx = 0.4 / state.range(0);
@@ -22,6 +25,8 @@ static void BM_DamBreak2D(benchmark::State &state)
   SphParameters sph;
   sph.particle_spacing = dx;
   sph.speed_of_sound   = 30;
+  sph.wall_condition   = wc;
+  sph.equivalent_sand_roughness = 2e-6;
   sph::SphSystem<2> system(sph, dx, MPI_COMM_SELF);
   const sph::TaitEOS eos(sph.reference_density, sph.speed_of_sound);
   auto G = sph::make_dam_break_geometry<2>(db, sph, eos);
@@ -43,8 +48,27 @@ static void BM_DamBreak2D(benchmark::State &state)
   state.counters["neighbours"] =
     static_cast<double>(system.interactions - i0) / static_cast<double>(system.particle_updates - u0);
 }
+static void BM_DamBreak2D(benchmark::State &state)
+{
+  dam_break_steps(state, WallCondition::no_slip);
+}
+
+static void BM_WallCondition2D(benchmark::State &state)
+{
+  const WallCondition wc[] = {WallCondition::no_slip, WallCondition::free_slip,
+                              WallCondition::log_law};
+  dam_break_steps(state, wc[state.range(2)]);
+}
+
 // (particles over d0, reservoir length in cm): ~21 000 and ~101 000 fluid particles
 BENCHMARK(BM_DamBreak2D)->Args({80, 131})->Args({160, 158})->Unit(benchmark::kMillisecond)->UseRealTime();
+// ~21 000 fluid particles, each wall condition
+BENCHMARK(BM_WallCondition2D)
+  ->Args({80, 131, 0})
+  ->Args({80, 131, 1})
+  ->Args({80, 131, 2})
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
 
 int main(int argc, char **argv)
 {
