@@ -323,8 +323,12 @@ namespace tsunamix
       solver.load_checkpoint(payload);
     }
 
-    std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int /*n_ranks*/)
+    std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int n_ranks)
     {
+      if (prm.periodic_channel.enabled && n_ranks > 1)
+        throw InputError(prm.case_file + ": Periodic channel/Enabled = true: periodic x needs "
+                         "1 MPI rank (this run has " + std::to_string(n_ranks) +
+                         "); run without mpirun, with threads (SPH/Threads)");
       if (prm.mode == "sph")
         return sph::make_solver(prm); // MPI_COMM_WORLD, any number of ranks
       if (prm.mode == "swe")
@@ -407,11 +411,16 @@ namespace tsunamix
           const auto  &s  = prm.sph;
           const double dx = s.particle_spacing;
           const double nl = s.wall_layers > 0 ? s.wall_layers : std::ceil(2 * s.smoothing_length_ratio);
-          const double top = s.wall_height_ratio * db.impoundment_depth / dx;
-          const double cols = (db.reservoir_length + db.channel_length) / dx + 4 * nl + 20;
+          const auto  &pc  = prm.periodic_channel;
+          const double top = pc.enabled ? 2 * pc.depth / dx :
+                                          s.wall_height_ratio * db.impoundment_depth / dx;
+          const double cols = (pc.enabled ? pc.length :
+                                            db.reservoir_length + db.channel_length) / dx +
+                              4 * nl + 20;
           const double across = prm.dimension == 3 ? db.channel_width / dx + 2 * nl : 1.0;
-          double fluid = (db.reservoir_length * db.impoundment_depth +
-                          db.channel_length * db.still_water_depth) / (dx * dx);
+          double fluid = pc.enabled ? pc.length * pc.depth / (dx * dx) :
+                                      (db.reservoir_length * db.impoundment_depth +
+                                       db.channel_length * db.still_water_depth) / (dx * dx);
           if (db.reservoir_end == "inflow")
             {
               // what the inlet can bring in over the run, and its buffer
@@ -603,7 +612,9 @@ namespace tsunamix
       /// Depth along the whole domain, on a grid of the solver's spacing.
       void write_profile(const double t)
       {
-        const double x0 = -prm.dam_break.reservoir_length, x1 = prm.dam_break.channel_length;
+        const bool   pc = prm.periodic_channel.enabled; // the period 0 <= x < L
+        const double x0 = pc ? 0.0 : -prm.dam_break.reservoir_length;
+        const double x1 = pc ? prm.periodic_channel.length : prm.dam_break.channel_length;
         const double dxp = std::max(probe_dx, (x1 - x0) / 20000.0);
         std::vector<double> xs;
         for (double x = x0 + 0.5 * dxp; x < x1; x += dxp)

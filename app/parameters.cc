@@ -61,6 +61,23 @@ namespace tsunamix
       prm.leave_subsection();
     }
 
+    void declare_periodic_channel_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Periodic channel");
+      prm.declare_entry("Enabled", "false", Bool(),
+                        "SPH only, 1 MPI rank: replace the dam-break geometry by a uniform open "
+                        "channel periodic in x (period 0 <= x < Length, no end walls; 3D: "
+                        "side walls at y = 0 and Dam break/Channel width). With SPH/Bed slope "
+                        "it is a uniform flow down a slope (docs/user_guide.md).");
+      prm.declare_entry("Length", "1.0", Double(0),
+                        "L, m: the period, rounded to whole particle spacings; at least twice "
+                        "the pair-list radius 2 (2 l + skin).");
+      prm.declare_entry("Depth", "0.1", Double(0), "h, m: water depth (hydrostatic at t = 0).");
+      prm.declare_entry("Initial velocity", "0", Double(),
+                        "m/s: uniform velocity along x at t = 0.");
+      prm.leave_subsection();
+    }
+
     void declare_open_boundary_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Inflow");
@@ -104,6 +121,11 @@ namespace tsunamix
       prm.declare_entry("Smagorinsky constant", "0.17", Double(0, 1),
                         "Cs in nu_LES = (Cs l)^2 |S| (eq. 6); 0 switches the LES model off.");
       prm.declare_entry("Gravity", "9.81", Double(0), "g, m/s^2.");
+      prm.declare_entry("Bed slope", "0", Double(-1, 1),
+                        "S = tan(theta) of a bed sloping down towards +x, modelled by tilted "
+                        "gravity g (sin theta, -cos theta): x runs along the bed, the last "
+                        "coordinate normal to it (docs/theory.md, \"Sloped bed\"). 0 = "
+                        "horizontal. SPH only.");
       prm.declare_entry("Density diffusion", "true", Bool(),
                         "delta-SPH density diffusion with hydrostatic correction "
                         "(Fourtakas et al. 2019); the seed paper has none.");
@@ -263,6 +285,7 @@ namespace tsunamix
     {
       declare_global_parameters(prm);
       declare_dam_break_parameters(prm);
+      declare_periodic_channel_parameters(prm);
       declare_open_boundary_parameters(prm);
       if (mode != "swe")
         declare_sph_parameters(prm);
@@ -486,6 +509,14 @@ namespace tsunamix
     db.open_end          = db.channel_end != "wall";
     prm.leave_subsection();
 
+    prm.enter_subsection("Periodic channel");
+    auto &pc            = p.periodic_channel;
+    pc.enabled          = prm.get_bool("Enabled");
+    pc.length           = prm.get_double("Length");
+    pc.depth            = prm.get_double("Depth");
+    pc.initial_velocity = prm.get_double("Initial velocity");
+    prm.leave_subsection();
+
     prm.enter_subsection("Inflow");
     p.inflow.type             = prm.get("Type");
     p.inflow.depth            = prm.get_double("Depth");
@@ -512,6 +543,7 @@ namespace tsunamix
     s.kinematic_viscosity     = prm.get_double("Kinematic viscosity");
     s.smagorinsky_constant    = prm.get_double("Smagorinsky constant");
     s.gravity                 = prm.get_double("Gravity");
+    s.bed_slope               = prm.get_double("Bed slope");
     s.density_diffusion       = prm.get_bool("Density diffusion");
     s.density_diffusion_delta = prm.get_double("Density diffusion coefficient");
     s.integrator = prm.get("Time integrator") == "verlet" ? TimeIntegrator::verlet :
@@ -683,6 +715,28 @@ namespace tsunamix
                       " m is less than one particle spacing (" + std::to_string(dx) + " m)");
           }
         check(s.reference_density > 0, where, "SPH/Reference density", "must be > 0");
+        check(s.bed_slope == 0 || p.mode == "sph", where, "SPH/Bed slope",
+              "must be 0 in " + p.mode + " mode (the SWE solver has no tilted gravity)");
+        if (pc.enabled)
+          {
+            check(p.mode == "sph", where, "Periodic channel/Enabled",
+                  "= true needs Mode = sph (it is an SPH geometry)");
+            check(db.reservoir_end == "wall" && db.channel_end != "outflow", where,
+                  "Periodic channel/Enabled",
+                  "= true excludes the open boundaries (Dam break/Reservoir end = inflow, "
+                  "Channel end = outflow)");
+            check(std::isfinite(pc.depth) && pc.depth >= 2 * dx && pc.depth <= 1e4, where,
+                  "Periodic channel/Depth", "must be at least two particle spacings (" +
+                    std::to_string(2 * dx) + " m) and <= 10 000 m");
+            check(std::isfinite(pc.initial_velocity) && std::abs(pc.initial_velocity) <= 1e3,
+                  where, "Periodic channel/Initial velocity", "must be finite, |U| <= 1000 m/s");
+            const double l = s.smoothing_length_ratio * dx;
+            const double R = 2 * l * (1 + s.neighbour_skin_ratio);
+            check(pc.length <= 1e7 && std::lround(pc.length / dx) * dx >= 2 * R, where,
+                  "Periodic channel/Length",
+                  "= " + std::to_string(pc.length) + " m must be at least twice the pair-list "
+                  "radius 2 (2 l + skin) = " + std::to_string(2 * R) + " m (and <= 10 000 km)");
+          }
       }
     else
       {

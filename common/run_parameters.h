@@ -23,6 +23,18 @@ namespace tsunamix
     std::string reservoir_end = "wall"; ///< wall | inflow (x = -L is an inlet, InflowParameters)
   };
 
+  /// The periodic uniform open channel (SPH only, subsection "Periodic
+  /// channel"): replaces the dam-break geometry by a layer of depth h over a
+  /// floor of length L, periodic in x with period [0, L), no end walls
+  /// (docs/user_guide.md). The width is Dam break/Channel width (3D).
+  struct PeriodicChannelParameters
+  {
+    bool   enabled          = false;
+    double length           = 1.0; ///< L, m: the period (a whole number of particle spacings)
+    double depth            = 0.1; ///< h, m
+    double initial_velocity = 0.0; ///< m/s, uniform along x at t = 0
+  };
+
   /// The upstream inlet (CONTRACT §3, "Inflow"), SPH and SWE alike.
   struct InflowParameters
   {
@@ -60,6 +72,9 @@ namespace tsunamix
     double smagorinsky_constant   = 0.17;  ///< Cs, eq. (6)
     double gamma                  = 7.0;   ///< Tait exponent, eq. (5)
     double gravity                = 9.81;  ///< m/s^2
+    /// S = tan(theta): gravity is g (sin theta, -cos theta) in the bed's frame
+    /// (x along the bed, the last coordinate normal to it), sph/gravity.h
+    double bed_slope              = 0.0;
     bool   density_diffusion      = true;  ///< delta-SPH (Fourtakas et al. 2019)
     double density_diffusion_delta = 0.1;  ///< delta
     TimeIntegrator integrator     = TimeIntegrator::verlet;
@@ -134,6 +149,7 @@ namespace tsunamix
     int         dimension = 2;
     double      end_time  = 10.0;  ///< s
     DamBreakParameters dam_break;
+    PeriodicChannelParameters periodic_channel;
     InflowParameters   inflow;
     OutflowParameters  outflow;
     SphParameters      sph;

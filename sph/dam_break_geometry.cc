@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sph/gravity.h"
+
 namespace tsunamix::sph
 {
   int buffer_layers(const SphParameters &sph)
@@ -78,7 +80,7 @@ namespace tsunamix::sph
       // inlet slots: levels up to the wall top or 1.5 x the largest inflow depth
       const long n_levels =
         ends.inlet ? std::max(ntop, static_cast<long>(std::ceil(1.5 * ends.max_inlet_depth / dx))) : 0;
-      const double g  = sph.gravity;
+      const double g  = gravity_components(sph).normal;
       const double Vp = std::pow(dx, dim);
 
       const long i_begin = ends.inlet ? -nb : -nl;
@@ -220,6 +222,67 @@ namespace tsunamix::sph
                      eos, OpenEnds{});
   }
 
+  template <int dim>
+  DamBreakGeometry<dim> make_periodic_channel_geometry(const PeriodicChannelParameters &channel,
+                                                       const double width,
+                                                       const SphParameters &sph,
+                                                       const TaitEOS &eos)
+  {
+    DamBreakGeometry<dim> G;
+    const double          dx = sph.particle_spacing;
+    const double          l  = sph.smoothing_length_ratio * dx;
+    const int nl = sph.wall_layers > 0 ? sph.wall_layers : static_cast<int>(std::ceil(2.0 * l / dx));
+    G.wall_layers  = nl;
+    const long nL  = std::max(1L, std::lround(channel.length / dx));
+    const long nW  = dim == 3 ? std::max(1L, std::lround(width / dx)) : 1;
+    const long nh  = std::max(1L, std::lround(channel.depth / dx));
+    const long top = 2 * nh; // side walls: twice the depth
+    G.wall_top     = top * dx;
+    const double g  = gravity_components(sph).normal;
+    const double Vp = std::pow(dx, dim);
+    const long   j_lo = dim == 3 ? -nl : 0, j_hi = dim == 3 ? nW + nl : 1;
+    for (long i = 0; i < nL; ++i)
+      for (long j = j_lo; j < j_hi; ++j)
+        for (long k = -nl; k < top; ++k)
+          {
+            Vec<dim> x;
+            x[0]       = (i + 0.5) * dx;
+            x[dim - 1] = (k + 0.5) * dx;
+            if constexpr (dim == 3)
+              x[1] = (j + 0.5) * dx;
+            const bool side = dim == 3 && (j < 0 || j >= nW);
+            if (k < 0 || side)
+              G.particles.add(x, eos.rho0, eos.rho0 * Vp, wall);
+            else if (k < nh)
+              {
+                const double rho = eos.hydrostatic_density(nh * dx - x[dim - 1], g);
+                G.particles.add(x, rho, rho * Vp, fluid);
+                G.particles.v[0].back()      = channel.initial_velocity;
+                G.particles.v_half[0].back() = channel.initial_velocity;
+              }
+          }
+    const double thick = nl * dx;
+    G.box_low.fill(-std::numeric_limits<double>::infinity());
+    G.box_high.fill(std::numeric_limits<double>::infinity());
+    G.box_low[dim - 1] = -thick;
+    if constexpr (dim == 3)
+      {
+        G.box_low[1]  = -thick;
+        G.box_high[1] = nW * dx + thick;
+      }
+    G.outflow_x = std::numeric_limits<double>::infinity();
+    G.periodic  = true;
+    G.period_x0 = 0.0;
+    G.period_x1 = nL * dx;
+    return G;
+  }
+
+  template DamBreakGeometry<2> make_periodic_channel_geometry<2>(const PeriodicChannelParameters &,
+                                                                 double, const SphParameters &,
+                                                                 const TaitEOS &);
+  template DamBreakGeometry<3> make_periodic_channel_geometry<3>(const PeriodicChannelParameters &,
+                                                                 double, const SphParameters &,
+                                                                 const TaitEOS &);
   template DamBreakGeometry<2> make_dam_break_geometry<2>(const DamBreakParameters &,
                                                           const SphParameters &, const TaitEOS &,
                                                           const OpenEnds &);

@@ -27,6 +27,8 @@ namespace tsunamix::sph
     double           outflow_x = 0;         ///< +inf for a closed end
     double           wall_top  = 0;         ///< m
     std::vector<OpenBoundary> boundaries;   ///< inlet (x = -L) and/or outlet (x = Lc)
+    bool             periodic = false;      ///< periodic in x with period [period_x0, period_x1)
+    double           period_x0 = 0, period_x1 = 0; ///< m
   };
 
   /// Open-boundary options of the geometry (from Dam break/Reservoir end,
@@ -58,4 +60,14 @@ namespace tsunamix::sph
   DamBreakGeometry<dim> make_tank_geometry(double length, double width, double depth,
                                            double water_length, const SphParameters &sph,
                                            const TaitEOS &eos);
+
+  /// The periodic uniform open channel (Periodic channel subsection): water
+  /// of depth h over a floor of length L (columns 0 <= x < L, periodic in x,
+  /// no end walls), 3D side walls at y = 0 and y = @p width up to twice the
+  /// depth, hydrostatic density under the bed-normal gravity g cos(theta),
+  /// uniform initial velocity along x. L and h are rounded to whole spacings.
+  template <int dim>
+  DamBreakGeometry<dim> make_periodic_channel_geometry(const PeriodicChannelParameters &channel,
+                                                       double width, const SphParameters &sph,
+                                                       const TaitEOS &eos);
 } // namespace tsunamix::sph

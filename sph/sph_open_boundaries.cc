@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "common/errors.h"
+#include "sph/gravity.h"
 #include "sph/sph_system.h"
 #include "sph/stage_timer.h"
 
@@ -39,14 +40,16 @@ namespace tsunamix::sph
         // the slots below the buffer's free surface act, those above sleep
         const bool active = z < h;
         Q.kind[i]         = active ? inlet : dormant;
-        Q.rho[i]          = active ? eos_.hydrostatic_density(h - z, prm.gravity) : eos_.rho0;
+        Q.rho[i] =
+          active ? eos_.hydrostatic_density(h - z, gravity_components(prm).normal) : eos_.rho0;
         Q.v[0][i]         = b.u_at(z);
         for (int d = 1; d < dim; ++d)
           Q.v[d][i] = 0.0;
       }
     else
       {
-        Q.rho[i] = eos_.hydrostatic_density(std::max(h - z, 0.0), prm.gravity);
+        Q.rho[i] =
+          eos_.hydrostatic_density(std::max(h - z, 0.0), gravity_components(prm).normal);
         // a dry section gives no state: the particle keeps its velocity
         if (!b.dry_fluid)
           {

@@ -14,6 +14,7 @@
 #include "common/errors.h"
 #include "sph/dam_break_geometry.h"
 #include "sph/exact_sum.h"
+#include "sph/gravity.h"
 #include "sph/particle_output.h"
 #include "sph/sph_system.h"
 
@@ -44,6 +45,7 @@ namespace tsunamix::sph
       system.box_high  = G.box_high;
       system.outflow_x = G.outflow_x;
       system.boundaries = G.boundaries;
+      system.periodic_x = {G.periodic, G.period_x0, G.period_x1};
       n_fluid_initial  = G.particles.count(fluid);
       n_wall           = G.particles.count(wall);
       ExactSum m0; // the same exact sum as the fluid and outflow masses
@@ -58,9 +60,13 @@ namespace tsunamix::sph
 
     double stable_time_step() override { return system.stable_time_step(); }
 
-    /// The dam-break geometry with this run's open ends.
+    /// The dam-break geometry with this run's open ends, or the periodic channel.
     DamBreakGeometry<dim> geometry()
     {
+      if (prm.periodic_channel.enabled)
+        return make_periodic_channel_geometry<dim>(prm.periodic_channel,
+                                                   prm.dam_break.channel_width, prm.sph,
+                                                   system.eos());
       const OpenEnds ends = OpenEnds::from(prm);
       if (ends.inlet)
         {
@@ -102,7 +108,7 @@ namespace tsunamix::sph
           coupling_sum[k][1] += dt * sec[B.size() + k][1];
         }
       coupling_time += dt;
-      const double g   = prm.sph.gravity;
+      const double g   = gravity_components(prm.sph).normal; // shallow water on the slope
       const double w   = dt / (prm.sph.boundary_relaxation_time + dt);
       for (std::size_t k = 0; k < B.size(); ++k)
         {
@@ -223,7 +229,14 @@ namespace tsunamix::sph
       if (!xs.empty())
         {
           const auto range = system.neighbour_list().x_range(xs.front() - supp, xs.back() + supp);
+          // periodic x: the images beyond the ends too (a line near x0 sees
+          // the water near x1 across the seam); without it there are none
+          std::vector<std::size_t> candidates;
           for (std::size_t j = range.first; j < std::min(range.second, system.n_owned()); ++j)
+            candidates.push_back(j);
+          for (std::size_t j = system.periodic_images_begin(); j < P.size(); ++j)
+            candidates.push_back(j);
+          for (const std::size_t j : candidates)
             {
               if (P.kind[j] == gone || P.kind[j] == dormant ||
                   (fluid_only && !acts_as_fluid(P.kind[j])))
@@ -650,6 +663,7 @@ namespace tsunamix::sph
       system.box_high   = G.box_high;
       system.outflow_x  = G.outflow_x;
       system.boundaries = G.boundaries;
+      system.periodic_x = {G.periodic, G.period_x0, G.period_x1};
       std::uint64_t nb = 0;
       get(in, nb);
       if (nb != system.boundaries.size())

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/errors.h"
+#include "sph/gravity.h"
 #include "sph/pair_physics.h"
 #include "sph/stage_timer.h"
 
@@ -78,6 +79,7 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::initialise(ParticleSet<dim> all, const bool at_build_positions)
   {
+    check_periodic();
     // every rank starts from a contiguous slice; the rebuild moves the
     // particles to their Zoltan parts
     const std::size_t n = all.size(), b = n * rank / size, e = n * (rank + 1) / size;
@@ -136,6 +138,7 @@ namespace tsunamix::sph
         if (keep.size() != owned)
           P.permute(keep);
         owned = P.size();
+        wrap_periodic(); // sph_periodic.cc
         for (int d = 0; d < dim; ++d)
           P.x_build[d] = P.x[d];
       }
@@ -226,6 +229,7 @@ namespace tsunamix::sph
           f.push_back(P.v[d].data());
         wall_halo.update(f);
       }
+    refresh_periodic_images(true); // p, rho, v of the wall images (sph_periodic.cc)
     fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
   }
 
@@ -239,7 +243,8 @@ namespace tsunamix::sph
   {
     const std::size_t n     = owned;
     const int         vert  = dim - 1;
-    const double      g     = prm.gravity;
+    const double      g     = gravity_components(prm).normal;
+    const double      S     = prm.bed_slope; // g . r_wf = -g cos(theta) (z_wf - S x_wf)
     const double      supp2 = W.support_squared;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -268,7 +273,7 @@ namespace tsunamix::sph
             const double w = W.value(std::sqrt(r2));
             sw += w;
             sp += P.p[j] * w;
-            sr += P.rho[j] * r[vert] * w;
+            sr += P.rho[j] * (r[vert] - S * r[0]) * w;
             for (int d = 0; d < dim; ++d)
               sv[d] += P.v[d][j] * w;
           }
@@ -324,7 +329,8 @@ namespace tsunamix::sph
     prepare_pair_data();
     const std::size_t n       = owned;
     const int         vert    = dim - 1;
-    const double      g       = prm.gravity;
+    const double      g       = gravity_components(prm).normal;
+    const double      gx      = gravity_components(prm).along;
     const double      inv_l   = W.inv_l;
     const double      alpha_g = W.alpha_g;
     const double      nu_k    = prm.kinematic_viscosity;
@@ -453,6 +459,7 @@ namespace tsunamix::sph
             nf += in * fj;
           }
         az -= g;
+        ax += gx;
 
         P.a[0][i]    = ax;
         P.a[vert][i] = az;

@@ -111,6 +111,22 @@ namespace tsunamix::sph
     /// Fluid particles outside this box are "escaping" -> NumericalFailure.
     Vec<dim> box_low, box_high;
 
+    /// Periodic x with period [x0, x1) (sph_periodic.cc, docs/theory.md
+    /// "Periodic x"): set before initialise(). At every rebuild a particle
+    /// beyond an end re-enters at the other (x and x_build shifted
+    /// together), and the particles within 2 l + skin of either end get
+    /// images shifted by -+(x1 - x0), appended after the ghosts and refreshed
+    /// with them. 1 MPI rank only (initialise() throws InputError otherwise);
+    /// needs x1 - x0 >= 2 (2 l + skin) and no open boundary.
+    struct PeriodicX
+    {
+      bool   on = false;
+      double x0 = 0, x1 = 0; ///< m
+      double length() const { return x1 - x0; }
+    } periodic_x;
+    /// Image particles [begin, P.size()) (empty without periodic x).
+    std::size_t periodic_images_begin() const { return images_begin; }
+
     /// kg (2D: kg/m) that left through outflow_x, all ranks (exact sum). Collective.
     double outflow_mass() const { return outflow.global(comm).value(); }
     /// Fluid mass of all ranks (exact sum, see exact_sum.h). Collective.
@@ -151,6 +167,18 @@ namespace tsunamix::sph
     void load(std::istream &in);
 
   private:
+    // periodic x (sph_periodic.cc)
+    void check_periodic() const;
+    void wrap_periodic();
+    void append_periodic_images();
+    /// Copy the sources' state to the images: x, v, rho, nu_LES (halo
+    /// exchange 1), or p, rho, v of the wall images only (@p walls).
+    void refresh_periodic_images(bool walls);
+    std::size_t                images_begin = 0;
+    std::vector<std::uint32_t> image_source; ///< index of the particle each image copies
+    std::vector<double>        image_shift;  ///< x(image) - x(source), m
+    std::vector<std::uint32_t> wall_images;  ///< images of walls, offsets from images_begin
+
     void wall_pass();
     void fluid_pass();
     void prepare_pair_data();

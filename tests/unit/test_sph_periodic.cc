@@ -1,0 +1,230 @@
+// Verification tests of periodic x and tilted gravity (docs/theory.md,
+// "Periodic x" and "Sloped bed"): the laminar film down a slope against its
+// exact solution (start-up and steady state), a free-slip uniform flow that
+// must stay uniform with exact mass and (to round-off level) momentum, the
+// wrap at the seam, and bitwise thread independence.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "common/run_parameters.h"
+#include "sph/dam_break_geometry.h"
+#include "sph/sph_system.h"
+
+using namespace tsunamix;
+using namespace tsunamix::sph;
+
+namespace
+{
+  std::unique_ptr<SphSystem<2>> periodic_system(const SphParameters &prm,
+                                                const PeriodicChannelParameters &channel)
+  {
+    const TaitEOS eos(prm.reference_density, prm.speed_of_sound, prm.gamma);
+    auto          G = make_periodic_channel_geometry<2>(channel, 0.0, prm, eos);
+    auto          S = std::make_unique<SphSystem<2>>(prm, prm.particle_spacing);
+    S->box_low    = G.box_low;
+    S->box_high   = G.box_high;
+    S->outflow_x  = G.outflow_x;
+    S->periodic_x = {G.periodic, G.period_x0, G.period_x1};
+    S->initialise(std::move(G.particles));
+    return S;
+  }
+
+  double run_to(SphSystem<2> &S, double t, const double t_end)
+  {
+    while (t < t_end - 1e-12)
+      {
+        const double dt = std::min(S.stable_time_step(), t_end - t);
+        S.step(dt);
+        t += dt;
+      }
+    return t;
+  }
+
+  /// The laminar film of depth h on a slope sin(theta) = s, started from
+  /// rest: u_s(z) = G (h z - z^2/2) / nu minus its decaying modes
+  /// sin(lambda_n z / h), lambda_n = (2n - 1) pi / 2, amplitude 2 G h^2 / (nu lambda_n^3).
+  double film_velocity(const double z, const double t, const double G, const double h,
+                       const double nu)
+  {
+    double u = G * (h * z - 0.5 * z * z) / nu;
+    for (int n = 1; n < 200; ++n)
+      {
+        const double lam = (2 * n - 1) * M_PI / 2;
+        u -= 2 * G * h * h / (nu * lam * lam * lam) * std::sin(lam * z / h) *
+             std::exp(-lam * lam * nu * t / (h * h));
+      }
+    return u;
+  }
+
+  /// Mean u and z of the fluid particles of every lattice layer (the flow
+  /// is uniform in x: every particle of the period is a sample).
+  std::vector<std::array<double, 2>> layer_means(const SphSystem<2> &S, const double dx)
+  {
+    const auto                          &P = S.particles();
+    std::map<long, std::array<double, 3>> sums;
+    for (std::size_t i = 0; i < S.n_owned(); ++i)
+      if (P.kind[i] == fluid)
+        {
+          auto &s = sums[std::lround(P.x[1][i] / dx - 0.5)];
+          s[0] += P.x[1][i];
+          s[1] += P.v[0][i];
+          s[2] += 1;
+        }
+    std::vector<std::array<double, 2>> out;
+    for (const auto &[k, s] : sums)
+      out.push_back({s[0] / s[2], s[1] / s[2]});
+    return out;
+  }
+} // namespace
+
+TEST(SphPeriodic, LaminarFilmOnSlope)
+{
+  // h = 0.1 m, nu = 0.05 m^2/s (Re = u h / nu ~ 0.2), S = 0.1: u_max =
+  // g sin(theta) h^2 / (2 nu) = 9.8 cm/s; the slowest mode decays as
+  // exp(-(pi/2)^2 nu t / h^2), time scale h^2 / nu = 0.2 s. The profile is
+  // compared at t = 0.05 s (start-up) and 1 s (steady). Without the images
+  // the water at the seam has no neighbours across it, without the slope
+  // it does not move: either fails by far more than the tolerance.
+  SphParameters prm;
+  prm.particle_spacing     = 0.005;
+  prm.speed_of_sound       = 10.0; // 10 sqrt(g h)
+  prm.kinematic_viscosity  = 0.05;
+  prm.smagorinsky_constant = 0.0;
+  prm.bed_slope            = 0.1;
+  PeriodicChannelParameters channel;
+  channel.length = 0.1;
+  channel.depth  = 0.1;
+  auto         S     = periodic_system(prm, channel);
+  const double theta = std::atan(prm.bed_slope), G = 9.81 * std::sin(theta);
+  const double h = channel.depth, nu = prm.kinematic_viscosity, dx = prm.particle_spacing;
+  const double u_max = G * h * h / (2 * nu);
+  double       t     = 0;
+  for (const double t_check : {0.05, 1.0})
+    {
+      t            = run_to(*S, t, t_check);
+      double e_max = 0, e2 = 0;
+      const auto layers = layer_means(*S, dx);
+      for (const auto &[z, u] : layers)
+        {
+          const double e = u - film_velocity(z, t, G, h, nu);
+          e_max          = std::max(e_max, std::abs(e));
+          e2 += e * e;
+        }
+      const double rms = std::sqrt(e2 / layers.size());
+      std::printf("[ laminar film ] t = %.2f s: surface u = %.4f m/s (exact %.4f), profile "
+                  "error max %.2f %%, rms %.2f %% of u_max = %.4f m/s (%zu layers)\n",
+                  t, layers.back()[1], film_velocity(layers.back()[0], t, G, h, nu),
+                  100 * e_max / u_max, 100 * rms / u_max, u_max, layers.size());
+      EXPECT_EQ(layers.size(), 20u);
+      EXPECT_LT(e_max, 0.03 * u_max) << "at t = " << t;
+    }
+}
+
+TEST(SphPeriodic, FreeSlipUniformFlowStaysUniform)
+{
+  // S = 0, free-slip floor, U = 0.5 m/s over a 0.2 m period for 0.6 s: the
+  // water goes round 1.5 times; mass is exact, the flow stays uniform and
+  // the momentum changes only by the jitter of the lattice sliding over the
+  // wall lattice.
+  SphParameters prm;
+  prm.particle_spacing = 0.01;
+  prm.speed_of_sound   = 15.0;
+  prm.no_slip_walls    = false;
+  PeriodicChannelParameters channel;
+  channel.length           = 0.2;
+  channel.depth            = 0.1;
+  channel.initial_velocity = 0.5;
+  auto         S  = periodic_system(prm, channel);
+  const double U  = channel.initial_velocity;
+  const auto  &P  = S->particles();
+  auto momentum = [&] {
+    double m = 0, mu = 0;
+    for (std::size_t i = 0; i < S->n_owned(); ++i)
+      if (P.kind[i] == fluid)
+        {
+          m += P.mass[i];
+          mu += P.mass[i] * P.v[0][i];
+        }
+    return mu / m;
+  };
+  const double      mass0 = S->fluid_mass(), u0 = momentum();
+  const std::size_t n0    = P.count(fluid);
+  // the particle at the top right: where it should be after the run
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < S->n_owned(); ++i)
+    if (P.kind[i] == fluid && (P.kind[k] != fluid || P.x[0][i] > P.x[0][k] ||
+                               (P.x[0][i] == P.x[0][k] && P.x[1][i] > P.x[1][k])))
+      k = i;
+  const std::uint64_t id = P.id[k];
+  const double        xk = P.x[0][k];
+  const double        t  = run_to(*S, 0.0, 0.6);
+  double              dev = 0, w_max = 0, x_lo = 1e9, x_hi = -1e9, x_id = 0;
+  for (std::size_t i = 0; i < S->n_owned(); ++i)
+    if (P.kind[i] == fluid)
+      {
+        dev   = std::max(dev, std::abs(P.v[0][i] - U));
+        w_max = std::max(w_max, std::abs(P.v[1][i]));
+        x_lo  = std::min(x_lo, P.x[0][i]);
+        x_hi  = std::max(x_hi, P.x[0][i]);
+        if (P.id[i] == id)
+          x_id = P.x[0][i];
+      }
+  const double L = channel.length;
+  const double x_expected = std::fmod(xk + U * t, L); // 0.195 + 0.3 -> 0.095
+  std::printf("[ free-slip channel ] |u - U|max = %.2e m/s, |w|max = %.2e m/s, mean u - U = "
+              "%.2e m/s (relative %.1e), mass change %.1e kg/m; x in [%.4f, %.4f]; the "
+              "particle from x = %.3f is at %.4f (expected %.4f)\n",
+              dev, w_max, momentum() - u0, (momentum() - u0) / U, S->fluid_mass() - mass0, x_lo,
+              x_hi, xk, x_id, x_expected);
+  EXPECT_EQ(P.count(fluid), n0);
+  EXPECT_EQ(S->fluid_mass(), mass0); // exact sum of the same masses
+  EXPECT_LT(std::abs(momentum() - u0), 1e-4 * U);
+  EXPECT_LT(dev, 0.02 * U);
+  EXPECT_LT(w_max, 0.02 * U);
+  // every particle re-entered: none beyond an end by more than the skin/2
+  const double half_skin = 0.5 * prm.neighbour_skin_ratio * 2 * prm.smoothing_length_ratio * 0.01;
+  EXPECT_GE(x_lo, -half_skin);
+  EXPECT_LE(x_hi, L + half_skin);
+  // the particle that crossed x = L came back at x = 0 and went on with U
+  EXPECT_LT(x_id, xk);
+  EXPECT_NEAR(x_id, x_expected, 0.02 * U * t);
+}
+
+TEST(SphPeriodic, BitwiseTheSameOnOneAndTwoThreads)
+{
+  // sloped no-slip film, 150 steps (several rebuilds, wraps across the seam)
+  SphParameters prm;
+  prm.particle_spacing    = 0.01;
+  prm.speed_of_sound      = 15.0;
+  prm.kinematic_viscosity = 1e-3;
+  prm.bed_slope           = 0.2;
+  PeriodicChannelParameters channel;
+  channel.length           = 0.2;
+  channel.depth            = 0.1;
+  channel.initial_velocity = 0.8;
+  const int threads = omp_get_max_threads();
+  std::vector<std::unique_ptr<SphSystem<2>>> runs;
+  for (const int n : {1, 2})
+    {
+      omp_set_num_threads(n);
+      runs.push_back(periodic_system(prm, channel));
+      for (int s = 0; s < 150; ++s)
+        runs.back()->step(runs.back()->stable_time_step());
+    }
+  omp_set_num_threads(threads);
+  const auto &A = runs[0]->particles(), &B = runs[1]->particles();
+  ASSERT_EQ(runs[0]->n_owned(), runs[1]->n_owned());
+  ASSERT_GT(runs[0]->neighbour_list().n_builds(), 3u);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < runs[0]->n_owned(); ++i)
+    differ += A.id[i] != B.id[i] || A.x[0][i] != B.x[0][i] || A.x[1][i] != B.x[1][i] ||
+              A.v[0][i] != B.v[0][i] || A.v[1][i] != B.v[1][i] || A.rho[i] != B.rho[i];
+  EXPECT_EQ(differ, 0u);
+  std::printf("[ periodic threads ] %zu particles, %u list builds, %zu differ\n",
+              runs[0]->n_owned(), runs[0]->neighbour_list().n_builds(), differ);
+}
