@@ -24,6 +24,9 @@
  *      gradient that gives the Smagorinsky viscosity eqs. (6)-(7) used by the
  *      next evaluation; one reduction: global max of |v|, |a|, nu for the
  *      time step, of the flags and of the displacement bound, sum of counters
+ * With periodic x the images (sph_periodic.cc) follow the ghosts: added at
+ * every rebuild, refreshed with halo exchange 1 and, for the walls, after the
+ * wall pass.
  * One evaluation per time step with the leapfrog, two with symplectic Euler
  * (it needs the density rate at the updated velocity; docs/theory.md).
  *
