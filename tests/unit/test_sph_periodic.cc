@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <sstream>
 
 #include "common/run_parameters.h"
 #include "sph/dam_break_geometry.h"
@@ -227,4 +228,39 @@ TEST(SphPeriodic, BitwiseTheSameOnOneAndTwoThreads)
   EXPECT_EQ(differ, 0u);
   std::printf("[ periodic threads ] %zu particles, %u list builds, %zu differ\n",
               runs[0]->n_owned(), runs[0]->neighbour_list().n_builds(), differ);
+}
+
+TEST(SphPeriodic, RestartIsBitwiseTheSame)
+{
+  // save mid-run (particles beyond the ends not yet wrapped, images in
+  // place), load into a fresh system: the continuation is bit for bit the
+  // uninterrupted run
+  SphParameters prm;
+  prm.particle_spacing    = 0.01;
+  prm.speed_of_sound      = 15.0;
+  prm.kinematic_viscosity = 1e-3;
+  prm.bed_slope           = 0.2;
+  PeriodicChannelParameters channel;
+  channel.length           = 0.2;
+  channel.depth            = 0.1;
+  channel.initial_velocity = 0.8;
+  auto A = periodic_system(prm, channel);
+  for (int s = 0; s < 60; ++s)
+    A->step(A->stable_time_step());
+  std::stringstream state;
+  A->save(state);
+  auto B = periodic_system(prm, channel);
+  B->load(state);
+  for (int s = 0; s < 60; ++s)
+    {
+      A->step(A->stable_time_step());
+      B->step(B->stable_time_step());
+    }
+  const auto &PA = A->particles(), &PB = B->particles();
+  ASSERT_EQ(A->n_owned(), B->n_owned());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < A->n_owned(); ++i)
+    differ += PA.id[i] != PB.id[i] || PA.x[0][i] != PB.x[0][i] || PA.v[0][i] != PB.v[0][i] ||
+              PA.v[1][i] != PB.v[1][i] || PA.rho[i] != PB.rho[i];
+  EXPECT_EQ(differ, 0u);
 }
