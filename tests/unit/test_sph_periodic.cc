@@ -135,7 +135,7 @@ TEST(SphPeriodic, FreeSlipUniformFlowStaysUniform)
   SphParameters prm;
   prm.particle_spacing = 0.01;
   prm.speed_of_sound   = 15.0;
-  prm.no_slip_walls    = false;
+  prm.wall_condition   = WallCondition::free_slip;
   PeriodicChannelParameters channel;
   channel.length           = 0.2;
   channel.depth            = 0.1;
