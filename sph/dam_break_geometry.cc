@@ -266,7 +266,15 @@ namespace tsunamix::sph
               x[1] = (j + 0.5) * dx;
             const bool side = dim == 3 && (j < 0 || j >= nW);
             if (k < 0 || side)
-              G.particles.add(x, eos.rho0, eos.rho0 * Vp, wall);
+              {
+                G.particles.add(x, eos.rho0, eos.rho0 * Vp, wall);
+                // surface layers: the floor's and the side walls' normals
+                // (corner particles get none, as in fill())
+                if (k == -1 && !side)
+                  G.particles.normal[dim - 1].back() = 1.0;
+                else if (dim == 3 && k >= 0 && (j == -1 || j == nW))
+                  G.particles.normal[1 % dim].back() = j == -1 ? 1.0 : -1.0;
+              }
             else if (k < nh)
               {
                 const double rho = eos.hydrostatic_density(nh * dx - x[dim - 1], g);
