@@ -199,6 +199,15 @@ namespace tsunamix::sph
       update_boundaries(dt);
       system.step(dt);
       t += dt;
+      if (prm.sph.wall_condition == WallCondition::log_law && t > 0.5 * prm.end_time)
+        {
+          // the wall-law force on the walls, time-integrated over the second
+          // half of the run (this rank's walls; summed in statistics())
+          const auto &F = system.wall_shear_force();
+          for (int d = 0; d < 3; ++d)
+            wall_impulse[d] += dt * F[d];
+          wall_impulse_time += dt;
+        }
       ++counters.steps;
       counters.particle_steps = static_cast<double>(system.particle_updates);
       counters.interactions   = static_cast<double>(system.interactions);
@@ -591,7 +600,23 @@ namespace tsunamix::sph
       MPI_Allreduce(MPI_IN_PLACE, &ghost_max, 1, MPI_DOUBLE, MPI_MAX, comm);
       MPI_Allreduce(MPI_IN_PLACE, &nbrs, 1, MPI_DOUBLE, MPI_MAX, comm);
       const double steps = std::max<double>(1.0, double(counters.steps));
+      nlohmann::json wall_law = nullptr;
+      if (prm.sph.wall_condition == WallCondition::log_law)
+        {
+          // mean wall-law force on the walls over the second half of the run
+          // (the stress on the water is minus this), and the last evaluation's
+          std::array<double, 3> J = wall_impulse, F = system.wall_shear_force();
+          MPI_Allreduce(MPI_IN_PLACE, J.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
+          MPI_Allreduce(MPI_IN_PLACE, F.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
+          const double T = wall_impulse_time;
+          wall_law = {{"mean_force_second_half", T > 0 ? nlohmann::json{J[0] / T, J[1] / T, J[2] / T} :
+                                                         nlohmann::json(nullptr)},
+                      {"averaging_seconds", T},
+                      {"final_force", {F[0], F[1], F[2]}},
+                      {"units", dim == 2 ? "N/m (x, z, 0)" : "N (x, y, z)"}};
+        }
       return {{"threads", omp_get_max_threads()},
+              {"wall_law_force", wall_law},
               {"mpi_ranks", ranks},
               {"smoothing_length", system.kernel().l},
               {"neighbour_list_builds", system.neighbour_list().n_builds()},
@@ -625,6 +650,13 @@ namespace tsunamix::sph
       put(o, initial_mass);
       put(o, n_fluid_initial);
       put(o, n_wall);
+      {
+        // every rank's share summed: the reloaded run keeps it on rank 0
+        std::array<double, 3> J = wall_impulse;
+        MPI_Allreduce(MPI_IN_PLACE, J.data(), 3, MPI_DOUBLE, MPI_SUM, system.communicator());
+        put(o, J);
+        put(o, wall_impulse_time);
+      }
       put(o, std::uint64_t(system.boundaries.size()));
       for (const auto &b : system.boundaries)
         {
@@ -658,6 +690,14 @@ namespace tsunamix::sph
       get(in, initial_mass);
       get(in, n_fluid_initial);
       get(in, n_wall);
+      get(in, wall_impulse);
+      get(in, wall_impulse_time);
+      {
+        int r = 0;
+        MPI_Comm_rank(system.communicator(), &r);
+        if (r != 0)
+          wall_impulse = {0.0, 0.0, 0.0};
+      }
       auto G = geometry();
       system.box_low    = G.box_low;
       system.box_high   = G.box_high;
@@ -712,6 +752,8 @@ namespace tsunamix::sph
     ParticleFieldWriter writer;
     WorkCounters        counters;
     double              t               = 0;
+    std::array<double, 3> wall_impulse{};   ///< log-law: sum dt F_wall, t > end/2, this rank
+    double              wall_impulse_time = 0;
     mutable double      probe_seconds   = 0;
     double              initial_mass    = 0;
     std::size_t         n_fluid_initial = 0, n_wall = 0;
