@@ -57,6 +57,10 @@ WET_CHANNEL = 24.0
 
 MM_A = 0.05715  # Martin & Moyce column width a (2.25 in), m
 
+# SPH/Wall condition = log-law runs of test 1: (tag, k_s in m); the first is the flume's
+# smooth PVC bed (a few micrometres), the others rough beds.
+WALL_LAW_RUNS = [("-loglaw", 2e-6), ("-ks1mm", 1e-3), ("-ks5mm", 5e-3)]
+
 RESOLUTIONS = {
     "coarse": dict(dry_layers=20, wet_dx=0.025, swe_cell=0.02,
                    conv_sph_layers=[10, 15], conv_swe_cells=[0.08, 0.04, 0.01],
@@ -281,6 +285,20 @@ def build(resolution, modes):
         # front's lag is the no-slip bed.
         run = table2_sph(1, res, tag="-freeslip")
         run.overrides.append(("SPH/Wall condition", "free-slip"))
+        run.meta["group"] = "wall"
+        runs.append(run)
+        # The log-law wall model (issue 11): test 1 on a smooth PVC bed (k_s = 2 um) and on
+        # rough beds (k_s = 1, 5 mm), and the wet test 4 on the smooth bed.
+        for tag, ks in WALL_LAW_RUNS:
+            run = table2_sph(1, res, tag=tag)
+            run.overrides += [("SPH/Wall condition", "log-law"),
+                              ("SPH/Equivalent sand roughness", "%g" % ks)]
+            run.meta["group"] = "wall"
+            run.meta["ks"] = ks
+            runs.append(run)
+        run = table2_sph(4, res, tag="-loglaw")
+        run.overrides += [("SPH/Wall condition", "log-law"),
+                          ("SPH/Equivalent sand roughness", "%g" % WALL_LAW_RUNS[0][1])]
         run.meta["group"] = "wall"
         runs.append(run)
         runs.append(martin_moyce("sph", res))

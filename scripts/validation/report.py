@@ -655,6 +655,28 @@ class Report:
                          "of %.4f m instead of %.4f m." % (
                              cel, pct(cel, references(1)["u_us7"]), pct(base["u_us7"], references(1)["u_us7"]),
                              err["rms"] if err else float("nan"), base["rms"] or float("nan")))
+            law = []
+            for tag, ks in plan.WALL_LAW_RUNS:
+                run = self.data.get("sph-t1" + tag)
+                if run is None or not run.ok:
+                    continue
+                sus, first = run.sustained_arrivals(), run.arrivals()
+                if not (sus.get("US1") and sus.get("US7")):
+                    continue
+                f_eq = ref.equivalent_friction(plan.TESTS[1]["d0"], 2.0, 13.85, sus["US1"], sus["US7"],
+                                               plan.THRESHOLD)
+                gap = max(abs(sus[g] - first[g]) / first[g] for g in sus if sus.get(g) and first.get(g))
+                err = measure.profile_error(run)
+                law.append("k_s = %g mm: %.2f m/s, f = %s, profile RMS %.4f m, first-crossing and "
+                           "sustained arrivals within %.1f %%" % (
+                               1e3 * ks, 11.85 / (sus["US7"] - sus["US1"]),
+                               "%.4f" % f_eq if f_eq else "–", err["rms"] if err else float("nan"),
+                               100 * gap))
+            if law:
+                text += (" With the log-law wall model (`SPH/Wall condition = log-law`, docs/theory.md) "
+                         "test 1 gives: " + "; ".join(law) + ". The wall law's own Darcy f for a layer "
+                         "2-10 cm deep at the front's speed (the tip region) is 0.013-0.017 on the "
+                         "smooth bed.")
             outside = [t for t, m, r, _f in dry if not (r["friction_u"] <= m["u_us7"] <= r["two_c0"])]
             text += (" The seed reports measured and SPH fronts slower than 2 c0 as well, and calls its "
                      "SPH celerity 'precise' by comparison with design formulas.")
