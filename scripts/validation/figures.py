@@ -267,8 +267,8 @@ def velocity(runs, out_dir, test):
     ax.plot([u_ref, u_ref], [0, h_ref], "k-", lw=1.6,
             label="%s depth-averaged u = %.2f m/s, h = %.3f m" % ("Stoker" if h0 else "Ritter", u_ref, h_ref))
     drew = False
-    for mode in ("sph", "swe"):
-        data = _ok(runs, "%s-t%d" % (mode, test))
+    for mode, tag in (("sph", ""), ("sph", "-loglaw"), ("swe", "")):
+        data = _ok(runs, "%s-t%d%s" % (mode, test, tag))
         if data is None:
             continue
         vm = measure.velocity_metrics(data, t)
@@ -277,8 +277,11 @@ def velocity(runs, out_dir, test):
         drew = True
         style = STYLE[mode]
         if vm["z"] is not None:
-            ax.plot(vm["u"], vm["z"], "D", color=style["color"], ms=4,
-                    label="%s u(z) at t = %.2f s (mean %.2f m/s)" % (style["label"], vm["t"], vm["mean"]))
+            law = tag == "-loglaw"
+            ax.plot(vm["u"], vm["z"], "o" if law else "D", color=style["color"], ms=4,
+                    mfc="none" if law else style["color"],
+                    label="%s%s u(z) at t = %.2f s (mean %.2f m/s)" % (
+                        style["label"], ", log-law wall" if law else ", no-slip wall", vm["t"], vm["mean"]))
         else:
             ax.plot([vm["mean"]] * 2, [0, vm["depth"]], "-", color=style["color"], lw=1.6,
                     label="%s depth-averaged u = %.2f m/s, h = %.3f m" % (style["label"], vm["mean"], vm["depth"]))

@@ -288,7 +288,7 @@ def build(resolution, modes):
         run.meta["group"] = "wall"
         runs.append(run)
         # The log-law wall model (issue 11): test 1 on a smooth PVC bed (k_s = 2 um) and on
-        # rough beds (k_s = 1, 5 mm), and the wet test 4 on the smooth bed.
+        # rough beds (k_s = 1, 5 mm), and tests 3, 4, 6 on the smooth bed.
         for tag, ks in WALL_LAW_RUNS:
             run = table2_sph(1, res, tag=tag)
             run.overrides += [("SPH/Wall condition", "log-law"),
@@ -296,11 +296,12 @@ def build(resolution, modes):
             run.meta["group"] = "wall"
             run.meta["ks"] = ks
             runs.append(run)
-        run = table2_sph(4, res, tag="-loglaw")
-        run.overrides += [("SPH/Wall condition", "log-law"),
-                          ("SPH/Equivalent sand roughness", "%g" % WALL_LAW_RUNS[0][1])]
-        run.meta["group"] = "wall"
-        runs.append(run)
+        for test in (3, 4, 6):  # 3 and 6: the velocity profiles of Figs. 6 and 10
+            run = table2_sph(test, res, tag="-loglaw")
+            run.overrides += [("SPH/Wall condition", "log-law"),
+                              ("SPH/Equivalent sand roughness", "%g" % WALL_LAW_RUNS[0][1])]
+            run.meta["group"] = "wall"
+            runs.append(run)
         runs.append(martin_moyce("sph", res))
         runs.append(janosi("sph", res))
     return runs
