@@ -25,7 +25,7 @@ namespace tsunamix::sph
   using binary::put_vector;
 
   template <int dim>
-  class SphSolver : public Solver, public CouplingFace
+  class SphSolver : public Solver, public CouplingFace, public ExtraParticlesFace
   {
   public:
     explicit SphSolver(const RunParameters &p, MPI_Comm comm)
@@ -44,6 +44,14 @@ namespace tsunamix::sph
       system.box_high  = G.box_high;
       system.outflow_x = G.outflow_x;
       system.boundaries = G.boundaries;
+      for (const auto &e : extra_fluid)
+        {
+          std::array<double, dim> x;
+          for (int d = 0; d < dim; ++d)
+            x[d] = e[d];
+          const double rho0 = system.eos().rho0;
+          G.particles.add(x, rho0, rho0 * std::pow(dx, dim), fluid);
+        }
       n_fluid_initial  = G.particles.count(fluid);
       n_wall           = G.particles.count(wall);
       ExactSum m0; // the same exact sum as the fluid and outflow masses
@@ -157,6 +165,11 @@ namespace tsunamix::sph
         }
     }
 
+    void add_initial_fluid(const std::vector<std::array<double, 3>> &positions) override
+    {
+      extra_fluid.insert(extra_fluid.end(), positions.begin(), positions.end());
+    }
+
     // ---- CouplingFace --------------------------------------------------
     void set_inflow_source(Source s, const bool impose_discharge) override
     {
@@ -198,6 +211,101 @@ namespace tsunamix::sph
       counters.interactions   = static_cast<double>(system.interactions);
     }
 
+    /// Probe criterion (docs/theory.md, "Probes"): a fluid particle is
+    /// water for the probes if it has at least this many fluid neighbours
+    /// within 2l (a single particle has none, a drop of n particles n - 1; a
+    /// one-layer sheet about 8, the free surface of a body about 25) ...
+    static constexpr unsigned probe_min_neighbours = 5;
+
+    /// ... and belongs to the main body: the x interval of the largest group
+    /// (most particles) of such particles that follow one another along x
+    /// with no gap wider than the kernel support 2l (particles further apart
+    /// do not interact). Buffer particles always count.
+    struct MainBody
+    {
+      bool   any  = false;
+      double x_lo = 0, x_hi = 0; ///< m
+      bool   contains(const double x) const { return any && x >= x_lo && x <= x_hi; }
+    };
+
+    bool probe_candidate(const std::size_t i) const
+    {
+      const auto &P = system.particles();
+      return P.kind[i] == fluid && P.n_fluid_neighbours[i] >= probe_min_neighbours;
+    }
+
+    /// The main body from bins of width 2l along x (from the least candidate
+    /// x, found first): per bin the number of
+    /// candidates and their least and largest x (integer sums and max
+    /// reductions, so the same on any number of ranks). A gap wider than 2l
+    /// can only lie between two occupied bins, and there it is the next bin's
+    /// least x minus the previous one's largest. Collective.
+    MainBody main_body() const
+    {
+      const auto    &P    = system.particles();
+      const double   gap  = system.kernel().support;
+      const MPI_Comm comm = system.communicator();
+      double         range[2] = {-1e300, -1e300}; // {-min x, max x} of the candidates
+      for (std::size_t i = 0; i < system.n_owned(); ++i)
+        if (probe_candidate(i))
+          {
+            range[0] = std::max(range[0], -P.x[0][i]);
+            range[1] = std::max(range[1], P.x[0][i]);
+          }
+      if (system.n_ranks() > 1)
+        MPI_Allreduce(MPI_IN_PLACE, range, 2, MPI_DOUBLE, MPI_MAX, comm);
+      if (!(-range[0] <= range[1]))
+        return {};
+      const double      x0 = -range[0];
+      const std::size_t nb = static_cast<std::size_t>(std::floor((range[1] - x0) / gap)) + 1;
+      std::vector<unsigned long long> count(nb, 0);
+      std::vector<double>             ext(2 * nb, -1e300); // per bin {-min x, max x}
+      for (std::size_t i = 0; i < system.n_owned(); ++i)
+        if (probe_candidate(i))
+          {
+            const double      x = P.x[0][i];
+            const std::size_t b = static_cast<std::size_t>(
+              std::clamp(std::floor((x - x0) / gap), 0.0, static_cast<double>(nb - 1)));
+            ++count[b];
+            ext[2 * b]     = std::max(ext[2 * b], -x);
+            ext[2 * b + 1] = std::max(ext[2 * b + 1], x);
+          }
+      if (system.n_ranks() > 1)
+        {
+          MPI_Allreduce(MPI_IN_PLACE, count.data(), static_cast<int>(nb), MPI_UNSIGNED_LONG_LONG,
+                        MPI_SUM, comm);
+          MPI_Allreduce(MPI_IN_PLACE, ext.data(), static_cast<int>(2 * nb), MPI_DOUBLE, MPI_MAX,
+                        comm);
+        }
+      MainBody           best;
+      unsigned long long best_n = 0, run_n = 0;
+      double             run_lo = 0, run_hi = 0;
+      auto close_run = [&] {
+        if (run_n > best_n)
+          {
+            best_n = run_n;
+            best   = {true, run_lo, run_hi};
+          }
+      };
+      for (std::size_t b = 0; b < nb; ++b)
+        {
+          if (count[b] == 0)
+            continue;
+          const double lo = -ext[2 * b], hi = ext[2 * b + 1];
+          if (run_n > 0 && lo - run_hi > gap)
+            {
+              close_run();
+              run_n = 0;
+            }
+          if (run_n == 0)
+            run_lo = lo;
+          run_n += count[b];
+          run_hi = hi;
+        }
+      close_run();
+      return best;
+    }
+
     /// What a probe needs of one particle near its vertical line.
     struct Near
     {
@@ -211,10 +319,12 @@ namespace tsunamix::sph
     /// Every rank's owned live particles within the kernel support of one
     /// of the vertical lines at @p xs (centre line in 3D), gathered on every
     /// rank and sorted by (x, id): the probes see the same particles in the
-    /// same order on any number of ranks. Collective.
+    /// same order on any number of ranks. Fluid particles that fail the probe
+    /// criterion (probe_min_neighbours, main_body()) are left out. Collective.
     std::vector<Near> gather_near(std::vector<double> xs, const bool fluid_only,
                                   const bool all_y = false) const
     {
+      const MainBody body = main_body();
       const auto  &P    = system.particles();
       const double supp = system.kernel().support;
       const double yc   = 0.5 * prm.dam_break.channel_width;
@@ -231,6 +341,8 @@ namespace tsunamix::sph
               if (dim == 3 && !all_y && std::abs(P.x[1][j] - yc) >= supp)
                 continue;
               const double xj = P.x[0][j];
+              if (P.kind[j] == fluid && !(probe_candidate(j) && body.contains(xj)))
+                continue;
               const auto   it = std::lower_bound(xs.begin(), xs.end(), xj - supp);
               if (it == xs.end() || *it > xj + supp)
                 continue;
@@ -449,17 +561,12 @@ namespace tsunamix::sph
       return q;
     }
 
+    /// The downstream end of the main body (main_body()): isolated particles
+    /// and drops ahead of it do not count. Collective.
     double front_position() const override
     {
-      const auto &P     = system.particles();
-      double      front = -prm.dam_break.reservoir_length;
-      const std::size_t n = system.n_owned();
-#pragma omp parallel for reduction(max : front)
-      for (std::size_t i = 0; i < n; ++i)
-        if (P.kind[i] == fluid && P.n_fluid_neighbours[i] >= 3)
-          front = std::max(front, P.x[0][i]);
-      MPI_Allreduce(MPI_IN_PLACE, &front, 1, MPI_DOUBLE, MPI_MAX, system.communicator());
-      return front;
+      const MainBody body = main_body();
+      return body.any ? body.x_hi : -prm.dam_break.reservoir_length;
     }
 
     std::vector<std::array<double, 2>> velocity_profile(const double x) const override
@@ -693,6 +800,7 @@ namespace tsunamix::sph
     Source              source; ///< coupling: the inlet's prescribed state in time
     bool                source_discharge = true; ///< coupling: impose q (else R+)
     std::vector<double> coupling_x; ///< coupling stations
+    std::vector<std::array<double, 3>> extra_fluid; ///< ExtraParticlesFace
     std::vector<std::array<double, 2>> coupling_sum; ///< sum of dt (h, q) at them
     double              coupling_time = 0; ///< sum of dt
     ParticleFieldWriter writer;

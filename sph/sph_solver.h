@@ -46,6 +46,20 @@ namespace tsunamix::sph
   };
 
   /**
+   * Test hook (tests/unit/test_sph_probes.cc), implemented by the SPH
+   * solver (dynamic_cast): extra fluid particles at rest, added to the
+   * dam-break set-up by the next prepare(), e.g. an isolated particle or a
+   * small drop on the dry bed ahead of the front.
+   */
+  class ExtraParticlesFace
+  {
+  public:
+    virtual ~ExtraParticlesFace() = default;
+    /// Positions (x, z) in 2D, (x, y, z) in 3D (the third entry unused in 2D), m.
+    virtual void add_initial_fluid(const std::vector<std::array<double, 3>> &positions) = 0;
+  };
+
+  /**
    * Depth probe (documented in docs/theory.md, "Probes"): the free surface
    * above (x, y) is the highest z where the kernel-interpolated colour
    * function C(z) = sum_j V_j W(|r - r_j|), summed over fluid and wall
