@@ -185,11 +185,21 @@ namespace tsunamix
       bool          active = false;
     };
 
+    /// The depth must stay above h0 + threshold this long after a crossing
+    /// for a sustained arrival (s): about one sample of the seed's 12.5 Hz
+    /// sensors, as in scripts/validation/measure.py (sustained_arrivals).
+    constexpr double sustained_arrival_hold = 0.1;
+
     struct GaugeState
     {
       bool   arrived = false;
-      double arrival = std::numeric_limits<double>::quiet_NaN();
+      double arrival = std::numeric_limits<double>::quiet_NaN(); ///< first crossing (CONTRACT)
       double h_prev  = 0, t_prev = 0;
+      /// the current run of samples above the threshold: its interpolated
+      /// start and its length in samples (0: below)
+      double        run_start = 0;
+      std::uint64_t n_above   = 0;
+      double        sustained = std::numeric_limits<double>::quiet_NaN(); ///< first run that held
     };
 
     /// Driver state saved with the solver in checkpoint/state.bin.
@@ -208,7 +218,8 @@ namespace tsunamix
       {
         json g = json::array();
         for (const auto &s : gauges)
-          g.push_back({s.arrived, s.arrived ? s.arrival : 0.0, s.h_prev, s.t_prev});
+          g.push_back({s.arrived, s.arrived ? s.arrival : 0.0, s.h_prev, s.t_prev, s.run_start,
+                       s.n_above, std::isnan(s.sustained) ? -1.0 : s.sustained});
         return {{"steps", steps},
                 {"n_gauge_samples", n_gauge_samples},
                 {"n_velocity_samples", n_velocity_samples},
@@ -235,6 +246,13 @@ namespace tsunamix
             s.arrival = s.arrived ? g[1].get<double>() : std::numeric_limits<double>::quiet_NaN();
             s.h_prev  = g[2];
             s.t_prev  = g[3];
+            if (g.size() > 4) // checkpoints before the sustained arrival have 4 entries
+              {
+                s.run_start = g[4];
+                s.n_above   = g[5];
+                const double v = g[6];
+                s.sustained = v < 0 ? std::numeric_limits<double>::quiet_NaN() : v;
+              }
             gauges.push_back(s);
           }
         profile_written   = j.at("profile_written");
@@ -521,6 +539,9 @@ namespace tsunamix
         , thresh(prm.dam_break.still_water_depth + prm.gauges.arrival_threshold)
         , velocity_on(prm.gauges.velocity_interval > 0 && prm.mode != "swe")
         , probe_dx(prm.mode == "swe" ? prm.swe.cell_size : prm.sph.particle_spacing)
+        , sustained_samples(std::max<std::uint64_t>(
+            1, static_cast<std::uint64_t>(
+                 std::llround(sustained_arrival_hold / prm.gauges.output_interval))))
       {
         state.gauges.resize(G.names.size());
       }
@@ -565,13 +586,25 @@ namespace tsunamix
         for (std::size_t g = 0; g < h.size(); ++g)
           {
             auto &s = state.gauges[g];
-            if (!s.arrived && h[g] > thresh && state.n_gauge_samples > 0)
+            if (h[g] > thresh && state.n_gauge_samples > 0)
               {
-                s.arrived = true;
-                // linear interpolation between the last sample below and this one
-                const double w = (thresh - s.h_prev) / std::max(h[g] - s.h_prev, 1e-300);
-                s.arrival      = s.t_prev + std::clamp(w, 0.0, 1.0) * (t - s.t_prev);
+                if (s.n_above == 0)
+                  {
+                    // linear interpolation between the last sample below and this one
+                    const double w = (thresh - s.h_prev) / std::max(h[g] - s.h_prev, 1e-300);
+                    s.run_start    = s.t_prev + std::clamp(w, 0.0, 1.0) * (t - s.t_prev);
+                  }
+                ++s.n_above;
+                if (!s.arrived)
+                  {
+                    s.arrived = true;
+                    s.arrival = s.run_start;
+                  }
+                if (std::isnan(s.sustained) && s.n_above >= sustained_samples)
+                  s.sustained = s.run_start;
               }
+            else
+              s.n_above = 0;
             s.h_prev = h[g];
             s.t_prev = t;
           }
@@ -683,6 +716,7 @@ namespace tsunamix
       const double                        thresh;
       const bool                          velocity_on;
       const double                        probe_dx;
+      const std::uint64_t                 sustained_samples; ///< samples above for a sustained arrival
       CsvFile                             gauges_csv, front_csv, discharge_csv, mass_csv;
       std::vector<CsvFile>                velocity_csv;
       std::map<const CsvFile *, std::string> names;
@@ -785,8 +819,12 @@ namespace tsunamix
       const double loop_seconds = state.loop_wall_seconds;
       const auto  &w            = solver.work();
       json         arrivals = json::object(), celerity = json::object();
+      json         sustained = json::object();
       for (std::size_t g = 0; g < G.names.size(); ++g)
-        arrivals[G.names[g]] = null_or(state.gauges[g].arrival);
+        {
+          arrivals[G.names[g]]  = null_or(state.gauges[g].arrival);
+          sustained[G.names[g]] = null_or(state.gauges[g].sustained);
+        }
       for (std::size_t g = 1; g < G.names.size(); ++g)
         {
           const double dt_arr = state.gauges[g].arrival - state.gauges[0].arrival;
@@ -817,6 +855,8 @@ namespace tsunamix
               {"cell_updates_per_second", w.cell_updates * per_s},
               {"dof_stage_updates_per_second", w.dof_stage_updates * per_s},
               {"arrival_times", arrivals},
+              {"sustained_arrival_times", sustained},
+              {"sustained_arrival_hold", sustained_arrival_hold},
               {"front_celerity", celerity},
               {"front_position", solver.front_position()},
               {"profile_time", null_or(state.profile_time)},
