@@ -25,10 +25,9 @@ from validation import measure, plan
 from validation import reference as ref
 
 REGRESSION = {
-    "regression_dry": dict(case="cases/validation/regression_dry.prm", d0=0.40, h0=0.0,
-                           gauges=[("R2", 2.0), ("R3", 3.0), ("R4", 4.0)]),
-    "regression_wet": dict(case="cases/validation/regression_wet.prm", d0=0.40, h0=0.05,
-                           gauges=[("R2", 2.0), ("R3", 3.0), ("R4", 4.0)]),
+    # end: past the arrival at R4 also on rough or slow variants
+    "regression_dry": dict(case="cases/validation/regression_dry.prm", d0=0.40, h0=0.0, end=2.2),
+    "regression_wet": dict(case="cases/validation/regression_wet.prm", d0=0.40, h0=0.05, end=2.3),
 }
 
 
@@ -56,7 +55,7 @@ def runs(name, values, tests, res):
             if test in REGRESSION:
                 spec = REGRESSION[test]
                 run = plan.Run("sweep-%s%s" % (test, tag), "sph", spec["case"],
-                               [("Output/Checkpoint interval", "0")],
+                               [("Output/Checkpoint interval", "0"), ("End time", "%g" % spec["end"])],
                                dict(test=test, d0=spec["d0"], h0=spec["h0"], group="sweep", cost=1.0))
             else:
                 run = plan.table2_sph(int(test), res, tag=tag)
