@@ -363,7 +363,9 @@ namespace tsunamix::sph
               if (dim == 3 && !all_y && std::abs(P.x[1][j] - yc) >= supp)
                 continue;
               const double xj = P.x[0][j];
-              if (P.kind[j] == fluid && !(probe_candidate(j) && body.contains(xj)))
+              // periodic x: one body by construction (the images lie beyond it)
+              const bool in_body = system.periodic_x.on || body.contains(xj);
+              if (P.kind[j] == fluid && !(probe_candidate(j) && in_body))
                 continue;
               const auto   it = std::lower_bound(xs.begin(), xs.end(), xj - supp);
               if (it == xs.end() || *it > xj + supp)

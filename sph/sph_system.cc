@@ -235,6 +235,10 @@ namespace tsunamix::sph
       }
     refresh_periodic_images(true); // p, rho, v of the wall images (sph_periodic.cc)
     fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
+    if (periodic_x.on)
+      // the probes' water criterion reads the images' fluid-neighbour counts
+      for (std::size_t k = 0; k < image_source.size(); ++k)
+        P.n_fluid_neighbours[images_begin + k] = P.n_fluid_neighbours[image_source[k]];
   }
 
   // Adami, Hu & Adams (2012), eqs. (27)-(28): the wall particle takes the
