@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/parameters.h"
+#include "app/structure_geometry.h"
 #include "common/binary_io.h"
 #include "common/errors.h"
 #include "common/solver.h"
@@ -326,7 +327,7 @@ namespace tsunamix
     std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int /*n_ranks*/)
     {
       if (prm.mode == "sph")
-        return sph::make_solver(prm); // MPI_COMM_WORLD, any number of ranks
+        return sph::make_solver(prm, MPI_COMM_WORLD, make_structure_sites(prm)); // any ranks
       if (prm.mode == "swe")
         {
 #ifdef TSUNAMIX_SWE_AVAILABLE
@@ -538,6 +539,27 @@ namespace tsunamix
         open(discharge_csv, "discharge.csv", header);
         open(mass_csv, "mass.csv", "t,fluid,inflow,outflow");
         open(front_csv, "front.csv", "t,x_front");
+        const auto &S = prm.structures;
+        if (!S.names.empty())
+          {
+            std::string h = "t";
+            for (const auto &n : S.names)
+              for (const char *c : prm.dimension == 3 ?
+                                     std::vector<const char *>{"Fx", "Fy", "Fz", "Mx", "My", "Mz"} :
+                                     std::vector<const char *>{"Fx", "Fz"})
+                h += "," + n + "." + c;
+            open(forces_csv, "forces.csv", h);
+          }
+        if (!S.probe_names.empty())
+          {
+            std::string h = "t";
+            for (const auto &n : S.probe_names)
+              h += "," + n;
+            open(pressures_csv, "pressures.csv", h);
+            for (const auto &q : S.probe_points)
+              probe_points.push_back(q.size() == 3 ? std::array<double, 3>{q[0], q[1], q[2]} :
+                                                     std::array<double, 3>{q[0], 0.0, q[1]});
+          }
         velocity_csv.resize(G.names.size());
         if (velocity_on)
           for (std::size_t g = 0; g < G.names.size(); ++g)
@@ -554,8 +576,24 @@ namespace tsunamix
         const auto        q  = solver.discharges(G.positions);
         const double      xf = solver.front_position();
         const MassBalance mb = solver.mass_balance();
+        const auto        loads = forces_csv.is_open() ? solver.structure_loads() :
+                                                         std::vector<std::array<double, 6>>{};
+        const auto        pressures = pressures_csv.is_open() ? solver.pressures(probe_points) :
+                                                                std::vector<double>{};
         if (root)
           {
+            if (forces_csv.is_open())
+              {
+                // 2D: Fx, Fz; 3D: Fx, Fy, Fz, Mx, My, Mz (CONTRACT §4)
+                std::vector<double> v;
+                for (const auto &L : loads)
+                  for (int c = 0; c < 6; ++c)
+                    if (prm.dimension == 3 || c == 0 || c == 2)
+                      v.push_back(L[c]);
+                row(forces_csv, t, v);
+              }
+            if (pressures_csv.is_open())
+              row(pressures_csv, t, pressures);
             row(gauges_csv, t, h);
             row(discharge_csv, t, q);
             mass_csv.stream() << t << "," << mb.current << "," << mb.inflow << "," << mb.outflow
@@ -684,6 +722,8 @@ namespace tsunamix
       const bool                          velocity_on;
       const double                        probe_dx;
       CsvFile                             gauges_csv, front_csv, discharge_csv, mass_csv;
+      CsvFile                             forces_csv, pressures_csv;
+      std::vector<std::array<double, 3>>  probe_points;
       std::vector<CsvFile>                velocity_csv;
       std::map<const CsvFile *, std::string> names;
     };
@@ -777,9 +817,73 @@ namespace tsunamix
       return false;
     }
 
+    /// Peaks of every column of forces.csv (docs/theory.md, "Structures and
+    /// loads"): the raw series' value of largest magnitude (signed) and its
+    /// time, and the same of the series filtered by a centred moving average
+    /// over @p window s (the samples with |t_j - t_i| <= window / 2; fewer
+    /// at the ends). Read back from the file, so a resumed run reports the
+    /// peaks of the whole series.
+    json structure_peaks(const fs::path &file, const double window)
+    {
+      json          out = json::object();
+      std::ifstream in(file);
+      std::string   line;
+      if (!std::getline(in, line))
+        return out;
+      std::vector<std::string> columns;
+      {
+        std::stringstream h(line);
+        std::string       c;
+        while (std::getline(h, c, ','))
+          columns.push_back(c);
+      }
+      std::vector<std::vector<double>> data(columns.size());
+      while (std::getline(in, line))
+        {
+          std::stringstream r(line);
+          std::string       c;
+          for (std::size_t k = 0; k < columns.size() && std::getline(r, c, ','); ++k)
+            data[k].push_back(std::stod(c));
+        }
+      const auto       &t = data[0];
+      const std::size_t n = t.size();
+      for (std::size_t k = 1; k < columns.size(); ++k)
+        {
+          const auto        dot  = columns[k].rfind('.');
+          const std::string name = columns[k].substr(0, dot), comp = columns[k].substr(dot + 1);
+          const auto       &v    = data[k];
+          // prefix sums for the moving average
+          std::vector<double> sum(n + 1, 0.0);
+          for (std::size_t i = 0; i < n; ++i)
+            sum[i + 1] = sum[i] + v[i];
+          double peak = 0, t_peak = 0, fpeak = 0, t_fpeak = 0;
+          std::size_t lo = 0, hi = 0;
+          for (std::size_t i = 0; i < n; ++i)
+            {
+              if (std::abs(v[i]) > std::abs(peak))
+                peak = v[i], t_peak = t[i];
+              while (t[lo] < t[i] - 0.5 * window - 1e-12)
+                ++lo;
+              while (hi < n && t[hi] <= t[i] + 0.5 * window + 1e-12)
+                ++hi;
+              const double f = (sum[hi] - sum[lo]) / static_cast<double>(hi - lo);
+              if (std::abs(f) > std::abs(fpeak))
+                fpeak = f, t_fpeak = t[i];
+            }
+          auto &j                       = out[name];
+          j["peak_" + comp]             = n ? json(peak) : json(nullptr);
+          j["t_peak_" + comp]           = n ? json(t_peak) : json(nullptr);
+          j["peak_" + comp + "_filtered"]   = n ? json(fpeak) : json(nullptr);
+          j["t_peak_" + comp + "_filtered"] = n ? json(t_fpeak) : json(nullptr);
+          j["filter"] = "centred moving average over " + std::to_string(window) + " s";
+          j["filter_window"] = window;
+        }
+      return out;
+    }
+
     /// summary.json (CONTRACT §4).
     json make_summary(Solver &solver, const RunParameters &prm, const DriverState &state,
-                      const int n_ranks, const double setup_seconds)
+                      const int n_ranks, const double setup_seconds, const json &structures)
     {
       const auto  &G            = prm.gauges;
       const double loop_seconds = state.loop_wall_seconds;
@@ -831,6 +935,7 @@ namespace tsunamix
                                                   1e-300)}}},
               {"sizes", sz},
               {"coupling", coupling_ledger},
+              {"structures", structures},
               {"solver", stats},
               {"version", TSUNAMIX_VERSION}};
     }
@@ -911,7 +1016,12 @@ namespace tsunamix
       rec.write_profile(solver->time());
     rec.checkpoint();
 
-    const json summary = make_summary(*solver, prm, rec.state, n_ranks, setup_seconds);
+    const json structures = root && !prm.structures.names.empty() ?
+                              structure_peaks(out_dir / "forces.csv",
+                                              prm.structures.peak_filter_window) :
+                              json::object();
+    const json summary =
+      make_summary(*solver, prm, rec.state, n_ranks, setup_seconds, structures);
     if (root)
       std::ofstream(out_dir / "summary.json") << summary.dump(2) << "\n";
     {
@@ -943,7 +1053,9 @@ namespace tsunamix
       s << " | " << w.cell_updates / loop_seconds << " cell-updates/s";
     log.line(s.str());
     log.line("results:   " + fs::absolute(out_dir).string() +
-             " (gauges.csv, discharge.csv, mass.csv, front.csv, profile.csv, summary.json)");
+             " (gauges.csv, discharge.csv, mass.csv, front.csv, profile.csv, summary.json" +
+             std::string(prm.structures.names.empty() ? "" : ", forces.csv") +
+             (prm.structures.probe_names.empty() ? "" : ", pressures.csv") + ")");
     log.line("ParaView:  " + fs::absolute(rec.fields()).string() +
              (prm.mode == "sph" ? "/particles.xmf" : "/"));
     log.line("plots:     python3 scripts/plot_run.py " + out_dir.string());

@@ -245,6 +245,30 @@ namespace tsunamix
       prm.leave_subsection();
     }
 
+    void declare_structure_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Structures");
+      prm.declare_entry("Files", "", Anything(),
+                        "Comma-separated structure geometries, relative to the case file. "
+                        "2D: closed polygons, 'x z' per line (m; the last vertex repeats the "
+                        "first; '#' comments). Every lattice site inside becomes a wall "
+                        "particle of that structure (within the wall thickness of its "
+                        "surface) or stays empty; docs/user_guide.md, Structures.");
+      prm.declare_entry("Names", "", Anything(),
+                        "One name per file (forces.csv columns <name>.Fx, ...); empty = the "
+                        "file stems.");
+      prm.declare_entry("Offsets", "", Anything(),
+                        "Per structure the shift added to the file's coordinates, 'x z' in "
+                        "2D ('x y z' in 3D), m, ';' between structures; empty = none.");
+      prm.declare_entry("Pressure probes", "", Anything(),
+                        "'name: x z; name: x z' (3D: x y z), m: the Shepard-interpolated "
+                        "fluid pressure there, Pa, in pressures.csv at the gauge interval.");
+      prm.declare_entry("Peak filter window", "0.05", Double(0),
+                        "s: width of the centred moving average of the loads whose peaks "
+                        "summary.json reports next to the raw peaks (0 = raw only).");
+      prm.leave_subsection();
+    }
+
     void declare_output_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Gauges");
@@ -280,6 +304,8 @@ namespace tsunamix
         declare_swe_parameters(prm);
       if (mode == "coupled" || mode == "all")
         declare_coupling_parameters(prm);
+      if (mode != "swe")
+        declare_structure_parameters(prm);
       declare_output_parameters(prm);
     }
 
@@ -452,6 +478,107 @@ namespace tsunamix
       for (; entered > 0; --entered)
         prm.leave_subsection();
     }
+    /// "a b c" -> numbers; InputError naming @p parameter when not numbers.
+    std::vector<double> numbers(const std::string &text, const std::string &where,
+                                const std::string &parameter, const std::string &item)
+    {
+      std::istringstream  in(text);
+      std::vector<double> v;
+      std::string         word;
+      while (in >> word)
+        {
+          char       *end = nullptr;
+          const double x  = std::strtod(word.c_str(), &end);
+          check(end != word.c_str() && *end == '\0' && std::isfinite(x), where, parameter,
+                "entry '" + item + "': '" + word + "' is not a number");
+          v.push_back(x);
+        }
+      return v;
+    }
+
+    void read_structure_parameters(ParameterHandler &prm, RunParameters &p,
+                                   const std::string &case_file, const std::string &where)
+    {
+      auto &S = p.structures;
+      prm.enter_subsection("Structures");
+      const auto files   = dealii::Utilities::split_string_list(prm.get("Files"), ',');
+      const auto names   = dealii::Utilities::split_string_list(prm.get("Names"), ',');
+      const auto offsets = dealii::Utilities::split_string_list(prm.get("Offsets"), ';');
+      const auto probes  = dealii::Utilities::split_string_list(prm.get("Pressure probes"), ';');
+      S.peak_filter_window = prm.get_double("Peak filter window");
+      prm.leave_subsection();
+      const std::size_t n_coord = p.dimension == 3 ? 3 : 2;
+      const std::string coords  = p.dimension == 3 ? "'x y z'" : "'x z'";
+      for (const auto &f : files)
+        {
+          std::filesystem::path path(f);
+          if (path.is_relative() && !case_file.empty())
+            path = std::filesystem::path(case_file).parent_path() / path;
+          S.files.push_back(path.string());
+        }
+      if (!files.empty())
+        {
+          // run.prm records the resolved paths: --resume reads it from the output directory
+          std::string joined;
+          for (const auto &f : S.files)
+            joined += (joined.empty() ? "" : ", ") + std::filesystem::absolute(f).string();
+          prm.enter_subsection("Structures");
+          prm.set("Files", joined);
+          prm.leave_subsection();
+        }
+      check(names.empty() || names.size() == files.size(), where, "Structures/Names",
+            "has " + std::to_string(names.size()) + " entries but Structures/Files has " +
+              std::to_string(files.size()) + " (one name per file, or none)");
+      for (std::size_t k = 0; k < files.size(); ++k)
+        S.names.push_back(names.empty() ? std::filesystem::path(files[k]).stem().string() :
+                                          names[k]);
+      for (std::size_t k = 0; k < S.names.size(); ++k)
+        {
+          const auto &n = S.names[k];
+          check(!n.empty() && n.find_first_of(",/ \t:;\"") == std::string::npos, where,
+                "Structures/Names", "entry '" + n + "': names must be non-empty, without "
+                "spaces, commas, slashes, colons, semicolons or quotes");
+          for (std::size_t m = 0; m < k; ++m)
+            check(S.names[m] != n, where, "Structures/Names",
+                  "entry '" + n + "' is given twice: each structure needs its own name");
+        }
+      check(offsets.empty() || offsets.size() == files.size(), where, "Structures/Offsets",
+            "has " + std::to_string(offsets.size()) + " entries but Structures/Files has " +
+              std::to_string(files.size()) + " (one " + coords + " per structure, ';' "
+              "between them, or none)");
+      for (const auto &o : offsets)
+        {
+          auto v = numbers(o, where, "Structures/Offsets", o);
+          check(v.size() == n_coord, where, "Structures/Offsets",
+                "entry '" + o + "' must be " + coords + " (m)");
+          S.offsets.push_back(v);
+        }
+      for (const auto &pr : probes)
+        {
+          const auto colon = pr.find(':');
+          check(colon != std::string::npos, where, "Structures/Pressure probes",
+                "entry '" + pr + "' must be 'name: " + coords.substr(1, coords.size() - 2) +
+                  "'");
+          const std::string name = dealii::Utilities::trim(pr.substr(0, colon));
+          check(!name.empty() && name.find_first_of(",/ \t:;\"") == std::string::npos, where,
+                "Structures/Pressure probes",
+                "entry '" + pr + "': the name must be non-empty, without spaces, commas, "
+                "slashes, colons, semicolons or quotes");
+          for (const auto &other : S.probe_names)
+            check(other != name, where, "Structures/Pressure probes",
+                  "name '" + name + "' is given twice");
+          auto v = numbers(pr.substr(colon + 1), where, "Structures/Pressure probes", pr);
+          check(v.size() == n_coord, where, "Structures/Pressure probes",
+                "entry '" + pr + "' must be 'name: " + coords.substr(1, coords.size() - 2) +
+                  "' (m)");
+          S.probe_names.push_back(name);
+          S.probe_points.push_back(v);
+        }
+      check((S.files.empty() && S.probe_names.empty()) || p.mode == "sph", where,
+            "Structures/Files",
+            "and Pressure probes: structures are supported in Mode = sph only (this run: " +
+              p.mode + ")");
+    }
   } // namespace
 
   RunParameters read_parameters(const std::string &case_file,
@@ -596,6 +723,8 @@ namespace tsunamix
         (std::filesystem::path(case_file).parent_path() / p.coupling.overlap_polygon_file)
           .string();
     prm.leave_subsection();
+
+    read_structure_parameters(prm, p, case_file, where);
 
     prm.enter_subsection("Gauges");
     p.gauges.names = dealii::Utilities::split_string_list(prm.get("Names"), ',');

@@ -125,6 +125,20 @@ namespace tsunamix
     std::string inlet_condition = "discharge"; ///< SPH inlet: discharge (conservative) | characteristic
   };
 
+  /// Coastal structures (CONTRACT §3, "Structures"), SPH mode.
+  struct StructureParameters
+  {
+    std::vector<std::string> files;   ///< absolute paths (resolved against the case file)
+    std::vector<std::string> names;   ///< one per file (default: the file stems)
+    /// per structure, the offset added to the file's coordinates: (x, z) in
+    /// 2D, (x, y, z) in 3D, m; empty = no offsets
+    std::vector<std::vector<double>> offsets;
+    std::vector<std::string>         probe_names;  ///< Pressure probes
+    std::vector<std::vector<double>> probe_points; ///< (x, z) or (x, y, z), m
+    /// s: centred moving-average window of the filtered peaks in summary.json
+    double peak_filter_window = 0.05;
+  };
+
   struct GaugeParameters
   {
     std::vector<std::string> names;
@@ -152,6 +166,7 @@ namespace tsunamix
     SphParameters      sph;
     SweParameters      swe;
     CouplingParameters coupling;
+    StructureParameters structures;
     GaugeParameters    gauges;
     OutputParameters   output;
     std::string        case_file;     ///< the .prm path (for messages)

@@ -71,6 +71,18 @@ namespace tsunamix
 
     virtual MassBalance mass_balance() const = 0;
 
+    /// Structures (subsection Structures): the load ON each BY the water at
+    /// the current state, {Fx, Fy, Fz, Mx, My, Mz} (N, N m; 2D: per m of
+    /// width, y components 0), in the order of Structures/Files. Collective.
+    virtual std::vector<std::array<double, 6>> structure_loads() const { return {}; }
+
+    /// Kernel-interpolated (Shepard) fluid pressure, Pa, at @p points
+    /// (x, y, z; 2D: y ignored); 0 where no fluid is within reach. Collective.
+    virtual std::vector<double> pressures(const std::vector<std::array<double, 3>> &points) const
+    {
+      return std::vector<double>(points.size(), 0.0);
+    }
+
     /// Write one field snapshot into @p fields_dir (HDF5 + XDMF series).
     virtual void write_fields(const std::string &fields_dir) = 0;
 

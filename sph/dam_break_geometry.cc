@@ -58,9 +58,20 @@ namespace tsunamix::sph
     DamBreakGeometry<dim> fill(const double L, const double Lc, const double W, const double d0,
                                const double h0, const std::string &channel_end,
                                const double water_end, const SphParameters &sph,
-                               const TaitEOS &eos, const OpenEnds &ends)
+                               const TaitEOS &eos, const OpenEnds &ends,
+                               const StructureSites &structures)
     {
       DamBreakGeometry<dim> G;
+      // lattice sites inside a structure (sorted by index): no fluid there
+      std::vector<std::array<long, 3>> solid;
+      solid.reserve(structures.sites.size());
+      for (const auto &s : structures.sites)
+        solid.push_back(s.index);
+      std::sort(solid.begin(), solid.end());
+      auto in_structure = [&](const long i, const long j, const long k) {
+        return !solid.empty() && std::binary_search(solid.begin(), solid.end(),
+                                                    std::array<long, 3>{i, j, k});
+      };
       const bool            open_end = channel_end == "open";
       const double          dx = sph.particle_spacing;
       const double          l  = sph.smoothing_length_ratio * dx;
@@ -141,7 +152,7 @@ namespace tsunamix::sph
               if (end)
                 {
                   // outlet buffer: the still water goes on into it
-                  if (in_buf && k < nh)
+                  if (in_buf && k < nh && !in_structure(i, j, k))
                     {
                       const double rho = eos.hydrostatic_density(nh * dx - x[dim - 1], g);
                       G.particles.add(x, rho, rho * Vp, outlet);
@@ -151,13 +162,31 @@ namespace tsunamix::sph
               // Water: reservoir (i < nL) to depth d0, channel to depth h0.
               const bool in_reservoir = i < nL && i < nw_water_end;
               const long depth_cells  = in_reservoir ? nd : (i < nL ? 0 : nh);
-              if (k < depth_cells)
+              if (k < depth_cells && !in_structure(i, j, k))
                 {
                   const double depth = (in_reservoir ? nd : nh) * dx;
                   const double rho   = eos.hydrostatic_density(depth - x[dim - 1], g);
                   G.particles.add(x, rho, rho * Vp, fluid);
                 }
             }
+      // structure walls: after the lattice, before the inlet slots (whose ids
+      // come last: the inlet numbers its births from there)
+      for (const auto &s : structures.sites)
+        {
+          if (!s.wall)
+            continue;
+          Vec<dim> x;
+          x[0]       = -L + (s.index[0] + 0.5) * dx;
+          x[dim - 1] = (s.index[2] + 0.5) * dx;
+          if constexpr (dim == 3)
+            x[1] = (s.index[1] + 0.5) * dx;
+          G.particles.add(x, eos.rho0, eos.rho0 * Vp, wall);
+          G.particles.body.back() = s.body;
+          G.particles.normal[0].back()       = s.normal[0];
+          G.particles.normal[dim - 1].back() = s.normal[2];
+          if constexpr (dim == 3)
+            G.particles.normal[1].back() = s.normal[1];
+        }
       const double thick = nl * dx;
       G.box_low.fill(-std::numeric_limits<double>::infinity());
       G.box_high.fill(std::numeric_limits<double>::infinity());
@@ -215,33 +244,38 @@ namespace tsunamix::sph
   template <int dim>
   DamBreakGeometry<dim> make_dam_break_geometry(const DamBreakParameters &db,
                                                 const SphParameters &sph, const TaitEOS &eos,
-                                                const OpenEnds &ends)
+                                                const OpenEnds &ends,
+                                                const StructureSites &structures)
   {
     // open_end decides open against wall (older callers set only it)
     const std::string end = db.channel_end == "outflow" ? "outflow" : db.open_end ? "open" : "wall";
     return fill<dim>(db.reservoir_length, db.channel_length, db.channel_width,
-                     db.impoundment_depth, db.still_water_depth, end, 0.0, sph, eos, ends);
+                     db.impoundment_depth, db.still_water_depth, end, 0.0, sph, eos, ends,
+                     structures);
   }
 
   template <int dim>
   DamBreakGeometry<dim> make_tank_geometry(const double length, const double width,
                                            const double depth, const double water_length,
-                                           const SphParameters &sph, const TaitEOS &eos)
+                                           const SphParameters &sph, const TaitEOS &eos,
+                                           const StructureSites &structures)
   {
     // A tank is a "reservoir" of the water column's length and a closed
     // "channel" for the rest; no still water.
     return fill<dim>(water_length, length - water_length, width, depth, 0.0, "wall", 0.0, sph,
-                     eos, OpenEnds{});
+                     eos, OpenEnds{}, structures);
   }
 
   template DamBreakGeometry<2> make_dam_break_geometry<2>(const DamBreakParameters &,
                                                           const SphParameters &, const TaitEOS &,
-                                                          const OpenEnds &);
+                                                          const OpenEnds &, const StructureSites &);
   template DamBreakGeometry<3> make_dam_break_geometry<3>(const DamBreakParameters &,
                                                           const SphParameters &, const TaitEOS &,
-                                                          const OpenEnds &);
+                                                          const OpenEnds &, const StructureSites &);
   template DamBreakGeometry<2> make_tank_geometry<2>(double, double, double, double,
-                                                     const SphParameters &, const TaitEOS &);
+                                                     const SphParameters &, const TaitEOS &,
+                                                     const StructureSites &);
   template DamBreakGeometry<3> make_tank_geometry<3>(double, double, double, double,
-                                                     const SphParameters &, const TaitEOS &);
+                                                     const SphParameters &, const TaitEOS &,
+                                                     const StructureSites &);
 } // namespace tsunamix::sph

@@ -14,6 +14,7 @@
 #include "sph/eos.h"
 #include "sph/open_boundary.h"
 #include "sph/particles.h"
+#include "sph/structures.h"
 #include "sph/vec.h"
 
 namespace tsunamix::sph
@@ -47,15 +48,20 @@ namespace tsunamix::sph
   /// that covers the kernel support plus the pair-list skin.
   int buffer_layers(const SphParameters &sph);
 
+  /// With @p structures: their wall sites become wall particles (body =
+  /// structure index, normal from the site), and no fluid fills a site
+  /// inside a structure (structures.h).
   template <int dim>
   DamBreakGeometry<dim> make_dam_break_geometry(const DamBreakParameters &db,
                                                 const SphParameters &sph, const TaitEOS &eos,
-                                                const OpenEnds &ends = {});
+                                                const OpenEnds &ends = {},
+                                                const StructureSites &structures = {});
 
   /// A closed rectangular tank of length @p length with water of depth @p depth
   /// (used by the hydrostatic test and Martin & Moyce-like columns).
   template <int dim>
   DamBreakGeometry<dim> make_tank_geometry(double length, double width, double depth,
                                            double water_length, const SphParameters &sph,
-                                           const TaitEOS &eos);
+                                           const TaitEOS &eos,
+                                           const StructureSites &structures = {});
 } // namespace tsunamix::sph

@@ -57,6 +57,9 @@ namespace tsunamix::sph
     std::vector<double>        nu_les;           ///< Smagorinsky eddy viscosity, m^2/s
     std::vector<std::uint16_t> n_fluid_neighbours;
     std::vector<std::uint8_t>  kind;
+    /// Which solid a wall particle belongs to: 0 = the channel walls, k >= 1
+    /// = structure k (subsection Structures); 0 for every other particle.
+    std::vector<std::int16_t>  body;
     std::vector<std::uint64_t> id;
 
     std::size_t size() const { return rho.size(); }
@@ -87,6 +90,7 @@ namespace tsunamix::sph
       nu_les.push_back(0.0);
       n_fluid_neighbours.push_back(0);
       kind.push_back(k);
+      body.push_back(0);
       id.push_back(id.size());
     }
 
@@ -112,6 +116,7 @@ namespace tsunamix::sph
       f(nu_les);
       f(n_fluid_neighbours);
       f(kind);
+      f(body);
       f(id);
     }
     template <typename F>

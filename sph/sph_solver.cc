@@ -28,10 +28,11 @@ namespace tsunamix::sph
   class SphSolver : public Solver, public CouplingFace
   {
   public:
-    explicit SphSolver(const RunParameters &p, MPI_Comm comm)
+    explicit SphSolver(const RunParameters &p, MPI_Comm comm, StructureSites s)
       : prm(p)
       , dx(p.sph.particle_spacing)
       , system(p.sph, p.sph.particle_spacing, comm)
+      , structures(std::move(s))
     {
       if (p.sph.threads > 0)
         omp_set_num_threads(p.sph.threads);
@@ -44,6 +45,7 @@ namespace tsunamix::sph
       system.box_high  = G.box_high;
       system.outflow_x = G.outflow_x;
       system.boundaries = G.boundaries;
+      system.set_structures(structures.reference);
       n_fluid_initial  = G.particles.count(fluid);
       n_wall           = G.particles.count(wall);
       ExactSum m0; // the same exact sum as the fluid and outflow masses
@@ -72,7 +74,8 @@ namespace tsunamix::sph
           if (!prm.inflow.hydrograph_file.empty())
             inflow.read_hydrograph(prm.inflow.hydrograph_file);
         }
-      return make_dam_break_geometry<dim>(prm.dam_break, prm.sph, system.eos(), ends);
+      return make_dam_break_geometry<dim>(prm.dam_break, prm.sph, system.eos(), ends,
+                                          structures);
     }
 
     /// Sampling station of boundary @p b: one kernel support plus two
@@ -205,6 +208,7 @@ namespace tsunamix::sph
       double        x[dim];
       double        volume; ///< m / rho
       double        u;      ///< horizontal velocity
+      double        p;      ///< pressure, Pa
       std::uint8_t  kind;
     };
 
@@ -240,6 +244,7 @@ namespace tsunamix::sph
                 q.x[d] = P.x[d][j];
               q.volume = P.mass[j] / P.rho[j];
               q.u      = P.v[0][j];
+              q.p      = P.p[j];
               q.kind   = P.kind[j];
               mine.push_back(q);
             }
@@ -489,6 +494,49 @@ namespace tsunamix::sph
       return profile;
     }
 
+    std::vector<std::array<double, 6>> structure_loads() const override
+    {
+      std::vector<std::array<double, 6>> out;
+      for (const auto &L : system.structure_loads())
+        out.push_back({L.force[0], L.force[1], L.force[2], L.moment[0], L.moment[1],
+                       L.moment[2]});
+      return out;
+    }
+
+    /// Shepard interpolation of the fluid pressure,
+    /// p(x) = sum_f V_f W(|x - x_f|) p_f / sum_f V_f W(|x - x_f|), over the
+    /// fluid and buffer particles only (a probe on a face sees the water's
+    /// side); 0 where sum_f V_f W < 0.1 (dry). docs/theory.md.
+    std::vector<double> pressures(const std::vector<std::array<double, 3>> &points) const override
+    {
+      const double        start = omp_get_wtime();
+      std::vector<double> xs;
+      for (const auto &q : points)
+        xs.push_back(q[0]);
+      const auto          gathered = gather_near(xs, true, true);
+      const double        supp     = system.kernel().support;
+      std::vector<double> out(points.size(), 0.0);
+      for (std::size_t k = 0; k < points.size(); ++k)
+        {
+          Vec<dim> point;
+          point[0]       = points[k][0];
+          point[dim - 1] = points[k][2];
+          if constexpr (dim == 3)
+            point[1] = points[k][1];
+          const auto [b, e] = line_range(gathered, point[0], supp);
+          double sp = 0, sw = 0;
+          for (std::size_t m = b; m < e; ++m)
+            {
+              const double w = weight(point, gathered[m]);
+              sp += w * gathered[m].p;
+              sw += w;
+            }
+          out[k] = sw >= 0.1 ? sp / sw : 0.0;
+        }
+      probe_seconds += omp_get_wtime() - start;
+      return out;
+    }
+
     MassBalance mass_balance() const override
     {
       MassBalance m;
@@ -650,6 +698,7 @@ namespace tsunamix::sph
       system.box_high   = G.box_high;
       system.outflow_x  = G.outflow_x;
       system.boundaries = G.boundaries;
+      system.set_structures(structures.reference);
       std::uint64_t nb = 0;
       get(in, nb);
       if (nb != system.boundaries.size())
@@ -689,6 +738,7 @@ namespace tsunamix::sph
     RunParameters       prm;
     double              dx;
     SphSystem<dim>      system;
+    StructureSites      structures;
     InflowData          inflow;
     Source              source; ///< coupling: the inlet's prescribed state in time
     bool                source_discharge = true; ///< coupling: impose q (else R+)
@@ -703,12 +753,13 @@ namespace tsunamix::sph
     std::size_t         n_fluid_initial = 0, n_wall = 0;
   };
 
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm)
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm,
+                                      StructureSites structures)
   {
     if (prm.dimension == 2)
-      return std::make_unique<SphSolver<2>>(prm, comm);
+      return std::make_unique<SphSolver<2>>(prm, comm, std::move(structures));
     if (prm.dimension == 3)
-      return std::make_unique<SphSolver<3>>(prm, comm);
+      return std::make_unique<SphSolver<3>>(prm, comm, std::move(structures));
     throw InputError("Dimension = " + std::to_string(prm.dimension) +
                      ": SPH runs in 2 (x-z plane) or 3 dimensions");
   }

@@ -14,11 +14,14 @@
 
 #include "common/run_parameters.h"
 #include "common/solver.h"
+#include "sph/structures.h"
 
 namespace tsunamix::sph
 {
-  /// The SPH solver on @p comm (all ranks of it take part in every call).
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm = MPI_COMM_WORLD);
+  /// The SPH solver on @p comm (all ranks of it take part in every call),
+  /// with the lattice sites of the structures (app/structure_geometry.h).
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm = MPI_COMM_WORLD,
+                                      StructureSites structures = {});
 
   /**
    * What the two-way coupling (coupling/) needs of the SPH besides the

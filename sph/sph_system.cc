@@ -231,6 +231,11 @@ namespace tsunamix::sph
         wall_halo.update(f);
       }
     fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
+    if (!structure_reference.empty())
+      {
+        Timer t{times.wall};
+        structure_pass();
+      }
   }
 
   // Adami, Hu & Adams (2012), eqs. (27)-(28): the wall particle takes the

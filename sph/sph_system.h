@@ -47,6 +47,7 @@
 #include "sph/neighbour_list.h"
 #include "sph/open_boundary.h"
 #include "sph/particles.h"
+#include "sph/structures.h"
 
 namespace tsunamix::sph
 {
@@ -148,6 +149,16 @@ namespace tsunamix::sph
     /// fluid). Not collective; zero for the other wall conditions.
     const std::array<double, 3> &wall_shear_force() const { return wall_shear_force_; }
 
+    /// Structures (structures.h): wall particles with body k in [1, n] are
+    /// structure k; @p reference[k-1] is its moment reference point (x, y, z).
+    /// Every evaluation then sums the loads on them (structure_pass()).
+    void set_structures(const std::vector<std::array<double, 3>> &reference);
+    std::size_t n_structures() const { return structure_reference.size(); }
+    /// The load ON each structure BY the water at the last evaluation, summed
+    /// over all ranks with ExactSum: bitwise the same on any number of ranks
+    /// and threads. Collective.
+    std::vector<StructureLoad> structure_loads() const;
+
     /// Exact state for a bitwise restart on any rank count: the owned
     /// particles of all ranks (with x_build) and the global counters. Collective;
     /// the stream of rank 0 holds the state.
@@ -158,6 +169,11 @@ namespace tsunamix::sph
 
   private:
     void wall_pass();
+    /// After the fluid pass: the force on every owned structure wall
+    /// particle w is minus the force eq. (3) put on each fluid neighbour f
+    /// because of w (pressure, viscous and log-law traction terms, exactly
+    /// the fluid pass's); summed per structure into structure_sum.
+    void structure_pass();
     void fluid_pass();
     template <bool log_law>
     void fluid_pass_impl();
@@ -235,6 +251,9 @@ namespace tsunamix::sph
     std::vector<std::uint8_t>            near_wall; ///< owned: a surface wall in the list
     std::array<double, 3>                wall_shear_force_{};
     std::vector<double> pr, vol, m_eff, nu_eff, is_fluid; ///< per-particle pair factors
+    std::vector<std::array<double, 3>> structure_reference; ///< per structure, m
+    /// this rank's share of each structure's (Fx, Fy, Fz, Mx, My, Mz)
+    std::vector<std::array<ExactSum, 6>> structure_sum;
     unsigned long long last_fluid_count = 0;
   };
 

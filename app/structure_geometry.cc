@@ -1,0 +1,243 @@
+#include "app/structure_geometry.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/squared_distance_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/errors.h"
+#include "coupling/overlap.h"
+
+namespace tsunamix
+{
+  namespace
+  {
+    using Kernel  = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using Point   = Kernel::Point_2;
+    using Segment = Kernel::Segment_2;
+    using Polygon = CGAL::Polygon_2<Kernel>;
+
+    std::string str(const double v)
+    {
+      std::ostringstream o;
+      o << v;
+      return o.str();
+    }
+
+    /// What an error message starts with: the structure, its file, the parameter.
+    std::string where(const StructureParameters &S, const std::size_t k)
+    {
+      return "Structures/Files: structure '" + S.names[k] + "' (file '" + S.files[k] + "'): ";
+    }
+
+    /// A closed polygon "x z" per line ('#' comments, blank lines; commas
+    /// allowed between the numbers); the last vertex repeats the first.
+    std::vector<std::array<double, 2>> read_polygon_2d(const std::string &file,
+                                                       const std::string &w)
+    {
+      if (!std::filesystem::exists(file))
+        throw InputError(w + "file not found");
+      if (!std::filesystem::is_regular_file(file))
+        throw InputError(w + "not a regular file");
+      std::ifstream in(file);
+      if (!in)
+        throw InputError(w + "cannot be read");
+      std::vector<std::array<double, 2>> p;
+      std::string                        line;
+      int                                n = 0;
+      while (std::getline(in, line))
+        {
+          ++n;
+          if (const auto hash = line.find('#'); hash != std::string::npos)
+            line.erase(hash);
+          std::replace(line.begin(), line.end(), ',', ' ');
+          std::istringstream l(line);
+          std::string        first;
+          if (!(l >> first))
+            continue; // blank
+          std::istringstream l2(line);
+          double             x, z;
+          std::string        rest;
+          if (!(l2 >> x) || !(l2 >> z) || (l2 >> rest) || !std::isfinite(x) || !std::isfinite(z))
+            throw InputError(w + "line " + std::to_string(n) +
+                             " is not 'x z' (two finite numbers, m)");
+          p.push_back({x, z});
+        }
+      if (in.bad())
+        throw InputError(w + "cannot be read");
+      if (p.empty())
+        throw InputError(w + "no vertices (a closed polygon, 'x z' per line, is expected)");
+      if (p.size() < 2 || p.front() != p.back())
+        throw InputError(w + "the polygon is open: its last vertex must repeat the first (" +
+                         std::to_string(p.size()) + " vertices read)");
+      p.pop_back();
+      return p;
+    }
+
+    struct Placed
+    {
+      Polygon poly;
+      double  xmin, xmax, zmin, zmax;
+    };
+
+    /// Do the closed regions of two simple polygons meet (overlap or touch)?
+    bool regions_meet(const Polygon &a, const Polygon &b)
+    {
+      for (auto ea = a.edges_begin(); ea != a.edges_end(); ++ea)
+        for (auto eb = b.edges_begin(); eb != b.edges_end(); ++eb)
+          if (CGAL::do_intersect(*ea, *eb))
+            return true;
+      // no edges meet: one inside the other, or apart
+      return a.bounded_side(*b.vertices_begin()) != CGAL::ON_UNBOUNDED_SIDE ||
+             b.bounded_side(*a.vertices_begin()) != CGAL::ON_UNBOUNDED_SIDE;
+    }
+  } // namespace
+
+  sph::StructureSites make_structure_sites(const RunParameters &prm)
+  {
+    const auto         &S = prm.structures;
+    sph::StructureSites out;
+    if (S.files.empty())
+      return out;
+    if (prm.dimension != 2)
+      throw InputError("Structures/Files: structures in 3D (closed surfaces, OFF/STL/OBJ) are "
+                       "not implemented yet; this build supports 2D polygons (Dimension = 2)");
+    const auto  &db   = prm.dam_break;
+    const auto  &sph  = prm.sph;
+    const double dx   = sph.particle_spacing;
+    const double L    = db.reservoir_length, Lc = db.channel_length;
+    const double l    = sph.smoothing_length_ratio * dx;
+    const int    nl   = sph.wall_layers > 0 ? sph.wall_layers :
+                                              static_cast<int>(std::ceil(2.0 * l / dx));
+    const double thick = nl * dx;
+    const double tol   = 1e-9 * dx;
+    const bool   closed_end = db.channel_end == "wall";
+
+    std::vector<Placed> placed;
+    for (std::size_t k = 0; k < S.files.size(); ++k)
+      {
+        const std::string w = where(S, k);
+        auto              v = read_polygon_2d(S.files[k], w);
+        if (!S.offsets.empty())
+          for (auto &p : v)
+            {
+              p[0] += S.offsets[k][0];
+              p[1] += S.offsets[k][1];
+            }
+        if (const auto fault = coupling::polygon_fault(v); !fault.empty())
+          throw InputError(w + fault);
+        Placed P;
+        for (const auto &p : v)
+          P.poly.push_back(Point(p[0], p[1]));
+        P.xmin = P.zmin = 1e300;
+        P.xmax = P.zmax = -1e300;
+        for (const auto &p : v)
+          {
+            P.xmin = std::min(P.xmin, p[0]);
+            P.xmax = std::max(P.xmax, p[0]);
+            P.zmin = std::min(P.zmin, p[1]);
+            P.zmax = std::max(P.zmax, p[1]);
+          }
+        const double diag2 = (P.xmax - P.xmin) * (P.xmax - P.xmin) +
+                             (P.zmax - P.zmin) * (P.zmax - P.zmin);
+        if (!(std::abs(P.poly.area()) > 1e-12 * diag2))
+          throw InputError(w + "the polygon is degenerate (zero area)");
+        const std::string box = "[" + str(P.xmin) + ", " + str(P.xmax) + "] x [" +
+                                str(P.zmin) + ", " + str(P.zmax) + "] m";
+        const std::string domain = "the domain -Reservoir length <= x <= Channel length = [" +
+                                   str(-L) + ", " + str(Lc) + "] m, z >= 0 (the bed)";
+        if (P.xmax <= -L + tol || P.xmin >= Lc - tol || P.zmax <= tol)
+          throw InputError(w + "the structure " + box + " lies outside " + domain);
+        if (P.zmin < -tol)
+          throw InputError(w + "the structure " + box + " overlaps the channel walls: it "
+                           "reaches below the bed z = 0 (a structure may stand on the bed)");
+        if (P.xmin < -L - tol)
+          throw InputError(w + "the structure " + box + " overlaps the channel walls: it "
+                           "reaches through the reservoir's back wall x = " + str(-L) + " m");
+        if (P.xmax > Lc + tol)
+          throw InputError(w + "the structure " + box +
+                           (closed_end ? " overlaps the channel walls: it reaches through the "
+                                         "channel's end wall x = " :
+                                         " reaches beyond the channel's open end x = ") +
+                           str(Lc) + " m (outside " + domain + ")");
+        for (std::size_t m = 0; m < placed.size(); ++m)
+          if (regions_meet(placed[m].poly, P.poly))
+            throw InputError(w + "overlaps (or touches) structure '" + S.names[m] + "' (file '" +
+                             S.files[m] + "'); structures must be apart: merge touching "
+                             "parts into one polygon");
+        placed.push_back(P);
+      }
+
+    for (std::size_t k = 0; k < placed.size(); ++k)
+      {
+        const auto &P   = placed[k];
+        const auto  n_v = P.poly.size();
+        std::vector<Segment> edges(P.poly.edges_begin(), P.poly.edges_end());
+        // unit outward normals of the edges (counter-clockwise: the right-hand side)
+        const double orient = P.poly.orientation() == CGAL::COUNTERCLOCKWISE ? 1.0 : -1.0;
+        std::vector<std::array<double, 2>> en(n_v);
+        for (std::size_t e = 0; e < n_v; ++e)
+          {
+            const double tx = edges[e].target().x() - edges[e].source().x();
+            const double tz = edges[e].target().y() - edges[e].source().y();
+            const double t  = std::hypot(tx, tz);
+            en[e]           = {orient * tz / t, -orient * tx / t};
+          }
+        const long i0 = static_cast<long>(std::floor((P.xmin + L) / dx - 0.5)) - 1;
+        const long i1 = static_cast<long>(std::ceil((P.xmax + L) / dx - 0.5)) + 1;
+        const long k0 = std::max(0L, static_cast<long>(std::floor(P.zmin / dx - 0.5)) - 1);
+        const long k1 = static_cast<long>(std::ceil(P.zmax / dx - 0.5)) + 1;
+        std::size_t n_inside = 0;
+        for (long i = i0; i <= i1; ++i)
+          for (long kk = k0; kk <= k1; ++kk)
+            {
+              const double x = -L + (i + 0.5) * dx, z = (kk + 0.5) * dx;
+              const Point  p(x, z);
+              if (P.poly.bounded_side(p) == CGAL::ON_UNBOUNDED_SIDE)
+                continue;
+              ++n_inside;
+              double d2 = 1e300;
+              for (const auto &e : edges)
+                d2 = std::min(d2, CGAL::to_double(CGAL::squared_distance(p, e)));
+              const double d = std::sqrt(d2);
+              sph::StructureSites::Site s;
+              s.index = {i, 0, kk};
+              s.body  = static_cast<std::int16_t>(k + 1);
+              s.wall  = d < thick;
+              if (d < dx)
+                {
+                  // the nearest edges; two with different normals: a corner, no normal
+                  std::array<double, 2> n{0, 0};
+                  int                   n_near = 0;
+                  bool                  corner = false;
+                  for (std::size_t e = 0; e < n_v; ++e)
+                    {
+                      const double de = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, edges[e])));
+                      if (de > d + 1e-6 * dx)
+                        continue;
+                      if (n_near > 0 && std::abs(n[0] * en[e][0] + n[1] * en[e][1]) < 1 - 1e-9)
+                        corner = true;
+                      n = en[e];
+                      ++n_near;
+                    }
+                  if (!corner)
+                    s.normal = {n[0], 0.0, n[1]};
+                }
+              out.sites.push_back(s);
+            }
+        if (n_inside == 0)
+          throw InputError(where(S, k) + "the polygon is degenerate: no lattice site (spacing " +
+                           str(dx) + " m) lies inside it");
+        out.names.push_back(S.names[k]);
+        out.reference.push_back({0.5 * (P.xmin + P.xmax), 0.0, P.zmin});
+      }
+    std::sort(out.sites.begin(), out.sites.end(),
+              [](const auto &a, const auto &b) { return a.index < b.index; });
+    return out;
+  }
+} // namespace tsunamix

@@ -1,0 +1,28 @@
+#pragma once
+/**
+ * @file structure_geometry.h
+ * Subsection Structures -> the lattice sites the SPH makes into structure
+ * wall particles (sph/structures.h). CGAL (Polygon_2 with exact
+ * predicates: inside test, simplicity; squared distances to the edges)
+ * lives in structure_geometry.cc only; the SPH library sees plain arrays.
+ */
+#include "common/run_parameters.h"
+#include "sph/structures.h"
+
+namespace tsunamix
+{
+  /**
+   * Read, place (Structures/Offsets) and check every structure and classify
+   * the lattice sites inside it (docs/theory.md, "Structures and loads"):
+   * a site inside the polygon (or on it) within the wall thickness
+   * ceil(2 l / dx) dx of the boundary is a wall site; the surface layer
+   * (distance < dx) gets the unit outward normal of the nearest edge (none
+   * at a corner, where two edges are equally near); deeper sites stay
+   * empty. Throws InputError (exit 2) naming the file and the fault: not
+   * found or unreadable, malformed line, open polygon, self-intersecting,
+   * degenerate (zero area, or no lattice site inside), outside the domain,
+   * through the channel walls (below the bed, through the reservoir back
+   * wall or a closed channel end), two structures overlapping or touching.
+   */
+  sph::StructureSites make_structure_sites(const RunParameters &prm);
+} // namespace tsunamix
