@@ -875,7 +875,9 @@ namespace tsunamix
           j["t_peak_" + comp]           = n ? json(t_peak) : json(nullptr);
           j["peak_" + comp + "_filtered"]   = n ? json(fpeak) : json(nullptr);
           j["t_peak_" + comp + "_filtered"] = n ? json(t_fpeak) : json(nullptr);
-          j["filter"] = "centred moving average over " + std::to_string(window) + " s";
+          std::ostringstream f;
+          f << "centred moving average over " << window << " s";
+          j["filter"]        = f.str();
           j["filter_window"] = window;
         }
       return out;

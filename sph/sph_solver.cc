@@ -209,6 +209,7 @@ namespace tsunamix::sph
       double        volume; ///< m / rho
       double        u;      ///< horizontal velocity
       double        p;      ///< pressure, Pa
+      double        rho;    ///< density, kg/m^3
       std::uint8_t  kind;
     };
 
@@ -245,6 +246,7 @@ namespace tsunamix::sph
               q.volume = P.mass[j] / P.rho[j];
               q.u      = P.v[0][j];
               q.p      = P.p[j];
+              q.rho    = P.rho[j];
               q.kind   = P.kind[j];
               mine.push_back(q);
             }
@@ -503,10 +505,13 @@ namespace tsunamix::sph
       return out;
     }
 
-    /// Shepard interpolation of the fluid pressure,
-    /// p(x) = sum_f V_f W(|x - x_f|) p_f / sum_f V_f W(|x - x_f|), over the
+    /// Shepard interpolation of the fluid pressure carried to the probe
+    /// point x by the hydrostatic head, the wall particles' own extrapolation
+    /// (Adami et al. 2012, eq. 27, static wall):
+    /// p(x) = sum_f V_f W_f (p_f + rho_f g (z_f - z)) / sum_f V_f W_f over the
     /// fluid and buffer particles only (a probe on a face sees the water's
-    /// side); 0 where sum_f V_f W < 0.1 (dry). docs/theory.md.
+    /// side, whose particles lie up to 2 l from it); 0 where
+    /// sum_f V_f W_f < 0.1 (dry). docs/theory.md.
     std::vector<double> pressures(const std::vector<std::array<double, 3>> &points) const override
     {
       const double        start = omp_get_wtime();
@@ -515,6 +520,7 @@ namespace tsunamix::sph
         xs.push_back(q[0]);
       const auto          gathered = gather_near(xs, true, true);
       const double        supp     = system.kernel().support;
+      const double        g        = prm.sph.gravity;
       std::vector<double> out(points.size(), 0.0);
       for (std::size_t k = 0; k < points.size(); ++k)
         {
@@ -527,8 +533,9 @@ namespace tsunamix::sph
           double sp = 0, sw = 0;
           for (std::size_t m = b; m < e; ++m)
             {
-              const double w = weight(point, gathered[m]);
-              sp += w * gathered[m].p;
+              const Near  &q = gathered[m];
+              const double w = weight(point, q);
+              sp += w * (q.p + q.rho * g * (q.x[dim - 1] - point[dim - 1]));
               sw += w;
             }
           out[k] = sw >= 0.1 ? sp / sw : 0.0;

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Structures in a tank at rest (2D): the load on a submerged 0.1 m square
+# equals the hydrostatic pressure integrated over its faces,
+#   Fz = rho g (z_top - z_bottom) b = rho g A (the buoyancy), Fx = 0,
+# within 2 % (time mean over t in [0.5, 1] s, after the start-up waves);
+# the same square rotated by 30 degrees gives the same load (Archimedes:
+# within 3 % of rho g A for the lattice's staircase of it, Fx ~ 0); the
+# pressure probes on the faces read rho g (h - z) within 2 %.
+set -u
+source "$(dirname "$0")/../tools/cli_common.sh"
+export OMP_NUM_THREADS=2
+cp "$src/tests/cli/structure_tank.prm" tank.prm
+mesh="$src/meshes"
+"$exe" run tank.prm -o straight -s "Structures/Files=$mesh/square_0.1.xz" > straight.log 2>&1 \
+  || { cat straight.log; fail "straight block run exit $?"; }
+"$exe" run tank.prm -o rotated -s "Structures/Files=$mesh/square_0.1_rotated30.xz" \
+  -s "Structures/Offsets=-0.05 0.1" -s "Structures/Pressure probes=" > rotated.log 2>&1 \
+  || { cat rotated.log; fail "rotated block run exit $?"; }
+/usr/bin/python3 - <<'PY' || fail "hydrostatic loads"
+import csv, json
+rho, g, h = 1000.0, 9.81, 0.3
+def mean_after(path, t0, cols):
+    rows = [r for r in csv.DictReader(open(path)) if float(r["t"]) >= t0]
+    return [sum(float(r[c]) for r in rows) / len(rows) for c in cols]
+# straight: faces at x = +-0.05, z = 0.1 and 0.2
+Fz_exact = rho * g * ((h - 0.1) - (h - 0.2)) * 0.1   # bottom pushes up, top pushes down
+Fx, Fz = mean_after("straight/forces.csv", 0.5, ["block.Fx", "block.Fz"])
+ez = (Fz - Fz_exact) / Fz_exact
+print("straight: Fx = %.4f N/m, Fz = %.4f N/m, exact Fz = %.4f N/m: error %.2f %%, |Fx|/Fz %.2f %%"
+      % (Fx, Fz, Fz_exact, 100 * ez, 100 * abs(Fx) / Fz_exact))
+assert abs(ez) < 0.02, ez
+assert abs(Fx) < 0.02 * Fz_exact, Fx
+Fx_r, Fz_r = mean_after("rotated/forces.csv", 0.5, ["block.Fx", "block.Fz"])
+er = (Fz_r - Fz_exact) / Fz_exact
+print("rotated 30 deg: Fx = %.4f N/m, Fz = %.4f N/m: error %.2f %% against rho g A, %.2f %% against the straight block"
+      % (Fx_r, Fz_r, 100 * er, 100 * (Fz_r - Fz) / Fz))
+assert abs(er) < 0.03, er
+assert abs(Fx_r) < 0.03 * Fz_exact, Fx_r
+# probes on the faces
+want = {"top": rho * g * (h - 0.2), "bottom": rho * g * (h - 0.1),
+        "left": rho * g * (h - 0.15), "right": rho * g * (h - 0.15)}
+got = dict(zip(want, mean_after("straight/pressures.csv", 0.5, list(want))))
+for k in want:
+    e = (got[k] - want[k]) / want[k]
+    print("probe %-6s p = %8.2f Pa, rho g (h - z) = %8.2f Pa: %+.2f %%" % (k, got[k], want[k], 100 * e))
+    assert abs(e) < 0.02, (k, e)
+s = json.load(open("straight/summary.json"))["structures"]["block"]
+for k in ["peak_Fx", "t_peak_Fx", "peak_Fz", "t_peak_Fz", "peak_Fz_filtered", "t_peak_Fz_filtered"]:
+    assert k in s, k
+assert s["filter_window"] == 0.05
+print("summary.json structures.block:", {k: round(v, 4) if isinstance(v, float) else v for k, v in s.items()})
+PY
+head -1 straight/forces.csv | grep -qx "t,block.Fx,block.Fz" || fail "forces.csv header"
+head -1 straight/pressures.csv | grep -qx "t,top,bottom,left,right" || fail "pressures.csv header"
+echo "$fails failures"
+[ $fails -eq 0 ]
