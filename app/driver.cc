@@ -576,10 +576,12 @@ namespace tsunamix
         const auto        q  = solver.discharges(G.positions);
         const double      xf = solver.front_position();
         const MassBalance mb = solver.mass_balance();
-        const auto        loads = forces_csv.is_open() ? solver.structure_loads() :
-                                                         std::vector<std::array<double, 6>>{};
-        const auto        pressures = pressures_csv.is_open() ? solver.pressures(probe_points) :
-                                                                std::vector<double>{};
+        // collective on every rank (the files are open on rank 0 only)
+        const auto &S     = prm.structures;
+        const auto  loads = !S.names.empty() ? solver.structure_loads() :
+                                               std::vector<std::array<double, 6>>{};
+        const auto  pressures = !S.probe_names.empty() ? solver.pressures(probe_points) :
+                                                         std::vector<double>{};
         if (root)
           {
             if (forces_csv.is_open())

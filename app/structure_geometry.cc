@@ -129,6 +129,25 @@ namespace tsunamix
               p[0] += S.offsets[k][0];
               p[1] += S.offsets[k][1];
             }
+        {
+          // all vertices on one line first: CGAL calls such a polygon non-simple
+          std::size_t far = 0;
+          double      d2  = 0;
+          for (std::size_t m = 0; m < v.size(); ++m)
+            {
+              const double e = (v[m][0] - v[0][0]) * (v[m][0] - v[0][0]) +
+                               (v[m][1] - v[0][1]) * (v[m][1] - v[0][1]);
+              if (e > d2)
+                d2 = e, far = m;
+            }
+          bool line = true;
+          for (const auto &p : v)
+            line = line && std::abs((p[0] - v[0][0]) * (v[far][1] - v[0][1]) -
+                                    (p[1] - v[0][1]) * (v[far][0] - v[0][0])) <= 1e-12 * d2;
+          if (v.size() < 3 || line)
+            throw InputError(w + "the polygon is degenerate (zero area: fewer than 3 vertices "
+                                 "or all on one line)");
+        }
         if (const auto fault = coupling::polygon_fault(v); !fault.empty())
           throw InputError(w + fault);
         Placed P;

@@ -12,10 +12,10 @@ export OMP_NUM_THREADS=2
 cp "$src/tests/cli/structure_tank.prm" tank.prm
 mesh="$src/meshes"
 "$exe" run tank.prm -o straight -s "Structures/Files=$mesh/square_0.1.xz" > straight.log 2>&1 \
-  || { cat straight.log; fail "straight block run exit $?"; }
+  || { rc=$?; cat straight.log; fail "straight block run exit $rc"; }
 "$exe" run tank.prm -o rotated -s "Structures/Files=$mesh/square_0.1_rotated30.xz" \
   -s "Structures/Offsets=-0.05 0.1" -s "Structures/Pressure probes=" > rotated.log 2>&1 \
-  || { cat rotated.log; fail "rotated block run exit $?"; }
+  || { rc=$?; cat rotated.log; fail "rotated block run exit $rc"; }
 /usr/bin/python3 - <<'PY' || fail "hydrostatic loads"
 import csv, json
 rho, g, h = 1000.0, 9.81, 0.3

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Structure loads on 1 and 3 MPI ranks (3 oversubscribed on 2 cores): a block
+# on the bed of the tiny dam break, hit by the surge. forces.csv and
+# pressures.csv are bitwise the same (ExactSum of the per-particle forces),
+# with the no-slip and the log-law wall condition; the block takes a
+# downstream push once the surge arrives; stop + resume gives the same files.
+set -u
+source "$(dirname "$0")/../tools/cli_common.sh"
+export OMP_NUM_THREADS=1
+mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
+cp "$src/tests/cli/tiny_sph.prm" tiny.prm
+block=( -s "Structures/Files=$src/meshes/square_0.1.xz" -s "Structures/Names=block"
+        -s "Structures/Offsets=0.5 0" -s "Structures/Pressure probes=front: 0.5 0.02; top: 0.55 0.1" )
+for wc in no-slip log-law; do
+  for np in 1 3; do
+    mpi $np run tiny.prm -o ${wc}_$np "${block[@]}" -s "SPH/Wall condition=$wc" > ${wc}_$np.log 2>&1 \
+      || { rc=$?; cat ${wc}_$np.log; fail "$wc np $np exit $rc"; }
+  done
+  for f in forces.csv pressures.csv gauges.csv; do
+    cmp -s ${wc}_1/$f ${wc}_3/$f || fail "$wc: $f differs between 1 and 3 ranks"
+  done
+  /usr/bin/python3 - ${wc}_1 <<'PY' || fail "$wc: loads"
+import csv, json, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(d + "/forces.csv")))
+assert len(rows) > 50, len(rows)
+fx = [float(r["block.Fx"]) for r in rows]
+t = [float(r["t"]) for r in rows]
+assert all(abs(f) < 1e-9 for f, tt in zip(fx, t) if tt < 0.1), "load before the surge arrives"
+peak = max(fx)
+assert peak > 1.0, "no downstream push on the block: max Fx = %g N/m" % peak
+p = [float(r["front"]) for r in csv.DictReader(open(d + "/pressures.csv"))]
+assert max(p) > 100, max(p)
+s = json.load(open(d + "/summary.json"))["structures"]["block"]
+assert s["peak_Fx"] == peak, (s["peak_Fx"], peak)
+assert abs(s["peak_Fx_filtered"]) <= abs(s["peak_Fx"]) + 1e-12
+print("%s: peak Fx %.2f N/m at t = %.2f s (filtered %.2f at %.2f), front probe max %.0f Pa"
+      % (d, peak, s["t_peak_Fx"], s["peak_Fx_filtered"], s["t_peak_Fx_filtered"], max(p)))
+PY
+done
+mpi 3 run tiny.prm -o stopped "${block[@]}" --stop-after 200 > stopped.log 2>&1; rc=$?
+[ $rc -eq 130 ] || fail "stop exit $rc (want 130)"
+mpi 1 run --resume stopped/checkpoint > resumed.log 2>&1 || fail "resume exit $?"
+for f in forces.csv pressures.csv; do cmp -s no-slip_1/$f stopped/$f || fail "resumed $f differs"; done
+cmp -s <(/usr/bin/python3 -c "import json;print(json.load(open('no-slip_1/summary.json'))['structures'])") \
+       <(/usr/bin/python3 -c "import json;print(json.load(open('stopped/summary.json'))['structures'])") \
+  || fail "resumed summary structures differ"
+echo "$fails failures"
+[ $fails -eq 0 ]
