@@ -1,7 +1,20 @@
 #include "app/structure_geometry.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/intersection.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/squared_distance_2.h>
 
 #include <algorithm>
@@ -85,6 +98,55 @@ namespace tsunamix
       double  xmin, xmax, zmin, zmax;
     };
 
+    using Point3 = Kernel::Point_3;
+    using Mesh   = CGAL::Surface_mesh<Point3>;
+    namespace PMP = CGAL::Polygon_mesh_processing;
+
+    /// A closed triangulated surface (OFF, STL, OBJ), oriented outward.
+    Mesh read_mesh_3d(const std::string &file, const std::string &w)
+    {
+      if (!std::filesystem::exists(file))
+        throw InputError(w + "file not found");
+      if (!std::filesystem::is_regular_file(file))
+        throw InputError(w + "not a regular file");
+      std::string ext = std::filesystem::path(file).extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+      if (ext != ".off" && ext != ".stl" && ext != ".obj")
+        throw InputError(w + "unknown format '" + ext + "': 3D structures are closed surfaces "
+                         "in OFF, STL or OBJ files");
+      if (!std::ifstream(file))
+        throw InputError(w + "cannot be read");
+      Mesh m;
+      bool ok = false;
+      try
+        {
+          ok = CGAL::IO::read_polygon_mesh(file, m);
+        }
+      catch (const std::exception &)
+        {
+          ok = false;
+        }
+      if (!ok || m.is_empty() || m.number_of_faces() == 0)
+        throw InputError(w + "cannot be read as a surface mesh (malformed " + ext +
+                         " file, or faces that do not form a polygon mesh)");
+      if (!CGAL::is_triangle_mesh(m))
+        PMP::triangulate_faces(m);
+      if (!CGAL::is_closed(m))
+        throw InputError(w + "the surface is open (it has border edges): a closed surface is "
+                             "needed");
+      {
+        // zero volume first: a flat surface also folds onto itself
+        const auto   bb    = PMP::bbox(m);
+        const double diag3 = std::pow(std::hypot(bb.xmax() - bb.xmin(), bb.ymax() - bb.ymin(),
+                                                 bb.zmax() - bb.zmin()), 3);
+        if (!(std::abs(PMP::volume(m)) > 1e-12 * diag3))
+          throw InputError(w + "the surface is degenerate (zero volume)");
+      }
+      if (PMP::does_self_intersect(m))
+        throw InputError(w + "the surface intersects itself");
+      return m;
+    }
+
     /// Do the closed regions of two simple polygons meet (overlap or touch)?
     bool regions_meet(const Polygon &a, const Polygon &b)
     {
@@ -98,15 +160,133 @@ namespace tsunamix
     }
   } // namespace
 
+  namespace
+  {
+    sph::StructureSites make_structure_sites_3d(const RunParameters &prm)
+    {
+      const auto         &S  = prm.structures;
+      const auto         &db = prm.dam_break;
+      const auto         &sph = prm.sph;
+      const double        dx = sph.particle_spacing;
+      const double        L = db.reservoir_length, Lc = db.channel_length, Wc = db.channel_width;
+      const double        l  = sph.smoothing_length_ratio * dx;
+      const int           nl = sph.wall_layers > 0 ? sph.wall_layers :
+                                                     static_cast<int>(std::ceil(2.0 * l / dx));
+      const double        thick = nl * dx, tol = 1e-9 * dx;
+      const bool          closed_end = db.channel_end == "wall";
+      const long          nW = std::max(1L, std::lround(Wc / dx));
+      sph::StructureSites out;
+      std::vector<Mesh>   meshes;
+      for (std::size_t k = 0; k < S.files.size(); ++k)
+        {
+          const std::string w = where(S, k);
+          Mesh              m = read_mesh_3d(S.files[k], w);
+          if (!S.offsets.empty())
+            for (auto v : m.vertices())
+              m.point(v) = Point3(m.point(v).x() + S.offsets[k][0],
+                                  m.point(v).y() + S.offsets[k][1],
+                                  m.point(v).z() + S.offsets[k][2]);
+          const auto bb = PMP::bbox(m);
+          if (!PMP::is_outward_oriented(m))
+            PMP::reverse_face_orientations(m);
+          const std::string box = "[" + str(bb.xmin()) + ", " + str(bb.xmax()) + "] x [" +
+                                  str(bb.ymin()) + ", " + str(bb.ymax()) + "] x [" +
+                                  str(bb.zmin()) + ", " + str(bb.zmax()) + "] m";
+          const std::string domain = "the domain [" + str(-L) + ", " + str(Lc) + "] x [0, " +
+                                     str(Wc) + "] m, z >= 0 (the bed)";
+          if (bb.xmax() <= -L + tol || bb.xmin() >= Lc - tol || bb.zmax() <= tol ||
+              bb.ymax() <= tol || bb.ymin() >= Wc - tol)
+            throw InputError(w + "the structure " + box + " lies outside " + domain);
+          if (bb.zmin() < -tol)
+            throw InputError(w + "the structure " + box + " overlaps the channel walls: it "
+                             "reaches below the bed z = 0 (a structure may stand on the bed)");
+          if (bb.ymin() < -tol || bb.ymax() > Wc + tol)
+            throw InputError(w + "the structure " + box + " overlaps the channel walls: it "
+                             "reaches through a side wall (y = 0 or y = Channel width = " +
+                             str(Wc) + " m)");
+          if (bb.xmin() < -L - tol)
+            throw InputError(w + "the structure " + box + " overlaps the channel walls: it "
+                             "reaches through the reservoir's back wall x = " + str(-L) + " m");
+          if (bb.xmax() > Lc + tol)
+            throw InputError(w + "the structure " + box +
+                             (closed_end ? " overlaps the channel walls: it reaches through "
+                                           "the channel's end wall x = " :
+                                           " reaches beyond the channel's open end x = ") +
+                             str(Lc) + " m (outside " + domain + ")");
+          for (std::size_t o = 0; o < meshes.size(); ++o)
+            if (PMP::do_intersect(meshes[o], m,
+                                  CGAL::parameters::do_overlap_test_of_bounded_sides(true),
+                                  CGAL::parameters::do_overlap_test_of_bounded_sides(true)))
+              throw InputError(w + "overlaps (or touches) structure '" + S.names[o] +
+                               "' (file '" + S.files[o] + "'); structures must be apart");
+          meshes.push_back(m);
+
+          // the lattice sites inside, their distance and nearest face
+          using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+          using Tree      = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+          Tree tree(faces(m).first, faces(m).second, m);
+          tree.accelerate_distance_queries();
+          CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(m);
+          const long i0 = static_cast<long>(std::floor((bb.xmin() + L) / dx - 0.5)) - 1;
+          const long i1 = static_cast<long>(std::ceil((bb.xmax() + L) / dx - 0.5)) + 1;
+          const long j0 = std::max(0L, static_cast<long>(std::floor(bb.ymin() / dx - 0.5)) - 1);
+          const long j1 = std::min(nW - 1, static_cast<long>(std::ceil(bb.ymax() / dx - 0.5)) + 1);
+          const long k0 = std::max(0L, static_cast<long>(std::floor(bb.zmin() / dx - 0.5)) - 1);
+          const long k1 = static_cast<long>(std::ceil(bb.zmax() / dx - 0.5)) + 1;
+          std::size_t n_inside = 0;
+          for (long i = i0; i <= i1; ++i)
+            for (long j = j0; j <= j1; ++j)
+              for (long kk = k0; kk <= k1; ++kk)
+                {
+                  const Point3 p(-L + (i + 0.5) * dx, (j + 0.5) * dx, (kk + 0.5) * dx);
+                  if (side(p) == CGAL::ON_UNBOUNDED_SIDE)
+                    continue;
+                  ++n_inside;
+                  const auto   cp = tree.closest_point_and_primitive(p);
+                  const double d  = std::sqrt(CGAL::squared_distance(p, cp.first));
+                  sph::StructureSites::Site s;
+                  s.index = {i, j, kk};
+                  s.body  = static_cast<std::int16_t>(k + 1);
+                  s.wall  = d < thick;
+                  if (d < dx)
+                    {
+                      // the nearest face's outward normal, unless the nearest point is
+                      // on an edge or corner between faces of different direction
+                      const auto nf = PMP::compute_face_normal(cp.second, m);
+                      bool       corner = false;
+                      if (d > 1e-9 * dx)
+                        {
+                          const double c = ((cp.first.x() - p.x()) * nf.x() +
+                                            (cp.first.y() - p.y()) * nf.y() +
+                                            (cp.first.z() - p.z()) * nf.z()) / d;
+                          corner = c < 1 - 1e-6;
+                        }
+                      if (!corner)
+                        s.normal = {nf.x(), nf.y(), nf.z()};
+                    }
+                  out.sites.push_back(s);
+                }
+          if (n_inside == 0)
+            throw InputError(w + "the surface is degenerate: no lattice site (spacing " +
+                             str(dx) + " m) lies inside it");
+          out.names.push_back(S.names[k]);
+          out.reference.push_back({0.5 * (bb.xmin() + bb.xmax()), 0.5 * (bb.ymin() + bb.ymax()),
+                                   bb.zmin()});
+        }
+      std::sort(out.sites.begin(), out.sites.end(),
+                [](const auto &a, const auto &b) { return a.index < b.index; });
+      return out;
+    }
+  } // namespace
+
   sph::StructureSites make_structure_sites(const RunParameters &prm)
   {
     const auto         &S = prm.structures;
     sph::StructureSites out;
     if (S.files.empty())
       return out;
-    if (prm.dimension != 2)
-      throw InputError("Structures/Files: structures in 3D (closed surfaces, OFF/STL/OBJ) are "
-                       "not implemented yet; this build supports 2D polygons (Dimension = 2)");
+    if (prm.dimension == 3)
+      return make_structure_sites_3d(prm);
     const auto  &db   = prm.dam_break;
     const auto  &sph  = prm.sph;
     const double dx   = sph.particle_spacing;

@@ -45,7 +45,33 @@ expect2 offsets_form  "Structures/Offsets"                 -s "$(S Files)=$w/box
 expect2 offsets_text  "Structures/Offsets"                 -s "$(S Files)=$w/box.xz" -s "$(S Offsets)=0.5 x"
 expect2 probe_form    "Structures/Pressure probes"         -s "$(S Pressure probes)=p1 0.5 0.1"
 expect2 probe_coords  "Structures/Pressure probes"         -s "$(S Pressure probes)=p1: 0.5"
-expect2 three_d       "not implemented"                    -s "$(S Files)=$w/box.xz" -s Dimension=3 -s "Dam break/Channel width=0.1" -s "SPH/Particle spacing=0.02"
+# 3D: closed surfaces (OFF, STL, OBJ)
+d3=( -s Dimension=3 -s "Dam break/Channel width=0.2" -s "SPH/Particle spacing=0.02" )
+cube() { # file, size: a closed cube at the origin (OFF)
+  printf 'OFF\n8 6 0\n0 0 0\n%s 0 0\n%s %s 0\n0 %s 0\n0 0 %s\n%s 0 %s\n%s %s %s\n0 %s %s\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n' \
+    $2 $2 $2 $2 $2 $2 $2 $2 $2 $2 $2 $2 > $1; }
+cube cube.off 0.1
+head -n 8 cube.off > topless.off; printf 'OFF\n8 5 0\n' > open.off; tail -n +3 cube.off | head -n 13 >> open.off
+# two cubes that cross each other, in one closed file
+{ printf 'OFF\n16 12 0\n'; sed -n 3,10p cube.off; sed -n 3,10p cube.off | awk '{print $1+0.05, $2+0.05, $3+0.05}'
+  sed -n 11,16p cube.off; sed -n 11,16p cube.off | awk '{print $1, $2+8, $3+8, $4+8, $5+8}'; } > crossing.off
+# a flat tetrahedron: closed, zero volume
+printf 'OFF\n4 4 0\n0 0 0\n0.1 0 0\n0 0.1 0\n0.1 0.1 0\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n' > flat.off
+printf 'solid x\nendsolid x\n' > empty.stl
+printf 'not an off file\n' > garbage.off
+cp cube.off cube.xyz
+expect2 d3_open       "open.off.*open"                     "${d3[@]}" -s "$(S Files)=$w/open.off" -s "$(S Offsets)=0.2 0.05 0"
+expect2 d3_self_intersecting "crossing.off.*intersects itself" "${d3[@]}" -s "$(S Files)=$w/crossing.off" -s "$(S Offsets)=0.2 0.02 0"
+expect2 d3_zero_volume "flat.off.*zero volume"             "${d3[@]}" -s "$(S Files)=$w/flat.off" -s "$(S Offsets)=0.2 0.05 0"
+expect2 d3_garbage    "garbage.off.*cannot be read"        "${d3[@]}" -s "$(S Files)=$w/garbage.off"
+expect2 d3_empty_stl  "empty.stl.*cannot be read"          "${d3[@]}" -s "$(S Files)=$w/empty.stl"
+expect2 d3_format     "cube.xyz.*unknown format"           "${d3[@]}" -s "$(S Files)=$w/cube.xyz"
+expect2 d3_missing    "nothere.off.*file not found"        "${d3[@]}" -s "$(S Files)=nothere.off"
+expect2 d3_side_wall  "cube.off.*side wall"                "${d3[@]}" -s "$(S Files)=$w/cube.off" -s "$(S Offsets)=0.2 0.15 0"
+expect2 d3_below_bed  "cube.off.*below the bed"            "${d3[@]}" -s "$(S Files)=$w/cube.off" -s "$(S Offsets)=0.2 0.05 -0.02"
+expect2 d3_outside    "cube.off.*outside the domain"       "${d3[@]}" -s "$(S Files)=$w/cube.off" -s "$(S Offsets)=3 0.05 0"
+expect2 d3_overlap    "'b'.*overlaps.*'a'"                 "${d3[@]}" -s "$(S Files)=$w/cube.off,$w/cube.off" -s "$(S Names)=a,b" -s "$(S Offsets)=0.2 0.05 0; 0.25 0.08 0.02"
+expect2 d3_offset_2d  "Structures/Offsets"                 "${d3[@]}" -s "$(S Files)=$w/cube.off" -s "$(S Offsets)=0.2 0"
 expect2 swe_mode      "Mode = sph only"                    -s "$(S Files)=$w/box.xz" -s Mode=swe -s Dimension=1
 echo "$fails failures"
 [ $fails -eq 0 ]
