@@ -10,7 +10,8 @@ export OMP_NUM_THREADS=1
 mpi() { local np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$exe" "$@"; }
 cp "$src/tests/cli/tiny_sph.prm" tiny.prm
 block=( -s "Structures/Files=$src/meshes/square_0.1.xz" -s "Structures/Names=block"
-        -s "Structures/Offsets=0.5 0" -s "Structures/Pressure probes=front: 0.5 0.02; top: 0.55 0.1" )
+        -s "Structures/Offsets=0.5 0" -s "Structures/Pressure probes=front: 0.5 0.02; top: 0.55 0.1"
+        -s "Output/Field interval=0" -s "Gauges/Velocity profile interval=0" )
 for wc in no-slip log-law; do
   for np in 1 3; do
     mpi $np run tiny.prm -o ${wc}_$np "${block[@]}" -s "SPH/Wall condition=$wc" > ${wc}_$np.log 2>&1 \

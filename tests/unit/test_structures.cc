@@ -1,0 +1,108 @@
+// Structures: lattice sites from the geometry (app/structure_geometry.cc) and
+// their particles in the dam-break geometry (sph/dam_break_geometry.cc).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "app/structure_geometry.h"
+#include "common/errors.h"
+#include "common/run_parameters.h"
+#include "sph/dam_break_geometry.h"
+
+using namespace tsunamix;
+
+namespace
+{
+  /// A tank -0.3 <= x <= 0.3, water 0.3 m deep, dx = 0.01 m, with one square
+  /// of side @p side (m) whose lower left corner is at (x0, z0).
+  RunParameters tank_with_square(const double side, const double x0, const double z0)
+  {
+    RunParameters p;
+    p.dam_break.reservoir_length  = 0.3;
+    p.dam_break.channel_length    = 0.3;
+    p.dam_break.impoundment_depth = 0.3;
+    p.dam_break.still_water_depth = 0.3;
+    p.dam_break.channel_end       = "wall";
+    p.dam_break.open_end          = false;
+    p.sph.particle_spacing        = 0.01;
+    const auto file = std::filesystem::temp_directory_path() / "tsunamix_square.xz";
+    std::ofstream(file) << "0 0\n" << side << " 0\n" << side << " " << side << "\n0 " << side
+                        << "\n0 0\n";
+    p.structures.files   = {file.string()};
+    p.structures.names   = {"sq"};
+    p.structures.offsets = {{x0, z0}};
+    return p;
+  }
+} // namespace
+
+TEST(Structures, SquareSitesWallLayersAndNormals)
+{
+  // 0.2 m square = 20 x 20 sites; 5 wall layers (ceil(2 x 2.1)): the inner
+  // 10 x 10 stay empty; the surface layer has 4 x 18 edge sites with an
+  // axis normal pointing out and 4 corner sites with none
+  const auto S = make_structure_sites(tank_with_square(0.2, -0.1, 0.05));
+  ASSERT_EQ(S.n_structures(), 1u);
+  EXPECT_EQ(S.sites.size(), 400u);
+  std::size_t n_wall = 0, n_normal = 0, n_corner = 0;
+  for (const auto &s : S.sites)
+    {
+      n_wall += s.wall;
+      const double n2 = s.normal[0] * s.normal[0] + s.normal[2] * s.normal[2];
+      const long   i = s.index[0] - 20, k = s.index[2] - 5; // from the square's corner
+      const bool   edge_i = i == 0 || i == 19, edge_k = k == 0 || k == 19;
+      if (n2 > 0)
+        {
+          ++n_normal;
+          EXPECT_NEAR(n2, 1.0, 1e-12);
+          if (i == 0)
+            EXPECT_EQ(s.normal[0], -1.0);
+          if (k == 19)
+            EXPECT_EQ(s.normal[2], 1.0);
+          EXPECT_TRUE(edge_i != edge_k);
+        }
+      else if (edge_i && edge_k)
+        ++n_corner;
+    }
+  EXPECT_EQ(n_wall, 300u);
+  EXPECT_EQ(n_normal, 72u);
+  EXPECT_EQ(n_corner, 4u);
+  EXPECT_DOUBLE_EQ(S.reference[0][0], 0.0);
+  EXPECT_DOUBLE_EQ(S.reference[0][2], 0.05);
+}
+
+TEST(Structures, GeometryHasStructureWallsAndNoFluidInside)
+{
+  const auto p = tank_with_square(0.2, -0.1, 0.05);
+  const auto S = make_structure_sites(p);
+  const sph::TaitEOS eos(1000, 20, 7);
+  const auto plain = sph::make_dam_break_geometry<2>(p.dam_break, p.sph, eos);
+  const auto G     = sph::make_dam_break_geometry<2>(p.dam_break, p.sph, eos, {}, S);
+  EXPECT_EQ(G.particles.count(sph::fluid), plain.particles.count(sph::fluid) - 400);
+  EXPECT_EQ(G.particles.count(sph::wall), plain.particles.count(sph::wall) + 300);
+  std::size_t n_body = 0;
+  for (std::size_t i = 0; i < G.particles.size(); ++i)
+    {
+      const double x = G.particles.x[0][i], z = G.particles.x[1][i];
+      const bool   inside = x > -0.1 && x < 0.1 && z > 0.05 && z < 0.25;
+      if (G.particles.kind[i] == sph::fluid)
+        EXPECT_FALSE(inside) << x << " " << z;
+      if (G.particles.body[i] == 1)
+        {
+          ++n_body;
+          EXPECT_TRUE(inside);
+          EXPECT_EQ(G.particles.kind[i], sph::wall);
+        }
+    }
+  EXPECT_EQ(n_body, 300u);
+}
+
+TEST(Structures, BadPlacementIsInputError)
+{
+  EXPECT_THROW(make_structure_sites(tank_with_square(0.1, -0.05, -0.01)), InputError); // bed
+  EXPECT_THROW(make_structure_sites(tank_with_square(0.1, 0.25, 0.1)), InputError);  // end wall
+  EXPECT_THROW(make_structure_sites(tank_with_square(0.1, 1.0, 0.1)), InputError);   // outside
+  EXPECT_NO_THROW(make_structure_sites(tank_with_square(0.1, -0.05, 0.0)));          // on the bed
+}
