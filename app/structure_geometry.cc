@@ -250,16 +250,26 @@ namespace tsunamix
                   s.wall  = d < thick;
                   if (d < dx)
                     {
-                      // the nearest face's outward normal, unless the nearest point is
-                      // on an edge or corner between faces of different direction
+                      // the nearest face's outward normal, unless another face of a
+                      // different direction is as near (an edge or a corner of the solid)
                       const auto nf = PMP::compute_face_normal(cp.second, m);
                       bool       corner = false;
-                      if (d > 1e-9 * dx)
+                      const double   e = d + 1e-6 * dx;
+                      const CGAL::Bbox_3 around(p.x() - e, p.y() - e, p.z() - e, p.x() + e,
+                                                p.y() + e, p.z() + e);
+                      std::vector<Tree::Primitive_id> near;
+                      tree.all_intersected_primitives(around, std::back_inserter(near));
+                      for (const auto f : near)
                         {
-                          const double c = ((cp.first.x() - p.x()) * nf.x() +
-                                            (cp.first.y() - p.y()) * nf.y() +
-                                            (cp.first.z() - p.z()) * nf.z()) / d;
-                          corner = c < 1 - 1e-6;
+                          if (f == cp.second)
+                            continue;
+                          const auto h = halfedge(f, m);
+                          const Kernel::Triangle_3 t(m.point(source(h, m)), m.point(target(h, m)),
+                                                     m.point(target(next(h, m), m)));
+                          if (std::sqrt(CGAL::squared_distance(p, t)) > e)
+                            continue;
+                          const auto n2 = PMP::compute_face_normal(f, m);
+                          corner |= n2.x() * nf.x() + n2.y() * nf.y() + n2.z() * nf.z() < 1 - 1e-9;
                         }
                       if (!corner)
                         s.normal = {nf.x(), nf.y(), nf.z()};

@@ -106,3 +106,73 @@ TEST(Structures, BadPlacementIsInputError)
   EXPECT_THROW(make_structure_sites(tank_with_square(0.1, 1.0, 0.1)), InputError);   // outside
   EXPECT_NO_THROW(make_structure_sites(tank_with_square(0.1, -0.05, 0.0)));          // on the bed
 }
+
+TEST(Structures, CubeInOffObjStlGivesTheSameSites)
+{
+  // a 0.1 m cube at dx = 0.02 m: 5 x 5 x 5 sites, all wall (5 layers)
+  RunParameters p;
+  p.dimension                   = 3;
+  p.dam_break.reservoir_length  = 0.15;
+  p.dam_break.channel_length    = 0.15;
+  p.dam_break.channel_width     = 0.3;
+  p.dam_break.impoundment_depth = 0.24;
+  p.sph.particle_spacing        = 0.02;
+  p.structures.names   = {"cube"};
+  p.structures.offsets = {{-0.05, 0.1, 0.06}};
+  const auto dir = std::filesystem::temp_directory_path();
+  const double v[8][3] = {{0, 0, 0}, {.1, 0, 0}, {.1, .1, 0}, {0, .1, 0},
+                          {0, 0, .1}, {.1, 0, .1}, {.1, .1, .1}, {0, .1, .1}};
+  const int quads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                           {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  {
+    std::ofstream off(dir / "tsunamix_cube.off"), obj(dir / "tsunamix_cube.obj"),
+      stl(dir / "tsunamix_cube.stl");
+    off << "OFF\n8 6 0\n";
+    for (const auto &x : v)
+      {
+        off << x[0] << " " << x[1] << " " << x[2] << "\n";
+        obj << "v " << x[0] << " " << x[1] << " " << x[2] << "\n";
+      }
+    stl << "solid cube\n";
+    for (const auto &q : quads)
+      {
+        off << "4 " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
+        obj << "f " << q[0] + 1 << " " << q[1] + 1 << " " << q[2] + 1 << " " << q[3] + 1 << "\n";
+        for (const auto &t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}})
+          {
+            stl << "facet normal 0 0 0\nouter loop\n";
+            for (const int k : t)
+              stl << "vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
+            stl << "endloop\nendfacet\n";
+          }
+      }
+    stl << "endsolid cube\n";
+  }
+  std::vector<std::vector<std::array<long, 3>>> sets;
+  for (const char *ext : {".off", ".obj", ".stl"})
+    {
+      p.structures.files = {(dir / (std::string("tsunamix_cube") + ext)).string()};
+      const auto S       = make_structure_sites(p);
+      std::vector<std::array<long, 3>> idx;
+      std::size_t                      n_normal = 0;
+      for (const auto &s : S.sites)
+        {
+          EXPECT_TRUE(s.wall);
+          idx.push_back(s.index);
+          const double n2 = s.normal[0] * s.normal[0] + s.normal[1] * s.normal[1] +
+                            s.normal[2] * s.normal[2];
+          if (n2 > 0)
+            {
+              ++n_normal;
+              EXPECT_NEAR(n2, 1.0, 1e-9) << ext;
+            }
+        }
+      EXPECT_EQ(S.sites.size(), 125u) << ext;
+      // the face centres' 3 x 3 sites on each of the 6 faces; edges and corners none
+      EXPECT_EQ(n_normal, 54u) << ext;
+      EXPECT_DOUBLE_EQ(S.reference[0][2], 0.06);
+      sets.push_back(idx);
+    }
+  EXPECT_EQ(sets[0], sets[1]);
+  EXPECT_EQ(sets[0], sets[2]);
+}
