@@ -39,11 +39,12 @@ print("%s: peak Fx %.2f N/m at t = %.2f s (filtered %.2f at %.2f), front probe m
       % (d, peak, s["t_peak_Fx"], s["peak_Fx_filtered"], s["t_peak_Fx_filtered"], max(p)))
 PY
 done
-# 3D: a 4 cm cube on the bed (OFF), 1 and 3 ranks bitwise, with moments
+# 3D: a 4 cm cube on the bed (OFF), log-law walls, 1 and 3 ranks bitwise, with moments
 printf 'OFF\n8 6 0\n0 0 0\n0.04 0 0\n0.04 0.04 0\n0 0.04 0\n0 0 0.04\n0.04 0 0.04\n0.04 0.04 0.04\n0 0.04 0.04\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n' > cube.off
 d3=( -s Dimension=3 -s "End time=0.15" -s "Dam break/Channel width=0.1" -s "SPH/Particle spacing=0.02"
      -s "Output/Field interval=0" -s "Gauges/Velocity profile interval=0" -s "Structures/Files=$w/cube.off"
-     -s "Structures/Offsets=0.06 0.02 0" -s "Structures/Pressure probes=f: 0.06 0.04 0.02" )
+     -s "Structures/Offsets=0.06 0.02 0" -s "Structures/Pressure probes=f: 0.06 0.04 0.02"
+     -s "SPH/Wall condition=log-law" )
 for np in 1 3; do
   mpi $np run tiny.prm -o d3_$np "${d3[@]}" > d3_$np.log 2>&1 || { rc=$?; cat d3_$np.log; fail "3D np $np exit $rc"; }
 done
