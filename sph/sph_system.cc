@@ -235,6 +235,11 @@ namespace tsunamix::sph
       }
     refresh_periodic_images(true); // p, rho, v of the wall images (sph_periodic.cc)
     fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
+    if (!structure_reference.empty())
+      {
+        Timer t{times.wall};
+        structure_pass();
+      }
     if (periodic_x.on)
       // the probes' water criterion reads the images' fluid-neighbour counts
       for (std::size_t k = 0; k < image_source.size(); ++k)
