@@ -867,6 +867,10 @@ namespace tsunamix
           {
             check(p.mode == "sph", where, "Periodic channel/Enabled",
                   "= true needs Mode = sph (it is an SPH geometry)");
+            check(p.structures.files.empty() && p.structures.probe_names.empty(), where,
+                  "Periodic channel/Enabled",
+                  "= true excludes Structures/Files and Pressure probes (the periodic "
+                  "channel has no structures yet)");
             check(db.reservoir_end == "wall" && db.channel_end != "outflow", where,
                   "Periodic channel/Enabled",
                   "= true excludes the open boundaries (Dam break/Reservoir end = inflow, "

@@ -59,6 +59,8 @@ PY
 expect2 "2 MPI ranks" "periodic x needs 1 MPI rank" \
   mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" run "$flow" -o np2
 [ -e np2 ] && fail "the refused MPI run created its output directory"
+expect2 "structures in the periodic channel" "excludes Structures/Files" "$exe" run "$flow" -o pst \
+  -s "Structures/Files=$src/meshes/square_0.1.xz" -s "Structures/Offsets=0.2 0.02"
 expect2 "period too short" "Periodic channel/Length" "$exe" run "$flow" -o short \
   -s "Periodic channel/Length=0.05"
 expect2 "bed slope in coupled mode" "SPH/Bed slope" "$exe" run "$flow" -o cpl \
