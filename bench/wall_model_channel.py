@@ -12,6 +12,7 @@ spacings and for k_s = 0 and 1 mm. Measured over the second half of each run:
 * the spread of f across the spacings.
 
     python3 bench/wall_model_channel.py [--exe build/tsunamix] [--end 60] [--out out/wall_channel]
+        [--set "SPH/Smagorinsky filter width ratio=2.5"]
 
 Prints a table and writes wall_model_channel.json in the output folder.
 """
@@ -51,6 +52,8 @@ def main():
     ap.add_argument("--out", default=os.path.join(root, "out", "wall_channel"))
     ap.add_argument("--spacings", default="0.02,0.0133333333,0.01")
     ap.add_argument("--roughness", default="0,1e-3")
+    ap.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                    help="extra parameter override for every run (repeatable)")
     a = ap.parse_args()
     case = os.path.join(root, "cases", "periodic_channel", "uniform_flow.prm")
     rows = []
@@ -66,6 +69,8 @@ def main():
                        "-s", "SPH/Wall condition=log-law",
                        "-s", "SPH/Equivalent sand roughness=%g" % ks,
                        "-s", "SPH/Speed of sound=15", "-s", "Gauges/Velocity profile interval=1"]
+                for extra in a.set:
+                    cmd += ["-s", extra]
                 print(" ".join(cmd), flush=True)
                 subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
             s = json.load(open(os.path.join(d, "summary.json")))
