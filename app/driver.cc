@@ -579,6 +579,15 @@ namespace tsunamix
                                      std::vector<const char *>{"Fx", "Fz"})
                 h += "," + n + "." + c;
             open(forces_csv, "forces.csv", h);
+            // design checks: depth and discharge upstream of each structure
+            const auto boxes = solver.structure_boxes();
+            std::string hd   = "t";
+            for (std::size_t k = 0; k < S.names.size() && k < boxes.size(); ++k)
+              {
+                design_x.push_back(boxes[k][0] - S.design_station_distance);
+                hd += "," + S.names[k] + ".h," + S.names[k] + ".q";
+              }
+            open(design_csv, "design_stations.csv", hd);
           }
         if (!S.probe_names.empty())
           {
@@ -612,6 +621,9 @@ namespace tsunamix
                                                std::vector<std::array<double, 6>>{};
         const auto  pressures = !S.probe_names.empty() ? solver.pressures(probe_points) :
                                                          std::vector<double>{};
+        const auto  h_design = design_x.empty() ? std::vector<double>{} : solver.depths(design_x);
+        const auto  q_design =
+          design_x.empty() ? std::vector<double>{} : solver.discharges(design_x);
         if (root)
           {
             if (forces_csv.is_open())
@@ -626,6 +638,16 @@ namespace tsunamix
               }
             if (pressures_csv.is_open())
               row(pressures_csv, t, pressures);
+            if (design_csv.is_open())
+              {
+                std::vector<double> v;
+                for (std::size_t k = 0; k < h_design.size(); ++k)
+                  {
+                    v.push_back(h_design[k]);
+                    v.push_back(q_design[k]);
+                  }
+                row(design_csv, t, v);
+              }
             row(gauges_csv, t, h);
             row(discharge_csv, t, q);
             mass_csv.stream() << t << "," << mb.current << "," << mb.inflow << "," << mb.outflow
@@ -769,7 +791,8 @@ namespace tsunamix
       const double                        probe_dx;
       const std::uint64_t                 sustained_samples; ///< samples above for a sustained arrival
       CsvFile                             gauges_csv, front_csv, discharge_csv, mass_csv;
-      CsvFile                             forces_csv, pressures_csv;
+      CsvFile                             forces_csv, pressures_csv, design_csv;
+      std::vector<double>                 design_x; ///< the design stations, one per structure
       std::vector<std::array<double, 3>>  probe_points;
       std::vector<CsvFile>                velocity_csv;
       std::map<const CsvFile *, std::string> names;
@@ -862,6 +885,129 @@ namespace tsunamix
           throw NumericalFailure(s.str());
         }
       return false;
+    }
+
+    /// Columns of a CSV file with a header line: {name: values}.
+    std::map<std::string, std::vector<double>> read_columns(const fs::path &file)
+    {
+      std::map<std::string, std::vector<double>> out;
+      std::ifstream                               in(file);
+      std::string                                 line;
+      std::vector<std::string>                    columns;
+      if (!std::getline(in, line))
+        return out;
+      std::stringstream h(line);
+      for (std::string c; std::getline(h, c, ',');)
+        columns.push_back(c);
+      while (std::getline(in, line))
+        {
+          std::stringstream r(line);
+          std::string       c;
+          for (std::size_t k = 0; k < columns.size() && std::getline(r, c, ','); ++k)
+            out[columns[k]].push_back(std::stod(c));
+        }
+      return out;
+    }
+
+    /// Design checks of every structure (docs/theory.md, "Structures and
+    /// loads"): from the depth h and discharge q at its design station
+    /// (design_stations.csv), h_max and (h u^2)_max = (q^2 / h)_max over the
+    /// run, the design-code forces on the structure's width B across the
+    /// flow (3D: its y extent; 2D: per metre):
+    ///   hydrostatic  F_h = 1/2 rho g h_max^2 B          FEMA P-646 (2019) eq. 6-4
+    ///   hydrodynamic F_d = 1/2 rho C_d B (h u^2)_max     FEMA P-646 eq. 6-7, ASCE 7-22 6.10.2
+    ///   surge        F_s = 4.5 rho g h_max^2 B          FEMA P-646 eq. 6-10 (Dames & Moore 1980)
+    /// beside the simulated peak of Fx, its filtered peak and its
+    /// quasi-steady value: the mean of Fx over the second half of the time
+    /// after Fx first exceeds 5 % of its filtered peak.
+    json design_checks(const fs::path &out_dir, const RunParameters &prm,
+                       const std::vector<std::array<double, 6>> &boxes, json &peaks, Log &log)
+    {
+      const auto   D = read_columns(out_dir / "design_stations.csv");
+      const auto   F = read_columns(out_dir / "forces.csv");
+      const auto  &S = prm.structures;
+      const double rho = prm.sph.reference_density, g = prm.sph.gravity, Cd = S.drag_coefficient;
+      json         all = json::object();
+      for (std::size_t k = 0; k < S.names.size() && k < boxes.size(); ++k)
+        {
+          const std::string &n  = S.names[k];
+          const double       xs = boxes[k][0] - S.design_station_distance;
+          if (xs < -prm.dam_break.reservoir_length || xs > prm.dam_break.channel_length)
+            log.line("warning: the design station of " + n + " (x = " + std::to_string(xs) +
+                     " m) lies outside the domain: its depth reads 0; set "
+                     "Structures/Design station distance");
+          const auto         hi = D.find(n + ".h"), qi = D.find(n + ".q");
+          const auto         fi = F.find(n + ".Fx");
+          const auto         ti = F.find("t");
+          if (hi == D.end() || qi == D.end() || fi == F.end() || ti == F.end())
+            continue;
+          const double B = prm.dimension == 3 ? boxes[k][4] - boxes[k][1] : 1.0;
+          double       h_max = 0, hu2_max = 0;
+          for (std::size_t i = 0; i < hi->second.size(); ++i)
+            {
+              const double h = hi->second[i], q = qi->second[i];
+              h_max = std::max(h_max, h);
+              if (h > 1e-3)
+                hu2_max = std::max(hu2_max, q * q / h);
+            }
+          const auto  &fx = fi->second, &t = ti->second;
+          const double peak  = peaks[n].value("peak_Fx", 0.0);
+          const double fpeak = peaks[n].value("peak_Fx_filtered", peak);
+          std::size_t  i0    = fx.size();
+          for (std::size_t i = 0; i < fx.size(); ++i)
+            if (std::abs(fx[i]) > 0.05 * std::abs(fpeak))
+              {
+                i0 = i;
+                break;
+              }
+          double quasi = 0;
+          if (i0 < fx.size())
+            {
+              const double t_half = 0.5 * (t[i0] + t.back());
+              double       sum = 0;
+              std::size_t  m   = 0;
+              for (std::size_t i = i0; i < fx.size(); ++i)
+                if (t[i] >= t_half)
+                  {
+                    sum += fx[i];
+                    ++m;
+                  }
+              quasi = m ? sum / static_cast<double>(m) : 0.0;
+            }
+          const double Fh = 0.5 * rho * g * h_max * h_max * B;
+          const double Fd = 0.5 * rho * Cd * B * hu2_max;
+          const double Fs = 4.5 * rho * g * h_max * h_max * B;
+          const char  *unit = prm.dimension == 3 ? " N" : " N/m";
+          json         j = {{"station_x", boxes[k][0] - S.design_station_distance},
+                            {"h_max", h_max},
+                            {"hu2_max", hu2_max},
+                            {"width", B},
+                            {"rho", rho},
+                            {"drag_coefficient", Cd},
+                            {"hydrostatic_Fx", Fh},
+                            {"hydrodynamic_Fx", Fd},
+                            {"surge_Fx", Fs},
+                            {"simulated_peak_Fx", peak},
+                            {"simulated_peak_Fx_filtered", fpeak},
+                            {"simulated_quasi_steady_Fx", quasi},
+                            {"sources",
+                             {{"hydrostatic_Fx", "FEMA P-646 (2019) eq. 6-4: 1/2 rho g h_max^2 B"},
+                              {"hydrodynamic_Fx", "FEMA P-646 (2019) eq. 6-7, ASCE 7-22 sec. 6.10.2: "
+                                                  "1/2 rho C_d B (h u^2)_max"},
+                              {"surge_Fx", "FEMA P-646 (2019) eq. 6-10 (Dames & Moore 1980): "
+                                           "4.5 rho g h_max^2 B"}}}};
+          all[n] = j;
+          std::ostringstream l;
+          l << std::setprecision(4) << "design checks " << n << " (station x = "
+            << j["station_x"].get<double>() << " m: h_max " << h_max << " m, (h u^2)_max "
+            << hu2_max << " m^3/s^2, B " << B << " m): hydrostatic " << Fh << unit
+            << ", hydrodynamic (C_d " << Cd << ") " << Fd << unit << ", surge " << Fs << unit
+            << " | simulated Fx peak " << peak << unit << ", filtered " << fpeak << unit
+            << ", quasi-steady " << quasi << unit;
+          log.line(l.str());
+          peaks[n]["design_checks"] = j;
+        }
+      return all;
     }
 
     /// Peaks of every column of forces.csv (docs/theory.md, "Structures and
@@ -1071,10 +1217,11 @@ namespace tsunamix
       rec.write_profile(solver->time());
     rec.checkpoint();
 
-    const json structures = root && !prm.structures.names.empty() ?
-                              structure_peaks(out_dir / "forces.csv",
-                                              prm.structures.peak_filter_window) :
-                              json::object();
+    json structures = root && !prm.structures.names.empty() ?
+                        structure_peaks(out_dir / "forces.csv", prm.structures.peak_filter_window) :
+                        json::object();
+    if (root && !prm.structures.names.empty())
+      design_checks(out_dir, prm, solver->structure_boxes(), structures, log);
     const json summary =
       make_summary(*solver, prm, rec.state, n_ranks, setup_seconds, structures);
     if (root)
@@ -1109,7 +1256,7 @@ namespace tsunamix
     log.line(s.str());
     log.line("results:   " + fs::absolute(out_dir).string() +
              " (gauges.csv, discharge.csv, mass.csv, front.csv, profile.csv, summary.json" +
-             std::string(prm.structures.names.empty() ? "" : ", forces.csv") +
+             std::string(prm.structures.names.empty() ? "" : ", forces.csv, design_stations.csv") +
              (prm.structures.probe_names.empty() ? "" : ", pressures.csv") + ")");
     log.line("ParaView:  " + fs::absolute(rec.fields()).string() +
              (prm.mode == "sph" ? "/particles.xmf" : "/"));

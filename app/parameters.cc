@@ -288,6 +288,12 @@ namespace tsunamix
       prm.declare_entry("Peak filter window", "0.05", Double(0),
                         "s: width of the centred moving average of the loads whose peaks "
                         "summary.json reports next to the raw peaks (0 = raw only).");
+      prm.declare_entry("Design station distance", "0.5", Double(0),
+                        "m: the design checks read the flow depth and velocity this far "
+                        "upstream of each structure's front face (design_stations.csv).");
+      prm.declare_entry("Drag coefficient", "2", Double(0),
+                        "C_d of the hydrodynamic design force 1/2 rho C_d B (h u^2)_max "
+                        "(FEMA P-646, ASCE 7-22 ch. 6).");
       prm.leave_subsection();
     }
 
@@ -528,7 +534,9 @@ namespace tsunamix
       const auto names   = dealii::Utilities::split_string_list(prm.get("Names"), ',');
       const auto offsets = dealii::Utilities::split_string_list(prm.get("Offsets"), ';');
       const auto probes  = dealii::Utilities::split_string_list(prm.get("Pressure probes"), ';');
-      S.peak_filter_window = prm.get_double("Peak filter window");
+      S.peak_filter_window      = prm.get_double("Peak filter window");
+      S.design_station_distance = prm.get_double("Design station distance");
+      S.drag_coefficient        = prm.get_double("Drag coefficient");
       prm.leave_subsection();
       const std::size_t n_coord = p.dimension == 3 ? 3 : 2;
       const std::string coords  = p.dimension == 3 ? "'x y z'" : "'x z'";

@@ -282,6 +282,7 @@ namespace tsunamix
           out.names.push_back(S.names[k]);
           out.reference.push_back({0.5 * (bb.xmin() + bb.xmax()), 0.5 * (bb.ymin() + bb.ymax()),
                                    bb.zmin()});
+          out.box.push_back({bb.xmin(), bb.ymin(), bb.zmin(), bb.xmax(), bb.ymax(), bb.zmax()});
         }
       std::sort(out.sites.begin(), out.sites.end(),
                 [](const auto &a, const auto &b) { return a.index < b.index; });
@@ -444,6 +445,7 @@ namespace tsunamix
                            str(dx) + " m) lies inside it");
         out.names.push_back(S.names[k]);
         out.reference.push_back({0.5 * (P.xmin + P.xmax), 0.0, P.zmin});
+        out.box.push_back({P.xmin, 0.0, P.zmin, P.xmax, 0.0, P.zmax});
       }
     std::sort(out.sites.begin(), out.sites.end(),
               [](const auto &a, const auto &b) { return a.index < b.index; });

@@ -152,6 +152,11 @@ namespace tsunamix
     std::vector<std::vector<double>> probe_points; ///< (x, z) or (x, y, z), m
     /// s: centred moving-average window of the filtered peaks in summary.json
     double peak_filter_window = 0.05;
+    /// Design checks: the upstream station lies this far upstream of each
+    /// structure's front face (m), and the drag coefficient of FEMA P-646's
+    /// hydrodynamic force
+    double design_station_distance = 0.5;
+    double drag_coefficient        = 2.0;
   };
 
   struct GaugeParameters

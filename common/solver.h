@@ -75,6 +75,8 @@ namespace tsunamix
     /// the current state, {Fx, Fy, Fz, Mx, My, Mz} (N, N m; 2D: per m of
     /// width, y components 0), in the order of Structures/Files. Collective.
     virtual std::vector<std::array<double, 6>> structure_loads() const { return {}; }
+    /// Bounding box of each structure: (x, y, z) lowest, then highest (m; 2D: y = 0).
+    virtual std::vector<std::array<double, 6>> structure_boxes() const { return {}; }
 
     /// Kernel-interpolated (Shepard) fluid pressure, Pa, at @p points
     /// (x, y, z; 2D: y ignored); 0 where no fluid is within reach. Collective.

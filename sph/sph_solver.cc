@@ -627,6 +627,8 @@ namespace tsunamix::sph
       return profile;
     }
 
+    std::vector<std::array<double, 6>> structure_boxes() const override { return structures.box; }
+
     std::vector<std::array<double, 6>> structure_loads() const override
     {
       std::vector<std::array<double, 6>> out;

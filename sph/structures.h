@@ -33,6 +33,8 @@ namespace tsunamix::sph
     /// Moment reference point per structure: lowest z of its bounding box,
     /// centre of the box in x (and y). Components (x, y, z); 2D: y = 0.
     std::vector<std::array<double, 3>> reference;
+    /// Bounding box per structure: (x, y, z) lowest, then highest; 2D: y 0.
+    std::vector<std::array<double, 6>> box;
     std::vector<Site>                  sites; ///< sorted by index, each at most once
 
     std::size_t n_structures() const { return names.size(); }

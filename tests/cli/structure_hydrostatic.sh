@@ -11,7 +11,8 @@ source "$(dirname "$0")/../tools/cli_common.sh"
 export OMP_NUM_THREADS=2
 cp "$src/tests/cli/structure_tank.prm" tank.prm
 mesh="$src/meshes"
-"$exe" run tank.prm -o straight -s "Structures/Files=$mesh/square_0.1.xz" > straight.log 2>&1 \
+"$exe" run tank.prm -o straight -s "Structures/Files=$mesh/square_0.1.xz" \
+  -s "Structures/Design station distance=0.15" > straight.log 2>&1 \
   || { rc=$?; cat straight.log; fail "straight block run exit $rc"; }
 "$exe" run tank.prm -o rotated -s "Structures/Files=$mesh/square_0.1_rotated30.xz" \
   -s "Structures/Offsets=-0.05 0.1" -s "Structures/Pressure probes=" > rotated.log 2>&1 \
@@ -48,8 +49,22 @@ s = json.load(open("straight/summary.json"))["structures"]["block"]
 for k in ["peak_Fx", "t_peak_Fx", "peak_Fz", "t_peak_Fz", "peak_Fz_filtered", "t_peak_Fz_filtered"]:
     assert k in s, k
 assert s["filter_window"] == 0.05
-print("summary.json structures.block:", {k: round(v, 4) if isinstance(v, float) else v for k, v in s.items()})
+print("summary.json structures.block:", {k: round(v, 4) if isinstance(v, float) else v for k, v in s.items() if k != "design_checks"})
+# design checks at rest (station 0.15 m upstream of the front face, x = -0.2):
+# h_max = the still depth (+ the start-up waves), no flow: F_h = 1/2 rho g h^2,
+# F_d = 0, F_s = 9 F_h exactly
+d = s["design_checks"]
+Fh = 0.5 * rho * g * h * h
+print("design checks:", {k: round(v, 4) if isinstance(v, float) else v for k, v in d.items() if k != "sources"})
+assert abs(d["station_x"] + 0.2) < 1e-12, d["station_x"]
+assert abs(d["hydrostatic_Fx"] - Fh) < 0.03 * Fh, (d["hydrostatic_Fx"], Fh)
+assert d["hydrodynamic_Fx"] < 0.01 * Fh, d["hydrodynamic_Fx"]
+assert abs(d["surge_Fx"] - 9 * d["hydrostatic_Fx"]) < 1e-9 * Fh
+assert "FEMA P-646" in d["sources"]["surge_Fx"]
+assert abs(d["simulated_quasi_steady_Fx"]) < 0.02 * Fz_exact
 PY
+grep -q "^design checks block" straight/log.txt && echo "ok   log.txt has the design-check table" || fail "no design checks in log.txt"
+head -1 straight/design_stations.csv | grep -qx "t,block.h,block.q" || fail "design_stations.csv header"
 head -1 straight/forces.csv | grep -qx "t,block.Fx,block.Fz" || fail "forces.csv header"
 head -1 straight/pressures.csv | grep -qx "t,top,bottom,left,right" || fail "pressures.csv header"
 echo "$fails failures"
