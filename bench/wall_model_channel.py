@@ -25,23 +25,13 @@ import sys
 
 import numpy as np
 
-KAPPA, NU, G, RHO = 0.41, 1e-6, 9.81, 1000.0
+G, RHO = 9.81, 1000.0
 H, LENGTH = 0.1, 0.5
 
 
-def f_law(U, h, ks):
-    s = U / 25.0
-    for _ in range(500):
-        y0 = NU / (9 * s) + ks / 30
-        s = U / ((math.log(h / y0) - 1 + y0 / h) / KAPPA)
-    return 8 * (s / U) ** 2
-
-
-def colebrook(U, R, ks):
-    Re, x = 4 * R * U / NU, 8.0
-    for _ in range(500):
-        x = -2 * math.log10(ks / (12 * R) + 2.5 * x / Re)
-    return 1 / x ** 2
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
+from validation.reference import colebrook_friction_factor as colebrook  # noqa: E402
+from validation.reference import wall_law_friction_factor as f_law  # noqa: E402
 
 
 def main():

@@ -128,3 +128,26 @@ def equivalent_friction(d0, x1, x2, t1, t2, threshold, g=G):
         else:
             hi = mid
     return math.exp(0.5 * (lo + hi))
+
+
+# --- the log-law wall (Python twins of sph/wall_law.h, docs/theory.md "Wall model")
+KAPPA = 0.41
+
+
+def wall_law_friction_factor(U, h, ks, nu=1e-6):
+    """Darcy f = 8 (u_tau/U)^2 of a wide uniform layer of depth h whose profile follows the
+    wall law (depth mean (1/kappa)(ln(h/y0) - 1 + y0/h), y0 = nu/(9 u_tau) + k_s/30)."""
+    s = U / 25.0
+    for _ in range(500):
+        y0 = nu / (9 * s) + ks / 30
+        s = U / ((math.log(h / y0) - 1 + y0 / h) / KAPPA)
+    return 8 * (s / U) ** 2
+
+
+def colebrook_friction_factor(U, R, ks, nu=1e-6):
+    """Colebrook-White, open-channel form: 1/sqrt(f) = -2 log10(k_s/(12 R) + 2.5/(Re sqrt(f))),
+    Re = 4 R U / nu."""
+    Re, x = 4 * R * U / nu, 8.0
+    for _ in range(500):
+        x = -2 * math.log10(ks / (12 * R) + 2.5 * x / Re)
+    return 1 / x ** 2

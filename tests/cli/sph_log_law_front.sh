@@ -26,13 +26,7 @@ PYTHONPATH="$src/scripts" /usr/bin/python3 - "$w" <<'PY' || fail "checks"
 import json, math, os, sys
 from validation import measure as m, reference as r
 w = sys.argv[1]
-KAPPA, NU = 0.41, 1e-6
-def f_law(U, h, ks):
-    s = U / 25.0
-    for _ in range(300):
-        y0 = NU / (9 * s) + ks / 30
-        s = U / ((math.log(h / y0) - 1 + y0 / h) / KAPPA)
-    return 8 * (s / U) ** 2
+f_law = r.wall_law_friction_factor
 bad = 0
 def check(ok, text):
     global bad
