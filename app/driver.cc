@@ -887,24 +887,36 @@ namespace tsunamix
       return false;
     }
 
-    /// Columns of a CSV file with a header line: {name: values}.
-    std::map<std::string, std::vector<double>> read_columns(const fs::path &file)
+    /// The columns of a CSV file with a header line, in file order.
+    struct CsvColumns
     {
-      std::map<std::string, std::vector<double>> out;
-      std::ifstream                               in(file);
-      std::string                                 line;
-      std::vector<std::string>                    columns;
+      std::vector<std::string>         names;
+      std::vector<std::vector<double>> data;
+      /// The column called @p name, or nullptr.
+      const std::vector<double> *find(const std::string &name) const
+      {
+        const auto it = std::find(names.begin(), names.end(), name);
+        return it == names.end() ? nullptr : &data[static_cast<std::size_t>(it - names.begin())];
+      }
+    };
+
+    CsvColumns read_columns(const fs::path &file)
+    {
+      CsvColumns    out;
+      std::ifstream in(file);
+      std::string   line;
       if (!std::getline(in, line))
         return out;
       std::stringstream h(line);
       for (std::string c; std::getline(h, c, ',');)
-        columns.push_back(c);
+        out.names.push_back(c);
+      out.data.resize(out.names.size());
       while (std::getline(in, line))
         {
           std::stringstream r(line);
           std::string       c;
-          for (std::size_t k = 0; k < columns.size() && std::getline(r, c, ','); ++k)
-            out[columns[k]].push_back(std::stod(c));
+          for (std::size_t k = 0; k < out.names.size() && std::getline(r, c, ','); ++k)
+            out.data[k].push_back(std::stod(c));
         }
       return out;
     }
@@ -936,21 +948,20 @@ namespace tsunamix
             log.line("warning: the design station of " + n + " (x = " + std::to_string(xs) +
                      " m) lies outside the domain: its depth reads 0; set "
                      "Structures/Design station distance");
-          const auto         hi = D.find(n + ".h"), qi = D.find(n + ".q");
-          const auto         fi = F.find(n + ".Fx");
-          const auto         ti = F.find("t");
-          if (hi == D.end() || qi == D.end() || fi == F.end() || ti == F.end())
+          const auto *const  hs = D.find(n + ".h"), *const qs = D.find(n + ".q");
+          const auto *const  fs_ = F.find(n + ".Fx"), *const ts = F.find("t");
+          if (!hs || !qs || !fs_ || !ts)
             continue;
           const double B = prm.dimension == 3 ? boxes[k][4] - boxes[k][1] : 1.0;
           double       h_max = 0, hu2_max = 0;
-          for (std::size_t i = 0; i < hi->second.size(); ++i)
+          for (std::size_t i = 0; i < hs->size(); ++i)
             {
-              const double h = hi->second[i], q = qi->second[i];
+              const double h = (*hs)[i], q = (*qs)[i];
               h_max = std::max(h_max, h);
               if (h > 1e-3)
                 hu2_max = std::max(hu2_max, q * q / h);
             }
-          const auto  &fx = fi->second, &t = ti->second;
+          const auto  &fx = *fs_, &t = *ts;
           const double peak  = peaks[n].value("peak_Fx", 0.0);
           const double fpeak = peaks[n].value("peak_Fx_filtered", peak);
           std::size_t  i0    = fx.size();
@@ -1018,26 +1029,12 @@ namespace tsunamix
     /// peaks of the whole series.
     json structure_peaks(const fs::path &file, const double window)
     {
-      json          out = json::object();
-      std::ifstream in(file);
-      std::string   line;
-      if (!std::getline(in, line))
+      json         out = json::object();
+      const auto   csv = read_columns(file);
+      const auto  &columns = csv.names;
+      const auto  &data    = csv.data;
+      if (columns.empty())
         return out;
-      std::vector<std::string> columns;
-      {
-        std::stringstream h(line);
-        std::string       c;
-        while (std::getline(h, c, ','))
-          columns.push_back(c);
-      }
-      std::vector<std::vector<double>> data(columns.size());
-      while (std::getline(in, line))
-        {
-          std::stringstream r(line);
-          std::string       c;
-          for (std::size_t k = 0; k < columns.size() && std::getline(r, c, ','); ++k)
-            data[k].push_back(std::stod(c));
-        }
       const auto       &t = data[0];
       const std::size_t n = t.size();
       for (std::size_t k = 1; k < columns.size(); ++k)
