@@ -61,6 +61,12 @@ MM_A = 0.05715  # Martin & Moyce column width a (2.25 in), m
 # smooth PVC bed (a few micrometres), the others rough beds.
 WALL_LAW_RUNS = [("-loglaw", 2e-6), ("-ks1mm", 1e-3), ("-ks5mm", 5e-3)]
 
+# The seed's SPH scheme as far as its text says (eqs. 1-7, explicit time integration,
+# no density diffusion term, no-slip smooth floor), for the "seed scheme" column.
+SEED_SCHEME = [("SPH/Time integrator", "symplectic euler"), ("SPH/Density diffusion", "false"),
+               ("SPH/Wall condition", "no-slip")]
+SEED_SCHEME_TESTS = (1, 3, 4, 6)
+
 RESOLUTIONS = {
     "coarse": dict(dry_layers=20, wet_dx=0.025, swe_cell=0.02,
                    conv_sph_layers=[10, 15], conv_swe_cells=[0.08, 0.04, 0.01],
@@ -301,6 +307,15 @@ def build(resolution, modes):
             run.overrides += [("SPH/Wall condition", "log-law"),
                               ("SPH/Equivalent sand roughness", "%g" % WALL_LAW_RUNS[0][1])]
             run.meta["group"] = "wall"
+            runs.append(run)
+        # The seed's scheme as printed (issue 14, item 3): its symplectic-Euler integrator
+        # (kick, then drift), no density diffusion (the seed has none), its no-slip smooth
+        # floor; the same tests as the default column, so the table shows what each of
+        # tsunamix's departures (Verlet leapfrog, delta-SPH) buys.
+        for test in SEED_SCHEME_TESTS:
+            run = table2_sph(test, res, tag="-seed")
+            run.overrides += SEED_SCHEME
+            run.meta["group"] = "seed_scheme"
             runs.append(run)
         runs.append(martin_moyce("sph", res))
         runs.append(janosi("sph", res))

@@ -68,6 +68,38 @@ def git_describe(src):
         return "unknown"
 
 
+# Paths whose changes cannot change a run's results: the report's own drawing code, the
+# docs, the tests and benchmarks. Everything else (the solver, the cases, the run plan)
+# can, so runs of a commit that differs from the tree there are not the tree's runs.
+REPORT_ONLY_PATHS = ("docs/", "tests/", "bench/", ".ci/", "README.md", "scripts/test",
+                     "scripts/validate", "scripts/validation/report.py",
+                     "scripts/validation/figures.py", "scripts/validation/measure.py",
+                     "scripts/validation/reference.py", "scripts/validation/sweep.py",
+                     "scripts/validation/vertical_release.py")
+
+
+def same_solver(src, run_version, head):
+    """True if the runs of `run_version` are the runs the tree at `head` would make.
+
+    Either the same version, or both committed and every file that differs between them
+    is in REPORT_ONLY_PATHS (the report was redrawn after the runs, nothing that runs
+    changed).
+    """
+    if run_version == head:
+        return True
+    if run_version.endswith("-dirty") or head.endswith("-dirty") or "?" in run_version:
+        return False
+    try:
+        out = subprocess.run(["git", "diff", "--name-only", run_version, "HEAD"], cwd=src,
+                             capture_output=True, text=True, timeout=30)
+    except (OSError, subprocess.SubprocessError):
+        return False
+    if out.returncode != 0:
+        return False
+    changed = [f for f in out.stdout.split() if f]
+    return all(f.startswith(REPORT_ONLY_PATHS) for f in changed)
+
+
 # --------------------------------------------------------------------------- metrics per test
 
 def table2_metrics(data, test):

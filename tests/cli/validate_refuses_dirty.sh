@@ -27,5 +27,18 @@ mkdir -p "$w/runs/swe-t1" && cd "$w/runs/swe-t1" &&
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > old.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "one report stamps one version" old.log && echo "ok   runs of another version are refused (exit 2)" ||
   fail "old runs: exit $rc, $(tail -2 old.log)"
+# runs of an earlier commit: accepted if only the report's drawing code, docs or tests
+# changed since; refused once anything that runs (solver, cases, run plan) changed
+v=$(git describe --always)
+echo "{\"version\": \"$v\", \"mode\": \"swe\"}" > "$w/runs/swe-t1/summary.json"
+echo "# note" >> docs/user_guide.md && git commit -qam "docs only"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > docs.log 2>&1
+grep -q "one report stamps one version" docs.log && fail "runs of $v refused after a docs-only commit" ||
+  echo "ok   runs of the parent commit are accepted after a docs-only commit"
+git checkout -q -- .
+echo "// change" >> sph/kernel.h && git commit -qam "solver change"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > solver.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "one report stamps one version" solver.log && echo "ok   ... and refused after a solver commit (exit 2)" ||
+  fail "solver change: exit $rc, $(tail -2 solver.log)"
 echo "$fails failures"
 [ $fails -eq 0 ]
