@@ -16,6 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from validation import gci  # noqa: E402
 from validation import measure  # noqa: E402
 from validation import plan  # noqa: E402
 from validation import reference as ref  # noqa: E402
@@ -118,8 +119,14 @@ def dry_celerity(runs, out_dir):
         t_ref = ref.chanson_arrival(x_ref, d0, FRICTION, plan.THRESHOLD)
         fr = [(x - x_ref) / (ref.chanson_arrival(x, d0, FRICTION, plan.THRESHOLD) - t_ref) for x in xs]
         ax.plot(xs, fr, ":", color="tab:red", lw=1.4, label="friction front, f = %g (Chanson)" % FRICTION)
-        for key, marker, label_extra in (("sph-t%d", "D", ""), ("sph-t%d-freeslip", "d", ", free-slip bed"),
-                                         ("swe-t%d", "o", ""), ("swe-t%d-f002", "s", ", f = 0.02")):
+        # (run, marker, open marker, label, marker of its first crossings): every series has
+        # its own pair of markers
+        for key, marker, hollow, label_extra, first in (
+                ("sph-t%d", "D", False, ", no-slip bed", "+"),
+                ("sph-t%d-freeslip", "d", True, ", free-slip bed", "x"),
+                ("sph-t%d-loglaw", "^", True, ", log-law wall", "1"),
+                ("sph-t%d-seed", "v", True, ", seed scheme", "2"),
+                ("swe-t%d", "o", False, "", "3"), ("swe-t%d-f002", "s", True, ", f = 0.02", "4")):
             data = _ok(runs, key % test)
             if data is None:
                 continue
@@ -127,7 +134,7 @@ def dry_celerity(runs, out_dir):
             ys = [cel.get(n) for n, _x in plan.GAUGES[1:]]
             ys = [np.nan if y is None else y for y in ys]
             style = STYLE[data.mode]
-            ax.plot(xs, ys, marker, ls="none", color=style["color"], mfc="none" if label_extra else None,
+            ax.plot(xs, ys, marker, ls="none", color=style["color"], mfc="none" if hollow else None,
                     label=style["label"] + label_extra)
             raw = data.celerities()
             yr = [raw.get(n) for n, _x in plan.GAUGES[1:]]
@@ -136,7 +143,7 @@ def dry_celerity(runs, out_dir):
             diff = np.abs(yr - ys_arr)
             if ((np.isfinite(diff).any() and np.nanmax(diff) > 0.02) or
                     (np.isfinite(yr) != np.isfinite(ys_arr)).any()):
-                ax.plot(xs, yr, "+", ls="none", color=style["color"], ms=6,
+                ax.plot(xs, yr, first, ls="none", color=style["color"], ms=7,
                         label=style["label"] + label_extra + ", first crossings")
             drew = True
         ax.set_title("Test %d: d0 = %.2f m" % (test, d0), fontsize=9)
@@ -179,15 +186,15 @@ def dry_fronts(runs, out_dir):
         ax.plot(te, 2 * ref.c0_of(d0) * te, "k-", lw=1.0, label="Ritter 2 c0 t")
         ax.plot(te, ref.chanson_front(te, d0, FRICTION), ":", color="tab:red", lw=1.4,
                 label="friction front, f = %g" % FRICTION)
-        for key, extra in (("sph-t%d", ""), ("sph-t%d-freeslip", ", free-slip bed"), ("swe-t%d", ""),
-                           ("swe-t%d-f002", ", f = 0.02")):
+        for key, extra, ls in (("sph-t%d", "", "-"), ("sph-t%d-freeslip", ", free-slip bed", "--"),
+                               ("sph-t%d-loglaw", ", log-law wall", "-."),
+                               ("swe-t%d", "", "-"), ("swe-t%d-f002", ", f = 0.02", "--")):
             data = _ok(runs, key % test)
             if data is None or data.front() is None:
                 continue
             t, x = data.front()
             style = STYLE[data.mode]
-            ax.plot(t, x, "--" if extra else "-", color=style["color"], lw=1.2,
-                    label=style["label"] + extra)
+            ax.plot(t, x, ls, color=style["color"], lw=1.2, label=style["label"] + extra)
             arr = data.sustained_arrivals()
             for name, xg in plan.GAUGES:
                 if arr.get(name) is not None and not extra:
@@ -264,10 +271,14 @@ def velocity(runs, out_dir, test):
     z = np.linspace(0, h_ref, 100)
     ax.plot(ref.power_law_profile(z, h_ref, u_ref), z, "k--", lw=1.0,
             label="1/7 power law, depth mean = theory")
-    ax.plot([u_ref, u_ref], [0, h_ref], "k-", lw=1.6,
+    # the theory's mean on top (dash-dot), the SWE's depth-averaged line under it, wide and
+    # pale, so that both stay visible where they coincide
+    ax.plot([u_ref, u_ref], [0, h_ref], "k-.", lw=1.3, zorder=5,
             label="%s depth-averaged u = %.2f m/s, h = %.3f m" % ("Stoker" if h0 else "Ritter", u_ref, h_ref))
     drew = False
-    for mode, tag in (("sph", ""), ("sph", "-loglaw"), ("swe", "")):
+    sph_styles = {"": ("D", False, ", no-slip wall"), "-loglaw": ("o", True, ", log-law wall"),
+                  "-seed": ("v", True, ", seed scheme")}
+    for mode, tag in (("sph", ""), ("sph", "-loglaw"), ("sph", "-seed"), ("swe", "")):
         data = _ok(runs, "%s-t%d%s" % (mode, test, tag))
         if data is None:
             continue
@@ -277,13 +288,14 @@ def velocity(runs, out_dir, test):
         drew = True
         style = STYLE[mode]
         if vm["z"] is not None:
-            law = tag == "-loglaw"
-            ax.plot(vm["u"], vm["z"], "o" if law else "D", color=style["color"], ms=4,
-                    mfc="none" if law else style["color"],
+            marker, hollow, extra = sph_styles[tag]
+            ax.plot(vm["u"], vm["z"], marker, color=style["color"], ms=4,
+                    mfc="none" if hollow else style["color"],
                     label="%s%s u(z) at t = %.2f s (mean %.2f m/s)" % (
-                        style["label"], ", log-law wall" if law else ", no-slip wall", vm["t"], vm["mean"]))
+                        style["label"], extra, vm["t"], vm["mean"]))
         else:
-            ax.plot([vm["mean"]] * 2, [0, vm["depth"]], "-", color=style["color"], lw=1.6,
+            ax.plot([vm["mean"]] * 2, [0, vm["depth"]], "-", color=style["color"], lw=5.0,
+                    alpha=0.45, zorder=1, solid_capstyle="butt",
                     label="%s depth-averaged u = %.2f m/s, h = %.3f m" % (style["label"], vm["mean"], vm["depth"]))
     ax.set_xlabel("u (m/s)")
     ax.set_ylabel("z (m) above the bed")
@@ -356,12 +368,10 @@ def convergence(runs, out_dir, conv_rows):
             continue
         drew = True
         dx, rms = zip(*pts)
-        ax.loglog(dx, rms, "D-" if mode == "sph" else "o-", color=STYLE[mode]["color"],
-                  label=STYLE[mode]["label"])
-        if len(pts) >= 2:
-            order = math.log(rms[-1] / rms[0]) / math.log(dx[-1] / dx[0])
-            ax.text(dx[0] * 1.06, rms[0], "observed order %.2f" % order, fontsize=7,
-                    color=STYLE[mode]["color"], ha="left", va="top")
+        label = STYLE[mode]["label"]
+        if len(pts) >= 2:  # the order in the legend, not on the data
+            label += " (observed order %.2f, least squares)" % gci.error_order(dx, rms)
+        ax.loglog(dx, rms, "D-" if mode == "sph" else "o-", color=STYLE[mode]["color"], label=label)
     free = _ok(runs, "sph-t1-freeslip")
     if free is not None:
         err = measure.profile_error(free)
@@ -378,7 +388,7 @@ def convergence(runs, out_dir, conv_rows):
     ax.set_ylabel("RMS(h - h_Ritter) (m), test 1")
     ax.set_title("Test 1 (d0 = 0.40 m): profile at the arrival at US7 against Ritter", fontsize=9)
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8, loc="center right")
+    ax.legend(fontsize=7, loc="lower right")
     return _save(fig, out_dir, "convergence_test1.png")
 
 

@@ -209,7 +209,7 @@ class RunData:
         except ImportError:
             return None
         text = open(xdmf, encoding="utf-8").read()
-        frames = re.findall(r'<Time Value="([^"]+)"/>.*?(swe_\d+\.h5):/xy', text, re.S)
+        frames = re.findall(r'<Time Value="([^"]+)"/>.*?(swe_\d+\.h5):/xyz?<', text, re.S)
         if not frames:
             return None
         times = np.array([float(v) for v, _ in frames])
@@ -217,8 +217,16 @@ class RunData:
         if abs(times[k] - t) > 0.051:
             return None
         with h5py.File(os.path.join(self.dir, "fields", frames[k][1]), "r") as h5:
-            x = np.array(h5["xy"])[:, 0]
-            return x, np.array(h5["depth"]), np.array(h5["velocity"]), float(times[k])
+            # 1D runs are written as a strip of quadrilaterals (two nodes per x, "xyz"; older
+            # files "xy" points): one value per x, the mean over the nodes at that x
+            coords = np.array(h5["xyz"] if "xyz" in h5 else h5["xy"])
+            depth = np.array(h5["depth"]).ravel()
+            vel = np.array(h5["velocity"])
+            u = vel[:, 0] if vel.ndim == 2 else vel
+            x, inverse = np.unique(np.round(coords[:, 0], 12), return_inverse=True)
+            count = np.bincount(inverse)
+            return (x, np.bincount(inverse, depth) / count, np.bincount(inverse, u) / count,
+                    float(times[k]))
 
     def mass_imbalance(self):
         mass = self.summary.get("mass") or {}
@@ -309,3 +317,42 @@ def velocity_metrics(data, t, gauge="US7"):
         return None
     return dict(t=tk, mean=float(np.mean(u)), depth=depth[0] if depth else None, z=z, u=u,
                 bottom=float(u[0]), top=float(u[-1]), umax=float(np.max(u)))
+
+
+def bore_head(data, gauge, window=1.0):
+    """Peak depth at a gauge within `window` s after its sustained arrival (the bore head
+    that loads on a structure see), and the mean over the next `window` s (its plateau)."""
+    times, series = data.gauges()
+    arr = data.sustained_arrivals().get(gauge)
+    if times is None or gauge not in series or arr is None:
+        return None
+    h = series[gauge]
+    head = (times >= arr) & (times <= arr + window)
+    after = (times > arr + window) & (times <= arr + 2 * window)
+    if not head.any():
+        return None
+    return dict(peak=float(np.nanmax(h[head])), t_peak=float(times[head][np.nanargmax(h[head])]),
+                after=float(np.nanmean(h[after])) if after.any() else None)
+
+
+def still_water(data, gauge, before=0.5):
+    """Depth a gauge reads on the still water: at t = 0 (the first sample) and averaged over
+    the `before` s ending 0.1 s before its first crossing of h0 + threshold."""
+    times, series = data.gauges()
+    arr = data.arrivals().get(gauge)
+    if times is None or gauge not in series or arr is None:
+        return None
+    h = series[gauge]
+    mask = (times >= arr - 0.1 - before) & (times <= arr - 0.1)
+    return dict(initial=float(h[0]), before=float(np.nanmean(h[mask])) if mask.any() else None)
+
+
+def front_fallback(data):
+    """Largest backward jump (m) of front.csv over one sample, and when; None without a front."""
+    front = data.front()
+    if front is None or front[0].size < 2:
+        return None
+    t, x = front
+    dx = np.diff(x)
+    k = int(np.argmin(dx))
+    return dict(jump=float(-dx[k]) if dx[k] < 0 else 0.0, t=float(t[k + 1]))
