@@ -928,6 +928,101 @@ class Report:
                     ", ".join(str(self.data["sph-t%d" % t].run.meta["still_layers"]) for t, _m, _r in wet),
                     ", ".join("%.3f" % (self.data["sph-t%d" % t].run.meta["layers"] *
                                         self.data["sph-t%d" % t].run.meta["dx"]) for t, _m, _r in wet)))
+        heads = []
+        for t in (4, 5, 6):
+            d = self.data.get("sph-t%d" % t)
+            if d is None or not d.ok:
+                continue
+            h2 = references(t)["h2"]
+            bh = [measure.bore_head(d, g) for g in ("US2", "US3", "US4", "US7")]
+            bh = [b for b in bh if b and b["after"] is not None]
+            sw = [measure.still_water(d, g) for g in ("US2", "US3", "US4", "US7")]
+            sw = [v for v in sw if v and v["before"] is not None]
+            if bh:
+                heads.append((t, h2, bh, sw))
+        if heads:
+            out.append(
+                "**Wet-bed bore head, SPH: above the plateau.** The peak depth within 1 s of the "
+                "bore's arrival at US2–US7 is %s against Stoker's h2 (%s); the mean over the "
+                "second after that is %s. Stoker's bore is a jump with no head; the SPH bore "
+                "carries a head above its own plateau that does not decay between US2 and "
+                "US7 (a breaking bore's roller: bore Froude numbers U/sqrt(g h0) of %s here, "
+                "resolved with 2 particle layers of still water). Wave loads depend on it: the "
+                "structures' design checks (docs/theory.md) use the simulated depth, so they see "
+                "the head, where a Stoker-based design value would not. The seed found its "
+                "plateau slightly *below* theory near the front for d0 = 0.82 m; without its "
+                "data this report cannot say which is nearer the flume." % (
+                    "; ".join("test %d: %.3f–%.3f m" % (t, min(b["peak"] for b in bh),
+                                                       max(b["peak"] for b in bh)) for t, _h2, bh, _s in heads),
+                    ", ".join("%.3f" % h2 for _t, h2, _b, _s in heads),
+                    "; ".join("%.3f–%.3f m" % (min(b["after"] for b in bh), max(b["after"] for b in bh))
+                              for _t, _h2, bh, _s in heads),
+                    ", ".join("%.1f" % (references(t)["U"] / math.sqrt(ref.G * plan.TESTS[t]["h0"]))
+                              for t, *_r in heads)))
+            sw_all = [(t, s_) for t, _h2, _b, s_ in heads if s_]
+            if sw_all:
+                out.append(
+                    "**Still water before the bore, SPH: a few millimetres high.** The gauges read "
+                    "%s m at t = 0 and %s m in the 0.5 s before the bore arrives (US2–US7), against "
+                    "h0 = 0.05 m: the two-layer still water slowly thickens while it waits. The cause "
+                    "is not established; the likely one is that the lattice starts with "
+                    "hydrostatic densities for a continuum, while with two layers on the wall "
+                    "particles the kernel sums at the free surface and the wall are not the "
+                    "continuum's, so the layer relaxes to a slightly lower density (an "
+                    "initial relaxation run, or a layer of 4+ particles, would show it). The arrival threshold h0 + 1 cm is measured from the nominal h0, so "
+                    "the rise brings the crossing forward by a fraction of the bore's rise time "
+                    "(< 0.01 s at these bore speeds)." % (
+                        "%.4f" % min(v["initial"] for _t, s_ in sw_all for v in s_),
+                        "%.4f–%.4f" % (min(v["before"] for _t, s_ in sw_all for v in s_),
+                                       max(v["before"] for _t, s_ in sw_all for v in s_))))
+        f9 = []
+        for d0, test in ((0.40, 4), (0.63, 5), (0.82, 6)):
+            for h0 in plan.FIG9_H0:
+                key = "-t%d" % test if h0 == 0.05 else "-t%d-f9-h%03d" % (test, round(h0 * 1000))
+                ds, dw = self.data.get("sph" + key), self.data.get("swe" + key)
+                if ds is None or not ds.ok:
+                    continue
+                U = ref.stoker_states(d0, h0)[2]
+                us = ds.sustained_celerities().get("US7")
+                uw = dw.sustained_celerities().get("US7") if dw is not None and dw.ok else None
+                if us is not None:
+                    f9.append((d0, h0, rel_err(us, U), rel_err(uw, U) if uw else None, ds))
+        if f9:
+            worst = max(f9, key=lambda r: abs(r[2]))
+            d0, h0, es, ew, ds = worst
+            meta = ds.run.meta if ds.run else {}
+            out.append(
+                "**Fig. 9, SPH: the largest deviation.** Among the %d SPH bores of Fig. 9 the "
+                "largest celerity error against Stoker is d0 = %.2f m, h0 = %.2f m: %+.1f %% "
+                "(SWE at the same point %s; the other SPH points %s). That run has dx = %.3g m "
+                "(%d layers of still water), a %g m reservoir%s and h0/d0 = %.3f%s; no "
+                "convergence series exists for it, so whether the %+.1f %% is discretisation "
+                "error is not established by this report." % (
+                    len(f9), d0, h0, es, "%+.1f %%" % ew if ew is not None else "–",
+                    ", ".join("%+.1f %%" % r[2] for r in f9 if r is not worst) or "–",
+                    meta.get("dx", float("nan")), round(h0 / meta["dx"]) if meta.get("dx") else 0,
+                    meta.get("reservoir", float("nan")),
+                    " (a celerity-only run: the reflection from the back wall can slow a bore, "
+                    "not speed one up)" if meta.get("group") == "fig9" else "", h0 / d0,
+                    ", close to 0.138 where the flow at the dam turns from critical to subcritical"
+                    if h0 / d0 > 0.09 else "", es))
+        falls = []
+        for t in (1, 2, 3):
+            for tag in ("", "-loglaw"):
+                d = self.data.get("sph-t%d%s" % (t, tag))
+                fb = measure.front_fallback(d) if d is not None and d.ok else None
+                if fb:
+                    falls.append((t, tag, fb))
+        if falls:
+            out.append(
+                "**Dry fronts in `front.csv`.** The front is the downstream end of the main water "
+                "body (fluid particles with ≥ 5 fluid neighbours, no gap > 2l behind them; "
+                "docs/theory.md, *Probes*). Particles that leave the body as spray are not the "
+                "front, so the front may step back when a thin tip detaches: the largest step "
+                "back in one sample is %s. Earlier tsunamix versions took the largest x of any "
+                "particle with three neighbours and jumped back by up to 1.15 m." % (
+                    ", ".join("%.3f m (test %d%s, t = %.2f s)" % (fb["jump"], t, tag and " " + tag[1:], fb["t"])
+                              for t, tag, fb in falls)))
         short = table2_metrics(self.data.get("sph-t6-ch14"), 6)
         longer = self.metrics(6)["sph"]
         if short and longer:
