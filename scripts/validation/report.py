@@ -1115,7 +1115,8 @@ class Report:
             "The seed's LCH-EPFL measurements (its Figs. 4-10) are not available as numbers: "
             "tsunamix is compared with the theory the paper uses, and with two other experiments.",
             "Fig. 5 of the seed compares with design-practice celerity formulas (Wüthrich et al. 2018 "
-            "and others) whose coefficients it does not print; they are not reproduced.",
+            "and others) whose coefficients and depth definitions it does not print; they are not "
+            "reproduced.",
         ]
         if not res["paper"]:
             items.append(
@@ -1139,6 +1140,23 @@ class Report:
                      "SWE (*Reservoir length*) and masked out of the profile RMS.")
         items.append("2D only (the seed's model); the 3D SPH and the 2D SWE (plan view) are not "
                      "exercised by this suite.")
+        vr = os.path.join(self.out_dir, "vertical_release.json")
+        if os.path.isfile(vr):
+            try:
+                import json
+                with open(vr, encoding="utf-8") as stream:
+                    vr_version = json.load(stream).get("version", "?")
+            except (OSError, ValueError):
+                vr_version = "?"
+            items.append("The vertical release (the flume's generation, seed eq. 8) is compared with "
+                         "the dam break on its own page, [vertical_release.md](vertical_release.md), "
+                         "made by `scripts/validation/vertical_release.py` at tsunamix %s, not at "
+                         "this report's version." % vr_version)
+        items.append("Not in this report yet: the coupled SWE–SPH mode (its own tests and "
+                     "docs/performance.md), the structures and their loads (cases/structures/, "
+                     "SPHERIC Test 2 not yet run), parameter sweeps (`scripts/validate --sweep`; "
+                     "none committed under sweeps/), the seed's 40 s runs and the front shapes of "
+                     "its Figs. 3 and 7.")
         for text in items:
             w("* " + text)
         w("")
