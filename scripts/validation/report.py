@@ -5,6 +5,7 @@ import datetime
 import math
 import os
 import platform
+import re
 import subprocess
 
 import numpy as np
@@ -208,6 +209,7 @@ class Report:
         self.velocity_section(figs)
         self.scheme_section()
         self.convergence_section(figs)
+        self.sweeps_section()
         self.martin_moyce_section(figs)
         self.janosi_section(figs)
         self.reservoir_section()
@@ -717,6 +719,39 @@ class Report:
                 MODE_NAME[g["mode"]], g["name"], ", ".join("%.4g" % h for h in g["hs"]),
                 ", ".join("%.4g" % v for v in g["vals"]), p, ext, gtxt, g["exact"], verdict))
         w("")
+
+    def sweeps_section(self):
+        """The committed sweeps (REPORT/sweeps/*.md, scripts/validate --sweep): each one's
+        table and figure, with the version it was made at."""
+        w = self.w
+        folder = os.path.join(self.out_dir, "sweeps")
+        files = sorted(f for f in os.listdir(folder) if f.endswith(".md")) if os.path.isdir(folder) else []
+        w("## Sensitivity: parameter sweeps")
+        w("")
+        if not files:
+            w("No sweep has been run for this report (`scripts/validate --sweep \"PATH=v1,v2,...\"`).")
+            w("")
+            return
+        w("The seed's future work is \"the effects of spatial resolution and LES model "
+          "parameters\". Each sweep below reruns the named tests once per value with everything "
+          "else as in the suite (`scripts/validate --sweep`); the metric definitions are those of "
+          "the tables above. The quick-regression cases (`regression_dry`, `regression_wet`: "
+          "tests 1 and 4 shrunk to a 3 m reservoir, gauges at 2, 3, 4 m) are used where a sweep "
+          "of the full tests would not fit the machine.")
+        w("")
+        for name in files:
+            with open(os.path.join(folder, name), encoding="utf-8") as stream:
+                lines = stream.read().splitlines()
+            title = lines[0].lstrip("# ").strip() if lines else name
+            w("### %s" % title)
+            w("")
+            for line in lines[1:]:
+                if line.startswith("!["):
+                    link = re.search(r"\(([^)]+)\)", line)
+                    if link:
+                        line = line.replace(link.group(0), "(sweeps/%s)" % link.group(1))
+                w(line)
+            w("")
 
     def martin_moyce_section(self, figs):
         w = self.w
