@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Time to solution (issue 13, item 5): wall time against the validation report's accuracy
+metrics, per SPH time integrator and kernel support.
+
+Each configuration is one value of one parameter (the rest as in the validation suite)
+run on the chosen tests, through the validation suite's own runner and metrics, with the
+same run keys as `scripts/validate --sweep`, so that sweep runs already in --out are
+reused and vice versa:
+
+    /usr/bin/python3 bench/time_to_solution.py --tests 1,4 --jobs 2
+    /usr/bin/python3 bench/time_to_solution.py --tests regression_dry,regression_wet
+
+Writes bench/results/time_to_solution.md and .json: per test and configuration the wall
+time, the throughput, the Ritter/Stoker profile RMS and the front or bore celerity error,
+and the wall-time ratio to tsunamix's default (Verlet leapfrog, l = 2.1 dx). "Same
+accuracy" means: profile RMS within 10 % of the default's (or below it) and celerity error
+no more than 1 point (of %) worse.
+"""
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+
+from validation import measure, plan, runner, sweep  # noqa: E402
+from validation import reference as ref  # noqa: E402
+
+# (parameter, value, label); the first is the default, the baseline of the ratios
+CONFIGS = [("SPH/Smoothing length ratio", "2.1", "default: Verlet, l = 2.1 dx"),
+           ("SPH/Smoothing length ratio", "1.6", "l = 1.6 dx"),
+           ("SPH/Smoothing length ratio", "1.3", "l = 1.3 dx"),
+           ("SPH/Time integrator", "symplectic euler", "symplectic Euler (the seed's), l = 2.1 dx")]
+
+
+def accepts(exe, name, value):
+    """True if this build accepts `name = value` (an invalid value exits 2 before running)."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        try:
+            proc = subprocess.run([exe, "run", os.path.join(ROOT, "cases/validation/regression_dry.prm"),
+                                   "-o", os.path.join(tmp, "run"), "-s", "%s=%s" % (name, value),
+                                   "-s", "End time=0.0001", "-s", "Output/Checkpoint interval=0"],
+                                  capture_output=True, text=True, timeout=120)
+        except (OSError, subprocess.SubprocessError):
+            return False
+    return proc.returncode != 2
+
+
+def metrics(data):
+    m = sweep.metrics(data)
+    d0, h0 = data.d0, data.h0
+    if h0 > 0:
+        exact = ref.stoker_states(d0, h0)[2]
+    else:
+        exact = 2 * ref.c0_of(d0) - 3 * (ref.G * plan.THRESHOLD) ** 0.5
+    c = m.get("celerity")
+    m["celerity_err_pct"] = 100 * (c - exact) / exact if c is not None else None
+    s = data.summary
+    m["wall"] = (data.record or {}).get("wall_seconds") or s.get("wall_seconds")
+    m["steps"] = s.get("steps")
+    m["throughput"] = s.get("particle_steps_per_second")
+    return m
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--tests", default="1,4")
+    parser.add_argument("--resolution", default="coarse")
+    parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--exe", default=os.path.join(ROOT, "build", "tsunamix"))
+    parser.add_argument("--out", default=None, help="run directories (default "
+                        "out/validation/RESOLUTION, shared with scripts/validate --sweep)")
+    parser.add_argument("--results", default=os.path.join(ROOT, "bench", "results"))
+    parser.add_argument("--report-only", action="store_true")
+    args = parser.parse_args(argv)
+    tests = [t.strip() for t in args.tests.split(",") if t.strip()]
+    res = plan.RESOLUTIONS[args.resolution]
+    out_root = os.path.abspath(args.out or os.path.join(ROOT, "out", "validation", args.resolution))
+    configs = list(CONFIGS)
+    if accepts(args.exe, "SPH/Time integrator", "dual"):
+        configs.append(("SPH/Time integrator", "dual", "dual time stepping, l = 2.1 dx"))
+    runs = []
+    for name, value, label in configs:
+        for run in sweep.runs(name, [value], tests, res):
+            run.meta["label"] = label
+            runs.append(run)
+    if not args.report_only:
+        runner.run_all(runs, args.exe, out_root, ROOT, args.jobs, nice=10)
+    rows, versions = [], set()
+    for run in runs:
+        data = measure.RunData(runner.run_dir(out_root, run), run)
+        if not data.ok:
+            rows.append(dict(test=str(run.meta.get("test")), label=run.meta["label"], key=run.key,
+                             status=data.status))
+            continue
+        versions.add(data.summary.get("version", "?"))
+        rows.append(dict(test=str(run.meta.get("test")), label=run.meta["label"], key=run.key,
+                         status="ok", **metrics(data)))
+    base = {r["test"]: r for r in rows if r["label"] == configs[0][2] and r["status"] == "ok"}
+    for r in rows:
+        b = base.get(r["test"])
+        if r["status"] != "ok" or b is None:
+            continue
+        r["time_ratio"] = b["wall"] / r["wall"] if r.get("wall") and b.get("wall") else None
+        ok_rms = (r.get("profile_rms") is None or b.get("profile_rms") is None or
+                  r["profile_rms"] <= 1.1 * b["profile_rms"])
+        ok_cel = (r.get("celerity_err_pct") is None or b.get("celerity_err_pct") is None or
+                  abs(r["celerity_err_pct"]) <= abs(b["celerity_err_pct"]) + 1.0)
+        r["same_accuracy"] = bool(ok_rms and ok_cel)
+    os.makedirs(args.results, exist_ok=True)
+    fmt = lambda v, f: (f % v) if isinstance(v, (int, float)) else "–"  # noqa: E731
+    md = ["# Time to solution", "",
+          "`bench/time_to_solution.py --tests %s --resolution %s` at tsunamix %s on %s (%d cores, "
+          "one thread per run, %d run%s at a time; wall times on a shared machine vary by "
+          "±25 %%)." % (",".join(tests), args.resolution, ", ".join(sorted(versions)) or "?",
+                        platform.machine(), os.cpu_count() or 1, args.jobs, "s" if args.jobs > 1 else ""),
+          "", "| test | configuration | wall (s) | speed-up vs default | particle-steps/s | steps | "
+          "profile RMS (m) | celerity error | same accuracy |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if r["status"] != "ok":
+            md.append("| %s | %s | %s | | | | | | |" % (r["test"], r["label"], r["status"]))
+            continue
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["test"], r["label"], fmt(r.get("wall"), "%.0f"), fmt(r.get("time_ratio"), "%.2f ×"),
+            fmt(r.get("throughput"), "%.3g"), fmt(r.get("steps"), "%d"),
+            fmt(r.get("profile_rms"), "%.4f"), fmt(r.get("celerity_err_pct"), "%+.1f %%"),
+            {True: "yes", False: "no"}.get(r.get("same_accuracy"), "–")))
+    with open(os.path.join(args.results, "time_to_solution.md"), "w", encoding="utf-8") as stream:
+        stream.write("\n".join(md) + "\n")
+    with open(os.path.join(args.results, "time_to_solution.json"), "w", encoding="utf-8") as stream:
+        json.dump(dict(versions=sorted(versions), tests=tests, rows=rows), stream, indent=1)
+    print("\n".join(md))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
