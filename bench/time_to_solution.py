@@ -30,11 +30,32 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from validation import measure, plan, runner, sweep  # noqa: E402
 from validation import reference as ref  # noqa: E402
 
-# (parameter, value, label); the first is the default, the baseline of the ratios
-CONFIGS = [("SPH/Smoothing length ratio", "2.1", "default: Verlet, l = 2.1 dx"),
-           ("SPH/Smoothing length ratio", "1.6", "l = 1.6 dx"),
-           ("SPH/Smoothing length ratio", "1.3", "l = 1.3 dx"),
-           ("SPH/Time integrator", "symplectic euler", "symplectic Euler (the seed's), l = 2.1 dx")]
+# (label, overrides); the first is tsunamix's default, the baseline of the ratios (its runs
+# are the validation suite's own, reused from --out)
+CONFIGS = [("default: Verlet, l = 2.1 dx, CFL 0.2", []),
+           ("l = 1.6 dx", [("SPH/Smoothing length ratio", "1.6")]),
+           ("l = 1.3 dx", [("SPH/Smoothing length ratio", "1.3")]),
+           ("CFL 0.3", [("SPH/CFL number", "0.3")]),
+           ("l = 1.3 dx, CFL 0.3", [("SPH/Smoothing length ratio", "1.3"), ("SPH/CFL number", "0.3")]),
+           ("symplectic Euler (the seed's), l = 2.1 dx", [("SPH/Time integrator", "symplectic euler")])]
+
+
+def config_runs(label, overrides, tests, res):
+    out = []
+    for test in tests:
+        if test in sweep.REGRESSION:
+            run = sweep.runs("SPH/Particle spacing", ["0.025"], [test], res)[0]
+            run.key = "tts-%s" % test
+        else:
+            run = plan.table2_sph(int(test), res)
+        if overrides:
+            run.key = "tts-%s-%s" % (run.key.replace("tts-", ""), sweep.slug(
+                "-".join("%s-%s" % (n.split("/")[-1], v) for n, v in overrides)))
+        run.overrides += overrides
+        run.meta["label"] = label
+        run.meta["test"] = test
+        out.append(run)
+    return out
 
 
 def accepts(exe, name, value):
@@ -83,12 +104,10 @@ def main(argv=None):
     out_root = os.path.abspath(args.out or os.path.join(ROOT, "out", "validation", args.resolution))
     configs = list(CONFIGS)
     if accepts(args.exe, "SPH/Time integrator", "dual"):
-        configs.append(("SPH/Time integrator", "dual", "dual time stepping, l = 2.1 dx"))
+        configs.append(("dual time stepping, l = 2.1 dx", [("SPH/Time integrator", "dual")]))
     runs = []
-    for name, value, label in configs:
-        for run in sweep.runs(name, [value], tests, res):
-            run.meta["label"] = label
-            runs.append(run)
+    for label, overrides in configs:
+        runs += config_runs(label, overrides, tests, res)
     if not args.report_only:
         runner.run_all(runs, args.exe, out_root, ROOT, args.jobs, nice=10)
     rows, versions = [], set()
@@ -101,7 +120,7 @@ def main(argv=None):
         versions.add(data.summary.get("version", "?"))
         rows.append(dict(test=str(run.meta.get("test")), label=run.meta["label"], key=run.key,
                          status="ok", **metrics(data)))
-    base = {r["test"]: r for r in rows if r["label"] == configs[0][2] and r["status"] == "ok"}
+    base = {r["test"]: r for r in rows if r["label"] == configs[0][0] and r["status"] == "ok"}
     for r in rows:
         b = base.get(r["test"])
         if r["status"] != "ok" or b is None:
