@@ -349,6 +349,19 @@ class Report:
                 w("| Ritter profile RMS falls as resolution rises (test 1) | %s | 1 | %s | %s |" % (
                     MODE_NAME[mode], ", ".join("dx %.3g: %.4f m" % (dx, e) for dx, e in reversed(rows)),
                     "**met**" if falling else "**not met**"))
+        for g in self.gci_rows():
+            if g["status"] == "error norm":
+                continue
+            if g["p"] is None:
+                result, verdict = "no observable order (%s)" % g["status"], "uncertainty not estimable"
+            else:
+                band = g["band"] + g["reading"]
+                inside = abs(g["phi1"] - g["exact"]) <= band
+                result = "%.4g ± %.2g (p = %.2f, %s) against %.4g" % (g["phi1"], band, g["p"],
+                                                                     g["status"], g["exact"])
+                verdict = "**within**" if inside else "**outside**"
+            w("| test 1 %s: theory within the finest run ± GCI | %s | 1 | %s | %s |" % (
+                g["name"], MODE_NAME[g["mode"]], result, verdict))
         w("")
 
     # per test
