@@ -1200,9 +1200,14 @@ class Report:
                          "the dam break on its own page, [vertical_release.md](vertical_release.md), "
                          "made by `scripts/validation/vertical_release.py` at tsunamix %s, not at "
                          "this report's version." % vr_version)
+        if os.path.isfile(os.path.join(self.out_dir, "spheric_test2.md")):
+            items.append("Structures: SPHERIC Test 2 (the 3D dam break on a box of Kleefsman et al. "
+                         "2005, `cases/structures/spheric_test2.prm`) is compared with the MARIN record "
+                         "on its own page, [spheric_test2.md](spheric_test2.md): one coarse run (dx = "
+                         "0.04 m) of the first 2.5 s only.")
         items.append("Not in this report yet: the coupled SWE–SPH mode (its own tests and "
-                     "docs/performance.md), the structures and their loads (cases/structures/, "
-                     "SPHERIC Test 2 not yet run), parameter sweeps (`scripts/validate --sweep`; "
+                     "docs/performance.md), the 2D bore on a block (cases/structures/), "
+                     "parameter sweeps (`scripts/validate --sweep`; "
                      "none committed under sweeps/), the seed's 40 s runs and the front shapes of "
                      "its Figs. 3 and 7.")
         for text in items:
