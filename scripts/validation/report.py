@@ -1205,11 +1205,14 @@ class Report:
                          "2005, `cases/structures/spheric_test2.prm`) is compared with the MARIN record "
                          "on its own page, [spheric_test2.md](spheric_test2.md): one coarse run (dx = "
                          "0.04 m) of the first 2.5 s only.")
+        sweeps_dir = os.path.join(self.out_dir, "sweeps")
+        have_sweeps = os.path.isdir(sweeps_dir) and any(f.endswith(".md") for f in os.listdir(sweeps_dir))
         items.append("Not in this report yet: the coupled SWE–SPH mode (its own tests and "
-                     "docs/performance.md), the 2D bore on a block (cases/structures/), "
-                     "parameter sweeps (`scripts/validate --sweep`; "
-                     "none committed under sweeps/), the seed's 40 s runs and the front shapes of "
-                     "its Figs. 3 and 7.")
+                     "docs/performance.md), the 2D bore on a block (cases/structures/), %s"
+                     "the seed's 40 s runs and the front shapes of its Figs. 3 and 7." % (
+                         "sweeps of the full Table 2 tests (those above use the quick-regression "
+                         "cases), " if have_sweeps else
+                         "parameter sweeps (`scripts/validate --sweep`; none committed under sweeps/), "))
         for text in items:
             w("* " + text)
         w("")
