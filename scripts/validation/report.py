@@ -333,6 +333,19 @@ class Report:
                     MODE_NAME[mode], ", ".join(str(t) for t, *_ in vals),
                     ", ".join("%.2f in [%.2f, %.2f]" % (u, lo, hi) for _t, u, lo, hi in vals),
                     "**met**" if ok else "**not met**"))
+        vals = []
+        for test in (1, 2, 3):  # the same target with the wall model (issue 11)
+            m = table2_metrics(self.data.get("sph-t%d-loglaw" % test), test)
+            r = references(test)
+            if m and m["u_us7"] is not None:
+                vals.append((test, m["u_us7"], r["friction_u"], r["two_c0"]))
+        if vals:
+            ok = all(lo <= u <= hi for _t, u, lo, hi in vals)
+            w("| dry-bed front celerity (US1→US7) between the friction front (f = 0.02) and 2 c0, "
+              "log-law wall (k_s = 2 µm) | SPH (2D) | %s | %s | %s |" % (
+                  ", ".join(str(t) for t, *_ in vals),
+                  ", ".join("%.2f in [%.2f, %.2f]" % (u, lo, hi) for _t, u, lo, hi in vals),
+                  "**met**" if ok else "**not met**"))
         for mode in MODES:
             vals = []
             for test in plan.TESTS:
