@@ -10,7 +10,7 @@ reused and vice versa:
     /usr/bin/python3 bench/time_to_solution.py --tests 1,4 --jobs 2
     /usr/bin/python3 bench/time_to_solution.py --tests regression_dry,regression_wet
 
-Writes bench/results/time_to_solution.md and .json: per test and configuration the wall
+Writes bench/results/time_to_solution_<tests>.md and .json: per test and configuration the wall
 time, the throughput, the Ritter/Stoker profile RMS and the front or bore celerity error,
 and the wall-time ratio to tsunamix's default (Verlet leapfrog, l = 2.1 dx). "Same
 accuracy" means: profile RMS within 10 % of the default's (or below it) and celerity error
@@ -98,11 +98,16 @@ def main(argv=None):
                         "out/validation/RESOLUTION, shared with scripts/validate --sweep)")
     parser.add_argument("--results", default=os.path.join(ROOT, "bench", "results"))
     parser.add_argument("--report-only", action="store_true")
+    parser.add_argument("--configs", default=None,
+                        help="comma-separated indices into CONFIGS (0 = the default, always kept)")
     args = parser.parse_args(argv)
     tests = [t.strip() for t in args.tests.split(",") if t.strip()]
     res = plan.RESOLUTIONS[args.resolution]
     out_root = os.path.abspath(args.out or os.path.join(ROOT, "out", "validation", args.resolution))
     configs = list(CONFIGS)
+    if args.configs:
+        keep = {0} | {int(k) for k in args.configs.split(",") if k.strip()}
+        configs = [c for k, c in enumerate(configs) if k in keep]
     if accepts(args.exe, "SPH/Time integrator", "dual"):
         configs.append(("dual time stepping, l = 2.1 dx", [("SPH/Time integrator", "dual")]))
     runs = []
@@ -149,9 +154,10 @@ def main(argv=None):
             fmt(r.get("throughput"), "%.3g"), fmt(r.get("steps"), "%d"),
             fmt(r.get("profile_rms"), "%.4f"), fmt(r.get("celerity_err_pct"), "%+.1f %%"),
             {True: "yes", False: "no"}.get(r.get("same_accuracy"), "–")))
-    with open(os.path.join(args.results, "time_to_solution.md"), "w", encoding="utf-8") as stream:
+    tag = "_".join(sweep.slug(t) for t in tests)
+    with open(os.path.join(args.results, "time_to_solution_%s.md" % tag), "w", encoding="utf-8") as stream:
         stream.write("\n".join(md) + "\n")
-    with open(os.path.join(args.results, "time_to_solution.json"), "w", encoding="utf-8") as stream:
+    with open(os.path.join(args.results, "time_to_solution_%s.json" % tag), "w", encoding="utf-8") as stream:
         json.dump(dict(versions=sorted(versions), tests=tests, rows=rows), stream, indent=1)
     print("\n".join(md))
     return 0
