@@ -571,7 +571,7 @@ class Report:
           "(dry) / Stoker (wet); celerities from sustained arrivals.")
         w("")
         w("| test | metric | reference | %s |" % " | ".join("%s | error" % name for _t, name in cols))
-        w("|---|---|---|%s" % "---|---|" * len(cols))
+        w("|---|---|---|" + "---|---|" * len(cols))
         self.scheme_rows = {}
         for test in tests:
             r = references(test)
@@ -579,11 +579,12 @@ class Report:
             ms = [table2_metrics(self.data.get("sph-t%d%s" % (test, tag)), test) for tag, _n in cols]
             self.scheme_rows[test] = ms
 
-            def row(name, reference, getter, digits=3, ref_label=None, err=True):
+            def row(name, reference, getter, digits=3, ref_label=None, err=True, sci=False):
                 cells = []
                 for m in ms:
                     v = getter(m) if m else None
-                    cells += [fmt(v, digits), fmt_err(v, reference) if err else ""]
+                    text = ("%.1e" % v if v is not None else "–") if sci else fmt(v, digits)
+                    cells += [text, fmt_err(v, reference) if err else ""]
                 w("| %d | %s | %s | %s |" % (test, name, ref_label or fmt(reference, digits),
                                             " | ".join(cells)))
             row("arrival at US7, sustained (s)", r["arr_us7"], lambda m: m["arr_us7"])
@@ -595,7 +596,7 @@ class Report:
             if test in plan.VELOCITY_TIME:
                 row("depth-averaged u at US7, t = %.1f s (m/s)" % plan.VELOCITY_TIME[test], r["vel_u"],
                     lambda m: (m.get("velocity") or {}).get("mean"))
-            row("mass balance", None, lambda m: m["mass"], digits=1, ref_label="0", err=False)
+            row("mass balance", None, lambda m: m["mass"], ref_label="0", err=False, sci=True)
             cells = []
             for m in ms:
                 c = (m or {}).get("cost") or {}
@@ -625,17 +626,35 @@ class Report:
                 parts.append("profile RMS %.4f → %.4f m%s" % (
                     seed["rms"], default["rms"],
                     " → %.4f m" % law["rms"] if law and law["rms"] is not None else ""))
-            if seed["mass"] is not None and default["mass"] is not None:
-                parts.append("mass balance %.1e and %.1e" % (seed["mass"], default["mass"]))
             if parts:
                 out.append("**Test %d:** " % test + "; ".join(parts) + ".")
-        out.append(
-            "What each departure buys: the leapfrog is second order in time at the same one force "
-            "evaluation per step as the seed's first-order symplectic Euler; δ-SPH removes the "
-            "high-frequency pressure noise of weakly-compressible SPH without changing the "
-            "celerities by more than the differences above; the wall model changes the dry-bed "
-            "front most, because there the no-slip bed shear acts on a tip one or two particles "
-            "thick (docs/theory.md, *Wall model*).")
+        pairs = [(self.scheme_rows[t][0], self.scheme_rows[t][1], t) for t in tests
+                 if self.scheme_rows[t][0] and self.scheme_rows[t][1]]
+        if pairs:
+            def better(key, exact=None):
+                n = 0
+                for seed, default, t in pairs:
+                    a, b = seed.get(key), default.get(key)
+                    if a is None or b is None:
+                        continue
+                    if exact is not None:
+                        a, b = abs(a - exact(t)), abs(b - exact(t))
+                    n += b < a
+                return n
+            cel = better("u_us7", lambda t: references(t)["u_us7"])
+            rms = better("rms")
+            ratios = [d["cost"]["wall"] / s_["cost"]["wall"] for s_, d, _t in pairs
+                      if s_["cost"].get("wall") and d["cost"].get("wall")]
+            out.append(
+                "**What the departures buy, together.** Against the seed's scheme, tsunamix's default "
+                "has the smaller celerity error in %d of %d tests and the smaller profile RMS in %d "
+                "of %d, at %s of its wall time: the seed's symplectic Euler needs two force "
+                "evaluations per step (its density update uses the updated velocity; with the old "
+                "one the scheme is unstable, docs/theory.md), the leapfrog one. The integrator and "
+                "δ-SPH were changed together here, so their separate shares are not measured; "
+                "the wall model's share is the third column." % (
+                    cel, len(pairs), rms, len(pairs),
+                    "%.0f–%.0f %%" % (100 * min(ratios), 100 * max(ratios)) if ratios else "–"))
         return out
 
     def convergence_rows(self):
