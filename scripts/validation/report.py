@@ -178,6 +178,7 @@ class Report:
         self.elapsed = elapsed
         self.lines = []
         self.findings = []
+        self.head = git_describe(src)  # before this report rewrites its own files
 
     def w(self, text=""):
         self.lines.append(text)
@@ -245,7 +246,7 @@ class Report:
         w("")
         walls = [d.record.get("wall_seconds") or 0.0 for d in self.data.values() if d.ok]
         versions = sorted({d.summary.get("version", "?") for d in self.data.values() if d.ok})
-        head = git_describe(self.src)
+        head = self.head
         drawn = ("" if versions == [head] else
                  "; this page drawn at %s, which changes only the report's drawing code, docs or "
                  "tests since (scripts/validate checks it)" % head)
