@@ -785,6 +785,27 @@ class Report:
           "tests 1 and 4 shrunk to a 3 m reservoir, gauges at 2, 3, 4 m) are used where a sweep "
           "of the full tests would not fit the machine.")
         w("")
+        # the spread of each metric over every sweep of the short dry case: its noise floor
+        dry = []
+        for name in files:
+            with open(os.path.join(folder, name), encoding="utf-8") as stream:
+                for line in stream:
+                    cells = [c.strip() for c in line.strip().strip("|").split("|")]
+                    if len(cells) > 3 and cells[0] == "regression_dry":
+                        try:
+                            dry.append(float(cells[3]))
+                        except ValueError:
+                            pass
+        if len(dry) >= 3:
+            mid = sorted(dry)[len(dry) // 2]
+            w("**Read the dry-bed celerities of the short case with care.** Over all %d sweep runs "
+              "of `regression_dry` the front celerity lies between %.2f and %.2f m/s (median %.2f): "
+              "over its 2 m between the first and the last gauge one sample of arrival time is "
+              "about 1 %% and the front's particle-scale unsteadiness (tips detaching, docs/theory.md "
+              "*Probes*) about 10 %%, so a change in that column smaller than the spread is not a "
+              "trend. The wet bore, the plateau and the profile RMS are steadier." % (
+                  len(dry), min(dry), max(dry), mid))
+            w("")
         for name in files:
             with open(os.path.join(folder, name), encoding="utf-8") as stream:
                 lines = stream.read().splitlines()
