@@ -800,10 +800,11 @@ class Report:
             mid = sorted(dry)[len(dry) // 2]
             w("**Read the dry-bed celerities of the short case with care.** Over all %d sweep runs "
               "of `regression_dry` the front celerity lies between %.2f and %.2f m/s (median %.2f): "
-              "over its 2 m between the first and the last gauge one sample of arrival time is "
-              "about 1 %% and the front's particle-scale unsteadiness (tips detaching, docs/theory.md "
-              "*Probes*) about 10 %%, so a change in that column smaller than the spread is not a "
-              "trend. The wet bore, the plateau and the profile RMS are steadier." % (
+              "over its 2 m between the first and the last gauge one gauge sample (0.01 s) is "
+              "about 1 %% of the travel time, and the rest of the spread is the thin front's "
+              "particle-scale unsteadiness (tips detaching, docs/theory.md *Probes*): a change in "
+              "that column smaller than the spread is not a trend. The wet bore, the plateau and "
+              "the profile RMS are steadier." % (
                   len(dry), min(dry), max(dry), mid))
             w("")
         for name in files:
