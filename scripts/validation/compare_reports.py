@@ -36,7 +36,14 @@ def tables(path):
                 continue
             if set("".join(cells)) <= set("-: "):
                 continue
-            key = (section, " | ".join(cells[:2]) if section.startswith("The seed's scheme") else cells[0])
+            # a row is named by its first cell, plus its mode where the table has a mode column
+            # (the same target or spacing appears once per mode), plus the metric in the
+            # scheme table (one row per test and metric)
+            name = " | ".join(cells[:2]) if section.startswith("The seed's scheme") else cells[0]
+            lower = [h.lower() for h in header]
+            if "mode" in lower and lower.index("mode") < len(cells):
+                name += " | " + cells[lower.index("mode")]
+            key = (section, name)
             n = seen.get(key, 0)
             seen[key] = n + 1
             out[key + (n,)] = (header, cells)

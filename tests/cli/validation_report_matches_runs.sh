@@ -12,7 +12,7 @@ report="$src/docs/validation/README.md"
 [ -f "$report" ] || { echo "SKIP: no committed report"; exit 0; }
 res=$(sed -n 's/^# tsunamix validation report (\(.*\) resolution).*/\1/p' "$report")
 [ -n "$res" ] || { fail "no resolution in the report's title"; exit 1; }
-keys=$(/usr/bin/python3 "$src/scripts/validate" --resolution "$res" --mode swe --list | awk '{print $1}' | paste -sd, -)
+keys=$(/usr/bin/python3 "$src/scripts/validate" --resolution "$res" --mode swe --list --report "$w/rerun" | awk '{print $1}' | paste -sd, -)
 [ -n "$keys" ] || { fail "no SWE runs listed"; exit 1; }
 /usr/bin/python3 "$src/scripts/validate" --resolution "$res" --mode all --only "$keys" --jobs 2 \
   --exe "$exe" --out "$w/runs" --report "$w/rerun" --shared "$shared" > validate.log 2>&1
