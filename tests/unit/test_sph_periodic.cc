@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "common/run_parameters.h"
 #include "sph/dam_break_geometry.h"
@@ -80,6 +81,20 @@ namespace
     for (const auto &[k, s] : sums)
       out.push_back({s[0] / s[2], s[1] / s[2]});
     return out;
+  }
+  /// the sloped no-slip film of the bitwise tests: 0.2 m periodic, 0.1 m deep, 0.8 m/s
+  std::pair<SphParameters, PeriodicChannelParameters> sloped_film()
+  {
+    SphParameters prm;
+    prm.particle_spacing    = 0.01;
+    prm.speed_of_sound      = 15.0;
+    prm.kinematic_viscosity = 1e-3;
+    prm.bed_slope           = 0.2;
+    PeriodicChannelParameters channel;
+    channel.length           = 0.2;
+    channel.depth            = 0.1;
+    channel.initial_velocity = 0.8;
+    return {prm, channel};
   }
 } // namespace
 
@@ -199,15 +214,7 @@ TEST(SphPeriodic, FreeSlipUniformFlowStaysUniform)
 TEST(SphPeriodic, BitwiseTheSameOnOneAndTwoThreads)
 {
   // sloped no-slip film, 150 steps (several rebuilds, wraps across the seam)
-  SphParameters prm;
-  prm.particle_spacing    = 0.01;
-  prm.speed_of_sound      = 15.0;
-  prm.kinematic_viscosity = 1e-3;
-  prm.bed_slope           = 0.2;
-  PeriodicChannelParameters channel;
-  channel.length           = 0.2;
-  channel.depth            = 0.1;
-  channel.initial_velocity = 0.8;
+  const auto [prm, channel] = sloped_film();
   const int threads = omp_get_max_threads();
   std::vector<std::unique_ptr<SphSystem<2>>> runs;
   for (const int n : {1, 2})
@@ -235,15 +242,7 @@ TEST(SphPeriodic, RestartIsBitwiseTheSame)
   // save mid-run (particles beyond the ends not yet wrapped, images in
   // place), load into a fresh system: the continuation is bit for bit the
   // uninterrupted run
-  SphParameters prm;
-  prm.particle_spacing    = 0.01;
-  prm.speed_of_sound      = 15.0;
-  prm.kinematic_viscosity = 1e-3;
-  prm.bed_slope           = 0.2;
-  PeriodicChannelParameters channel;
-  channel.length           = 0.2;
-  channel.depth            = 0.1;
-  channel.initial_velocity = 0.8;
+  const auto [prm, channel] = sloped_film();
   auto A = periodic_system(prm, channel);
   for (int s = 0; s < 60; ++s)
     A->step(A->stable_time_step());
