@@ -235,6 +235,7 @@ class Report:
         for test in plan.TESTS:
             f["gauges%d" % test] = figures.gauges(self.data, self.fig_dir, test)
         self.conv_rows = self.convergence_rows()
+        self.gci = self.gci_rows()  # the summary and the convergence section both use them
         f["conv"] = figures.convergence(self.data, self.fig_dir, self.conv_rows)
         f["mm"] = figures.martin_moyce(self.data, self.fig_dir, self.mm)
         f["jan"] = figures.janosi(self.data, self.fig_dir, self.jan)
@@ -363,7 +364,7 @@ class Report:
                 w("| Ritter profile RMS falls as resolution rises (test 1) | %s | 1 | %s | %s |" % (
                     MODE_NAME[mode], ", ".join("dx %.3g: %.4f m" % (dx, e) for dx, e in reversed(rows)),
                     "**met**" if falling else "**not met**"))
-        for g in self.gci_rows():
+        for g in self.gci:
             if g["status"] == "error norm":
                 continue
             if g["p"] is None:
@@ -728,7 +729,7 @@ class Report:
 
     def gci_table(self):
         w = self.w
-        rows = self.gci_rows()
+        rows = self.gci
         if not rows:
             return
         w("Observed order and grid-convergence index (Roache; three-grid form with non-constant "
@@ -786,16 +787,19 @@ class Report:
           "of the full tests would not fit the machine.")
         w("")
         # the spread of each metric over every sweep of the short dry case: its noise floor
-        dry = []
+        texts = {}
         for name in files:
             with open(os.path.join(folder, name), encoding="utf-8") as stream:
-                for line in stream:
-                    cells = [c.strip() for c in line.strip().strip("|").split("|")]
-                    if len(cells) > 3 and cells[0] == "regression_dry":
-                        try:
-                            dry.append(float(cells[3]))
-                        except ValueError:
-                            pass
+                texts[name] = stream.read().splitlines()
+        dry = []
+        for lines in texts.values():
+            for line in lines:
+                cells = [c.strip() for c in line.strip().strip("|").split("|")]
+                if len(cells) > 3 and cells[0] == "regression_dry":
+                    try:
+                        dry.append(float(cells[3]))
+                    except ValueError:
+                        pass
         if len(dry) >= 3:
             mid = sorted(dry)[len(dry) // 2]
             w("**Read the dry-bed celerities of the short case with care.** Over all %d sweep runs "
@@ -808,8 +812,7 @@ class Report:
                   len(dry), min(dry), max(dry), mid))
             w("")
         for name in files:
-            with open(os.path.join(folder, name), encoding="utf-8") as stream:
-                lines = stream.read().splitlines()
+            lines = texts[name]
             title = lines[0].lstrip("# ").strip() if lines else name
             w("### %s" % title)
             w("")
