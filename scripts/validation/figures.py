@@ -491,3 +491,54 @@ def janosi_profile(data, t):
     h = np.array([series[n][i] for n in names])
     order = np.argsort(x)
     return x[order], h[order]
+
+
+def coupled_headline(runs, headline, out_dir):
+    """Test 1 coupled at the seed's 5 mm spacing: the profile at its end time and the depth at
+    US1, US4 and US7, against the coarse SPH-only and SWE runs of the suite and Ritter."""
+    if headline is None or not headline.ok:
+        return None
+    d0 = plan.TESTS[1]["d0"]
+    fig, axes = plt.subplots(2, 2, figsize=(10.0, 6.4))
+    ax = axes[0, 0]
+    prof, t = headline.profile(), headline.profile_time
+    if prof is not None and t is not None:
+        x, h = prof
+        ax.plot(x, h, "-", color="tab:green", lw=1.4,
+                label="tsunamix coupled, dx = 5 mm, t = %.1f s" % t)
+        xe = np.linspace(max(-c0t(d0, t), x.min()), 14.0, 1500)
+        ax.plot(xe, ref.stoker_profile(xe, t, d0, 0.0)[0], "k--", lw=0.9, label="Ritter at %.1f s" % t)
+        ax.plot(xe, ref.chanson_profile(xe, t, d0, FRICTION), ":", color="tab:red", lw=1.1,
+                label="friction front, f = %g" % FRICTION)
+        ax.axvline(-1.2, color="tab:green", lw=0.7, ls="-.", label="interface x_i = -1.2 m")
+    ax.set_xlim(-20, 14.2)
+    ax.set_ylim(0, 1.05 * d0)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("h (m)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=6.5)
+    ax.set_title("Profile: SWE left of x_i, SPH right", fontsize=9)
+    times, series = headline.gauges()
+    sph, swe = _ok(runs, "sph-t1"), _ok(runs, "swe-t1")
+    for ax, name in zip([axes[0, 1], axes[1, 0], axes[1, 1]], ["US1", "US4", "US7"]):
+        xg = dict(plan.GAUGES)[name]
+        if times is not None and name in series:
+            ax.plot(times, series[name], "-", color="tab:green", lw=1.2, label="coupled, dx = 5 mm")
+        for data, style, lab in ((sph, STYLE["sph"], "SPH-only, dx = 2 cm"), (swe, STYLE["swe"], "SWE")):
+            if data is None:
+                continue
+            tt, ss = data.gauges()
+            if tt is not None and name in ss:
+                ax.plot(tt, ss[name], "-", color=style["color"], lw=0.9, alpha=0.8, label=lab)
+        te = np.linspace(0, 10.0, 1000)
+        ax.plot(te, ref.stoker_profile(xg, te, d0, 0.0)[0], "k--", lw=0.9, label="Ritter")
+        ax.plot(te, ref.chanson_profile(xg, te, d0, FRICTION), ":", color="tab:red", lw=1.0,
+                label="friction front, f = %g" % FRICTION)
+        ax.axhline(plan.THRESHOLD, color="0.7", lw=0.5)
+        ax.set_xlim(0, 10.0)
+        ax.set_title("%s, x = %.2f m" % (name, xg), fontsize=9)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("h (m)")
+        ax.grid(alpha=0.3)
+    axes[0, 1].legend(fontsize=6.5)
+    return _save(fig, out_dir, "coupled_test1_dx5mm.png")

@@ -101,6 +101,28 @@ def same_solver(src, run_version, head):
     return all(f.startswith(REPORT_ONLY_PATHS) and f not in RUN_PATHS for f in changed)
 
 
+HEADLINE_DIR = os.path.join("out", "headline", "coupled_t1_dx5mm")
+
+
+def load_headline(src, head):
+    """The headline coupled run (bench/coupled_headline.py) if it is there, finished, and made
+    with the solver of this tree: {"data": RunData or None, "why": why not}."""
+    directory = os.path.join(src, HEADLINE_DIR)
+    if not os.path.isfile(os.path.join(directory, "validate.json")):
+        return {"data": None, "why": "not run here"}
+    run = plan.Run("coupled-t1-dx5mm", "coupled", "cases/multiscale/test1_dry_d040.prm", [],
+                   dict(test=1, d0=0.4, h0=0.0, dx=0.005, reservoir=50.0, layers=80, still_layers=0,
+                        group="headline", cost=0.0))
+    data = measure.RunData(directory, run)
+    if not data.ok:
+        return {"data": None, "why": "the run in %s did not finish (%s)" % (HEADLINE_DIR, data.status)}
+    version = data.summary.get("version", "?")
+    if version != head and not same_solver(src, version, head):
+        return {"data": None, "why": "the run was made with tsunamix %s, and the solver has changed "
+                                     "since" % version}
+    return {"data": data, "why": ""}
+
+
 # --------------------------------------------------------------------------- metrics per test
 
 def table2_metrics(data, test):
@@ -179,6 +201,7 @@ class Report:
         self.lines = []
         self.findings = []
         self.head = git_describe(src)  # before this report rewrites its own files
+        self.headline = load_headline(src, self.head)
 
     def w(self, text=""):
         self.lines.append(text)
@@ -206,6 +229,7 @@ class Report:
         self.header()
         self.summary()
         self.tests_section(figs)
+        self.headline_section(figs)
         self.celerity_section(figs)
         self.velocity_section(figs)
         self.scheme_section()
@@ -239,6 +263,7 @@ class Report:
         f["conv"] = figures.convergence(self.data, self.fig_dir, self.conv_rows)
         f["mm"] = figures.martin_moyce(self.data, self.fig_dir, self.mm)
         f["jan"] = figures.janosi(self.data, self.fig_dir, self.jan)
+        f["headline"] = figures.coupled_headline(self.data, self.headline["data"], self.fig_dir)
         return f
 
     def header(self):
@@ -377,6 +402,12 @@ class Report:
                 verdict = "**within**" if inside else "**outside**"
             w("| test 1 %s: theory within the finest run ± GCI | %s | 1 | %s | %s |" % (
                 g["name"], MODE_NAME[g["mode"]], result, verdict))
+        hd = self.headline["data"]
+        if hd is not None and hd.ok:
+            hours = (hd.summary.get("wall_seconds") or 0.0) / 3600.0
+            w("| test 1 coupled at the seed's 5 mm spacing, 10 s of flow, on this machine in under 3 h "
+              "| coupled (2D SPH + 1D SWE) | 1 | %.2f h on %d threads | %s |" % (
+                  hours, hd.summary.get("threads_per_rank") or 0, "**met**" if hours < 3.0 else "**not met**"))
         w("")
 
     # per test
@@ -504,6 +535,88 @@ class Report:
                       "; first crossings out of order (earlier downstream) at %s" % ", ".join(mm["non_monotonic"])
                       if mm["non_monotonic"] else ""))
                 w("")
+
+    def headline_section(self, figs):
+        """Test 1 coupled at the seed's spacing (bench/coupled_headline.py)."""
+        w = self.w
+        hl = self.headline
+        w("## Test 1 coupled at the seed's spacing")
+        w("")
+        d = hl["data"]
+        if d is None or not d.ok:
+            w("Not on this page: %s (`/usr/bin/python3 bench/coupled_headline.py` makes the run in "
+              "`%s`, about 2 h on 2 cores)." % (hl["why"], HEADLINE_DIR))
+            w("")
+            return
+        s = d.summary
+        cpl = s.get("coupling") or {}
+        sizes = s.get("sizes") or {}
+        tm = cpl.get("time") or {}
+        w("`Mode = coupled` (`cases/multiscale/test1_dry_d040.prm`): the seed's 50 m reservoir in "
+          "the 1D SWE (%g m cells), the 2D SPH from the interface x_i = -1.20 m (3 d0 upstream of "
+          "the dam) over the dam and the whole 14 m channel, every gauge inside it; the seed's "
+          "particle spacing dx = 5 mm (80 particles over d0), c0 = 40 m/s (the suite's rule; the seed "
+          "took 125 m/s), no-slip floor, 10 s of flow. Made with tsunamix %s by "
+          "`/usr/bin/python3 bench/coupled_headline.py` in **%.2f h** of wall time on %d OpenMP "
+          "threads of this %d-core machine (shared with other work part of the time): %d SPH "
+          "sub-steps in %d SWE steps, %s to %s fluid particles and %s wall particles, %.3g "
+          "particle-steps/s; counted-once mass imbalance %.1e. The seed needed 12 h on 96 nodes of "
+          "the K computer for 40 s at 2 million particles." % (
+              d.prm_float("SWE/Cell size", 0.05), s.get("version", "?"),
+              (s.get("wall_seconds") or 0.0) / 3600.0, s.get("threads_per_rank") or 0,
+              os.cpu_count() or 1, tm.get("sph_substeps") or 0, tm.get("swe_steps") or 0,
+              "{:,}".format(sizes.get("particles", 0)), "{:,}".format(sizes.get("particles_final", 0)),
+              "{:,}".format(sizes.get("wall_particles", 0)), s.get("particle_steps_per_second") or 0.0,
+              (cpl.get("counted_once") or {}).get("relative_imbalance") or 0.0))
+        w("")
+        m = table2_metrics(d, 1)
+        sph = table2_metrics(self.data.get("sph-t1"), 1)
+        swe = table2_metrics(self.data.get("swe-t1"), 1)
+        r = references(1)
+        w("| metric | reference | coupled, dx = 5 mm | coupled error | SPH-only, dx = 2 cm (the suite's) | "
+          "SPH-only error |")
+        w("|---|---|---|---|---|---|")
+
+        def row(name, reference, key, ref_label, digits=3):
+            a = m[key] if m else None
+            b = sph[key] if sph else None
+            w("| %s | %s | %s | %s | %s | %s |" % (name, ref_label, fmt(a, digits), fmt_err(a, reference, digits=digits),
+                                                   fmt(b, digits), fmt_err(b, reference, digits=digits)))
+
+        row("arrival at US1, x = 2.0 m (s)", r["arr_us1"], "arr_us1", "%.3f (Ritter, 1 cm)" % r["arr_us1"])
+        row("arrival at US7, first crossing (s)", r["arr_us7"], "arr_us7_raw", "%.3f (Ritter, 1 cm)" % r["arr_us7"])
+        row("arrival at US7, sustained ≥ 0.1 s (s)", r["arr_us7"], "arr_us7", "%.3f (Ritter, 1 cm)" % r["arr_us7"])
+        row("arrival at US7 of the friction front, f = 0.02 (s)", r["friction_arr_us7"], "arr_us7",
+            "%.3f (Chanson, 1 cm)" % r["friction_arr_us7"])
+        row("U, eq. (10), US1→US7, sustained (m/s)", r["u_us7"], "u_us7",
+            "%.3f (Ritter at 1 cm); band %.3f … %.3f" % (r["u_us7"], r["friction_u"], r["two_c0"]))
+        row("U, eq. (10), mean of the six gauges (m/s)", r["u_us7"], "u_mean", "%.3f (Ritter at 1 cm)" % r["u_us7"])
+        row("depth at the dam x = 0 at the profile time (m)", r["h_dam"], "h_dam",
+            "%.4f (4 d0/9)" % r["h_dam"], digits=4)
+        cells = []
+        for mm in (m, sph):
+            v = mm["rms"] if mm else None
+            cells += ["%s (%.1f %% of d0)" % (fmt(v, 4), 100 * v / 0.4) if v is not None else "–",
+                      ("t = %s s, x in [%.1f, %.1f] m" % ((fmt(mm["profile_time"], 2),) + mm["rms_range"]))
+                      if mm and mm["rms_range"] else "–"]
+        w("| profile RMS(h − h_Ritter) (m) | 0 | %s | %s | %s | %s |" % tuple(cells))
+        w("")
+        if m and sph and m["u_us7"] is not None and sph["u_us7"] is not None:
+            inside = r["friction_u"] <= m["u_us7"] <= r["two_c0"]
+            text = ("At the seed's spacing the coupled no-slip front runs at %.2f m/s (%s of Ritter's "
+                    "%.2f at 1 cm), %s the band between the f = 0.02 friction front (%.2f) and 2 c0 (%.2f); "
+                    "the suite's SPH-only run at 2 cm gives %.2f. " % (
+                        m["u_us7"], "%+.1f %%" % rel_err(m["u_us7"], r["u_us7"]), r["u_us7"],
+                        "inside" if inside else "outside", r["friction_u"], r["two_c0"], sph["u_us7"]))
+            if swe and swe["u_us7"] is not None:
+                text += "The SWE alone gives %.2f. " % swe["u_us7"]
+            text += ("Refining from 2 cm to 5 mm does not bring the no-slip front to Ritter: the floor "
+                     "friction of the no-slip wall stays (issue 11; *Where tsunamix disagrees*).")
+            w(text)
+            w("")
+        self.fig(figs.get("headline"), "Test 1 coupled at dx = 5 mm: the profile at the end (SWE "
+                                       "upstream of x_i, SPH downstream) and the depth at US1, US4, US7 "
+                                       "against Ritter, the friction front and the suite's coarse SPH-only and SWE runs")
 
     def celerity_section(self, figs):
         w = self.w
