@@ -1378,9 +1378,13 @@ class Report:
                          "0.04 m) of the first 2.5 s only.")
         sweeps_dir = os.path.join(self.out_dir, "sweeps")
         have_sweeps = os.path.isdir(sweeps_dir) and any(f.endswith(".md") for f in os.listdir(sweeps_dir))
-        items.append("Not in this report yet: the coupled SWE–SPH mode (its own tests and "
-                     "docs/performance.md), the 2D bore on a block (cases/structures/), %s"
+        hd = self.headline["data"]
+        items.append("Not in this report yet: %sthe 2D bore on a block (cases/structures/), %s"
                      "the seed's 40 s runs and the front shapes of its Figs. 3 and 7." % (
+                         "the coupled SWE–SPH mode beyond test 1 at 5 mm (the other tests coupled, "
+                         "coupled at the coarse spacing: its own tests and docs/performance.md), "
+                         if hd is not None and hd.ok else
+                         "the coupled SWE–SPH mode (its own tests and docs/performance.md), ",
                          "sweeps of the full Table 2 tests (those above use the quick-regression "
                          "cases), " if have_sweeps else
                          "parameter sweeps (`scripts/validate --sweep`; none committed under sweeps/), "))
