@@ -79,12 +79,14 @@ REPORT_ONLY_PATHS = ("docs/", "tests/", "bench/", ".ci/", "README.md", "scripts/
 RUN_PATHS = ("scripts/validation/plan.py", "scripts/validation/runner.py")
 
 
-def same_solver(src, run_version, head):
+def same_solver(src, run_version, head, cases_used=None):
     """True if the runs of `run_version` are the runs the tree at `head` would make.
 
     Either the same version, or both committed and every file that differs between them
     is in REPORT_ONLY_PATHS (the report was redrawn after the runs, nothing that runs
-    changed).
+    changed). With `cases_used` (the case files the runs read, relative to src), a case
+    or mesh under cases/ or meshes/ that none of them is, or names, does not count either
+    (a new structure case does not change the dam-break runs).
     """
     if run_version == head:
         return True
@@ -98,7 +100,19 @@ def same_solver(src, run_version, head):
     if out.returncode != 0:
         return False
     changed = [f for f in out.stdout.split() if f]
-    return all(f.startswith(REPORT_ONLY_PATHS) and f not in RUN_PATHS for f in changed)
+    texts = []
+    for case in cases_used or ():
+        try:
+            with open(os.path.join(src, case), encoding="utf-8") as stream:
+                texts.append(stream.read())
+        except OSError:
+            texts.append("")
+
+    def unused(f):
+        return (cases_used is not None and f.startswith(("cases/", "meshes/"))
+                and f not in cases_used and not any(os.path.basename(f) in t for t in texts))
+    return all((f.startswith(REPORT_ONLY_PATHS) and f not in RUN_PATHS) or unused(f)
+               for f in changed)
 
 
 HEADLINE_DIR = os.path.join("out", "headline", "coupled_t1_dx5mm")
@@ -117,7 +131,7 @@ def load_headline(src, head):
     if not data.ok:
         return {"data": None, "why": "the run in %s did not finish (%s)" % (HEADLINE_DIR, data.status)}
     version = data.summary.get("version", "?")
-    if version != head and not same_solver(src, version, head):
+    if version != head and not same_solver(src, version, head, {run.case}):
         return {"data": None, "why": "the run was made with tsunamix %s, and the solver has changed "
                                      "since" % version}
     return {"data": data, "why": ""}
