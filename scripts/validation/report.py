@@ -86,7 +86,7 @@ def same_solver(src, run_version, head, cases_used=None):
     is in REPORT_ONLY_PATHS (the report was redrawn after the runs, nothing that runs
     changed). With `cases_used` (the case files the runs read, relative to src), a case
     or mesh under cases/ or meshes/ that none of them is, or names, does not count either
-    (a new structure case does not change the dam-break runs).
+    (a new structure case does not change the dam-break runs); nor does a README there.
     """
     if run_version == head:
         return True
@@ -109,8 +109,9 @@ def same_solver(src, run_version, head, cases_used=None):
             texts.append("")
 
     def unused(f):
-        return (cases_used is not None and f.startswith(("cases/", "meshes/"))
-                and f not in cases_used and not any(os.path.basename(f) in t for t in texts))
+        if cases_used is None or not f.startswith(("cases/", "meshes/")) or f in cases_used:
+            return False
+        return f.endswith(".md") or not any(os.path.basename(f) in t for t in texts)
     return all((f.startswith(REPORT_ONLY_PATHS) and f not in RUN_PATHS) or unused(f)
                for f in changed)
 
