@@ -629,8 +629,25 @@ class Report:
                      "friction of the no-slip wall stays (issue 11; *Where tsunamix disagrees*).")
             w(text)
             w("")
-        self.fig(figs.get("headline"), "Test 1 coupled at dx = 5 mm: the profile at the end (SWE "
-                                       "upstream of x_i, SPH downstream) and the depth at US1, US4, US7 "
+        prof, tp = d.profile(), d.profile_time
+        if prof is not None and tp is not None:
+            x, h = prof
+            x_i = d.prm_float("Coupling/Interface position", -1.2)
+            near = (x >= x_i) & (x <= 0.0) & np.isfinite(h)
+            if near.sum() > 2:
+                excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
+                k = int(np.argmax(excess))
+                w("**An interface artefact at this spacing.** Between the interface x_i = %.2f m and the "
+                  "dam the SPH's profile at t = %.2f s stands up to %.3f m (%.0f %% of d0) above Ritter, "
+                  "at x = %.2f m, with undulations; the SWE side of x_i follows Ritter, and the depth at "
+                  "the dam is %s of 4 d0/9. The coupled runs at 2 cm (docs/coupling.md §6) do not show it "
+                  "at their gauges; its cause (the inlet's discharge condition at c0 = 40 m/s and 5 mm, "
+                  "the buffer, the station at x_R) is not established yet." % (
+                      x_i, tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
+                      fmt_err(m["h_dam"] if m else None, r["h_dam"])))
+                w("")
+        self.fig(figs.get("headline"), "Test 1 coupled at dx = 5 mm: the profile when the front reached "
+                                       "US7 (SWE upstream of x_i, SPH downstream) and the depth at US1, US4, US7 "
                                        "against Ritter, the friction front and the suite's coarse SPH-only and SWE runs")
 
     def celerity_section(self, figs):
