@@ -130,13 +130,19 @@ namespace tsunamix
                         "delta-SPH density diffusion with hydrostatic correction "
                         "(Fourtakas et al. 2019); the seed paper has none.");
       prm.declare_entry("Density diffusion coefficient", "0.1", Double(0, 1), "delta.");
-      prm.declare_entry("Time integrator", "verlet", Selection("verlet|symplectic euler"),
+      prm.declare_entry("Time integrator", "verlet", Selection("verlet|symplectic euler|dual"),
                         "verlet: kick-drift-kick leapfrog (2nd order, one force evaluation per "
-                        "step); symplectic euler: the seed paper's kick-then-drift scheme.");
+                        "step); symplectic euler: the seed paper's kick-then-drift scheme; "
+                        "dual: dual time stepping, the leapfrog on acoustic steps for pressure "
+                        "and density, the viscous, eddy-viscosity and wall-law terms evaluated "
+                        "once per advection step and held between (docs/theory.md).");
       prm.declare_entry("CFL number", "0.2", Double(0, 1),
                         "Acoustic limit dt <= C l / (c0 + |v|max).");
       prm.declare_entry("Force CFL number", "0.25", Double(0, 1), "dt <= C sqrt(l / |a|max).");
-      prm.declare_entry("Viscous CFL number", "0.125", Double(0, 1), "dt <= C l^2 / nu_max.");
+      prm.declare_entry("Viscous CFL number", "0.125", Double(0, 1),
+                        "dt <= C l^2 / nu_max (dual: on the advection step).");
+      prm.declare_entry("Advection CFL number", "0.25", Double(0, 1),
+                        "Time integrator = dual: advection step <= C l / |v|max.");
       prm.declare_entry("Neighbour skin ratio", "0.15", Double(0, 1),
                         "Verlet skin of the cached pair list, as a fraction of 2 l.");
       prm.declare_entry("Wall layers", "0", Integer(0, 20),
@@ -691,11 +697,16 @@ namespace tsunamix
     s.bed_slope               = prm.get_double("Bed slope");
     s.density_diffusion       = prm.get_bool("Density diffusion");
     s.density_diffusion_delta = prm.get_double("Density diffusion coefficient");
-    s.integrator = prm.get("Time integrator") == "verlet" ? TimeIntegrator::verlet :
-                                                             TimeIntegrator::symplectic_euler;
+    {
+      const std::string ti = prm.get("Time integrator");
+      s.integrator         = ti == "verlet" ? TimeIntegrator::verlet :
+                             ti == "dual"   ? TimeIntegrator::dual :
+                                              TimeIntegrator::symplectic_euler;
+    }
     s.cfl_number           = prm.get_double("CFL number");
     s.force_cfl_number     = prm.get_double("Force CFL number");
     s.viscous_cfl_number   = prm.get_double("Viscous CFL number");
+    s.advection_cfl_number = prm.get_double("Advection CFL number");
     s.neighbour_skin_ratio = prm.get_double("Neighbour skin ratio");
     s.wall_layers          = prm.get_integer("Wall layers");
     s.wall_height_ratio    = prm.get_double("Wall height ratio");
@@ -851,6 +862,7 @@ namespace tsunamix
         check(s.cfl_number > 0, where, "SPH/CFL number", "must be > 0");
         check(s.force_cfl_number > 0, where, "SPH/Force CFL number", "must be > 0");
         check(s.viscous_cfl_number > 0, where, "SPH/Viscous CFL number", "must be > 0");
+        check(s.advection_cfl_number > 0, where, "SPH/Advection CFL number", "must be > 0");
         if (db.reservoir_end == "inflow" || db.channel_end == "outflow")
           {
             SphParameters auto_layers = s;

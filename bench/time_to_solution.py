@@ -110,6 +110,9 @@ def main(argv=None):
         configs = [c for k, c in enumerate(configs) if k in keep]
     if accepts(args.exe, "SPH/Time integrator", "dual"):
         configs.append(("dual time stepping, l = 2.1 dx", [("SPH/Time integrator", "dual")]))
+        configs.append(("dual time stepping, l = 1.3 dx, CFL 0.3",
+                        [("SPH/Time integrator", "dual"), ("SPH/Smoothing length ratio", "1.3"),
+                         ("SPH/CFL number", "0.3")]))
     runs = []
     for label, overrides in configs:
         runs += config_runs(label, overrides, tests, res)

@@ -66,7 +66,11 @@ namespace tsunamix
   enum class TimeIntegrator
   {
     symplectic_euler, ///< the seed paper's scheme: kick, then drift
-    verlet            ///< kick-drift-kick leapfrog, second order, one force evaluation
+    verlet,           ///< kick-drift-kick leapfrog, second order, one force evaluation
+    /// dual time stepping: the leapfrog on acoustic steps for pressure and
+    /// density; viscous, eddy-viscosity and wall-law terms on advection steps
+    /// and held between them (docs/theory.md, "Dual time stepping")
+    dual
   };
 
   /// SPH model (CONTRACT §3, "SPH"); defaults are the seed's Table 1.
@@ -89,6 +93,8 @@ namespace tsunamix
     double cfl_number             = 0.2;   ///< acoustic CFL: dt <= C l / (c0 + |v|max)
     double force_cfl_number       = 0.25;  ///< dt <= C sqrt(l / |a|max)
     double viscous_cfl_number     = 0.125; ///< dt <= C l^2 / nu_max
+    /// dual: advection step <= C l / |v|max (and the viscous limit)
+    double advection_cfl_number   = 0.25;
     double neighbour_skin_ratio   = 0.15;  ///< Verlet skin / (2 l)
     int    wall_layers            = 0;     ///< 0 = enough to cover the kernel support
     double wall_height_ratio      = 2.0;   ///< end/back wall height / d0

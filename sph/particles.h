@@ -44,6 +44,9 @@ namespace tsunamix::sph
     std::array<std::vector<double>, dim> x;      ///< position, m
     std::array<std::vector<double>, dim> v;      ///< velocity (walls: ghost velocity), m/s
     std::array<std::vector<double>, dim> a;      ///< acceleration at the last evaluation
+    /// Time integrator = dual: the viscous and wall-law part of a at the last
+    /// advection step, held over the acoustic sub-steps (0 otherwise)
+    std::array<std::vector<double>, dim> a_slow;
     std::array<std::vector<double>, dim> v_half; ///< leapfrog half-step velocity
     std::array<std::vector<double>, dim> x_build; ///< position at the last pair-list build
     /// Wall particles of the surface layer: unit normal into the fluid (the
@@ -78,6 +81,7 @@ namespace tsunamix::sph
           x[d].push_back(position[d]);
           v[d].push_back(0.0);
           a[d].push_back(0.0);
+          a_slow[d].push_back(0.0);
           v_half[d].push_back(0.0);
           x_build[d].push_back(position[d]);
           normal[d].push_back(0.0);
@@ -104,6 +108,7 @@ namespace tsunamix::sph
           f(x[d]);
           f(v[d]);
           f(a[d]);
+          f(a_slow[d]);
           f(v_half[d]);
           f(x_build[d]);
           f(normal[d]);

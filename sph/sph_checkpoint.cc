@@ -62,6 +62,19 @@ namespace tsunamix::sph
     int near = births_near_plane;
     MPI_Allreduce(MPI_IN_PLACE, &near, 1, MPI_INT, MPI_MAX, comm);
     put(o, near);
+    // dual time stepping: the advection clock and the held slow loads (their
+    // global sums: the reloaded run keeps them on rank 0)
+    put(o, adv_clock);
+    put(o, adv_step);
+    put(o, advection_steps);
+    put(o, acoustic_steps);
+    std::array<double, 3> tw = wall_shear_force_;
+    MPI_Allreduce(MPI_IN_PLACE, tw.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
+    put(o, tw);
+    put(o, std::uint64_t(structure_slow.size()));
+    for (const auto &load : structure_slow)
+      for (const auto &c : load)
+        put(o, c.global(comm).v);
   }
 
   template <int dim>
@@ -98,6 +111,22 @@ namespace tsunamix::sph
     read_set(born);
     int near = 0;
     get(in, near);
+    get(in, adv_clock);
+    get(in, adv_step);
+    get(in, advection_steps);
+    get(in, acoustic_steps);
+    get(in, wall_shear_force_);
+    std::uint64_t n_slow = 0;
+    get(in, n_slow);
+    structure_slow.assign(n_slow, {});
+    for (auto &load : structure_slow)
+      for (auto &c : load)
+        get(in, c.v);
+    if (rank != 0)
+      {
+        wall_shear_force_ = {0.0, 0.0, 0.0};
+        structure_slow.assign(n_slow, {});
+      }
     if (rank != 0)
       {
         // the global sums stay on rank 0

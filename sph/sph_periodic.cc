@@ -119,7 +119,8 @@ namespace tsunamix::sph
     if (walls)
       {
         const std::size_t m             = wall_images.size();
-        const bool        log_law_walls = prm.wall_condition == WallCondition::log_law;
+        const bool        log_law_walls =
+          prm.wall_condition == WallCondition::log_law && slow_now; // else held (wall_pass)
 #pragma omp parallel for schedule(static)
         for (std::size_t n = 0; n < m; ++n)
           {

@@ -786,6 +786,17 @@ namespace tsunamix::sph
               {"mpi_ranks", ranks},
               {"smoothing_length", system.kernel().l},
               {"neighbour_list_builds", system.neighbour_list().n_builds()},
+              {"time_integrator",
+               prm.sph.integrator == TimeIntegrator::dual ? "dual" :
+               prm.sph.integrator == TimeIntegrator::verlet ? "verlet" : "symplectic euler"},
+              {"dual_time_stepping",
+               prm.sph.integrator == TimeIntegrator::dual ?
+                 nlohmann::json{{"advection_steps", system.advection_steps},
+                                {"acoustic_steps", system.acoustic_steps},
+                                {"acoustic_per_advection",
+                                 system.advection_steps > 0 ?
+                                   double(system.acoustic_steps) / system.advection_steps : 0.0}} :
+                 nlohmann::json(nullptr)},
               {"stage_seconds", stage_max},
               {"stage_seconds_mean", stage_mean},
               {"load_imbalance",
@@ -809,7 +820,7 @@ namespace tsunamix::sph
 
     void save_checkpoint(std::ostream &o) const override
     {
-      put(o, std::uint32_t(0x54535048)); // "TSPH"
+      put(o, std::uint32_t(0x54535049)); // "TSPI": "TSPH" of before P.a_slow
       put(o, std::int32_t(dim));
       put(o, t);
       put(o, counters);
@@ -848,9 +859,9 @@ namespace tsunamix::sph
       std::int32_t  d_in  = 0;
       get(in, magic);
       get(in, d_in);
-      if (magic != 0x54535048 || d_in != dim)
+      if (magic != 0x54535049 || d_in != dim)
         throw InputError("checkpoint: not an SPH checkpoint of dimension " +
-                         std::to_string(dim));
+                         std::to_string(dim) + " of this tsunamix version");
       get(in, t);
       get(in, counters);
       get(in, initial_mass);

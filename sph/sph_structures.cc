@@ -36,8 +36,30 @@ namespace tsunamix::sph
     const double      eta2_ = eta2;
     const bool        log_law = prm.wall_condition == WallCondition::log_law;
     const int         n_threads = omp_get_max_threads();
+    // dual time stepping: mode 1 (advection step) sums the pressure part and
+    // the slow part (viscous + wall law) apart and keeps the slow one; mode 2
+    // (acoustic sub-step) sums the pressure part and adds the held slow one,
+    // as the fluid does with a_slow, so the balance stays exact
+    const int mode = !dual() ? 0 : slow_now ? 1 : 2;
     std::vector<std::vector<std::array<ExactSum, 6>>> partial(
       n_threads, std::vector<std::array<ExactSum, 6>>(n_s));
+    std::vector<std::vector<std::array<ExactSum, 6>>> partial_slow(
+      mode == 1 ? n_threads : 0, std::vector<std::array<ExactSum, 6>>(n_s));
+    auto add_load = [&](std::array<ExactSum, 6> &acc, const Vec<dim> &f, const std::size_t w,
+                        const std::array<double, 3> &ref) {
+      // (x, y, z) components; 2D has no y
+      const double F3[3] = {f[0], dim == 3 ? f[1 % dim] : 0.0, f[vert]};
+      const double r3[3] = {P.x[0][w] - ref[0], dim == 3 ? P.x[1 % dim][w] - ref[1] : 0.0,
+                            P.x[vert][w] - ref[2]};
+      for (int d = 0; d < 3; ++d)
+        acc[d].add(F3[d]);
+      if constexpr (dim == 3)
+        {
+          acc[3].add(r3[1] * F3[2] - r3[2] * F3[1]);
+          acc[4].add(r3[2] * F3[0] - r3[0] * F3[2]);
+          acc[5].add(r3[0] * F3[1] - r3[1] * F3[0]);
+        }
+    };
 #pragma omp parallel
     {
       auto &mine = partial[omp_get_thread_num()];
@@ -49,7 +71,7 @@ namespace tsunamix::sph
           const std::size_t s = static_cast<std::size_t>(P.body[w] - 1);
           if (s >= n_s)
             continue;
-          Vec<dim> f{};
+          Vec<dim> f{}, fs{};
           for (std::uint64_t k = list.offsets[w]; k < list.offsets[w + 1]; ++k)
             {
               const std::uint32_t j = list.neighbours[k];
@@ -69,40 +91,58 @@ namespace tsunamix::sph
               const double F   = pair::gradient_factor(q, alpha_g);
               const double reg = r2 / (r2 + eta2_);
               const double fp  = pair::pressure_factor(m_eff[w], pr[j], pr[w], F);
+              const double mf = m_eff[j];
+              if (mode == 2)
+                {
+                  for (int d = 0; d < dim; ++d)
+                    f[d] -= mf * (fp * r[d]);
+                  continue;
+                }
               const double nuj = pair::neighbour_viscosity(nu_eff[j], nu_eff[w], 0.0);
               const double fv =
                 pair::viscous_factor(m_eff[w], nu_eff[j], nuj, P.rho[j], P.rho[w], F, reg);
-              const double mf = m_eff[j];
               for (int d = 0; d < dim; ++d)
                 {
+                  if (mode == 1)
+                    {
+                      f[d] -= mf * (fp * r[d]);
+                      double on_s = mf * (fv * v[d]);
+                      if (log_law)
+                        on_s += F * traction[d][w];
+                      fs[d] -= on_s;
+                      continue;
+                    }
                   double on_f = mf * (fp * r[d] + fv * v[d]);
                   if (log_law)
                     on_f += F * traction[d][w];
                   f[d] -= on_f;
                 }
             }
-          // (x, y, z) components; 2D has no y
-          const double F3[3] = {f[0], dim == 3 ? f[1 % dim] : 0.0, f[vert]};
-          const auto  &ref   = structure_reference[s];
-          const double r3[3] = {P.x[0][w] - ref[0], dim == 3 ? P.x[1 % dim][w] - ref[1] : 0.0,
-                                P.x[vert][w] - ref[2]};
-          auto &acc = mine[s];
-          for (int d = 0; d < 3; ++d)
-            acc[d].add(F3[d]);
-          if constexpr (dim == 3)
-            {
-              acc[3].add(r3[1] * F3[2] - r3[2] * F3[1]);
-              acc[4].add(r3[2] * F3[0] - r3[0] * F3[2]);
-              acc[5].add(r3[0] * F3[1] - r3[1] * F3[0]);
-            }
+          const auto &ref = structure_reference[s];
+          add_load(mine[s], f, w, ref);
+          if (mode == 1)
+            add_load(partial_slow[omp_get_thread_num()][s], fs, w, ref);
         }
     }
+    if (mode != 0)
+      structure_slow.resize(n_s);
     for (std::size_t s = 0; s < n_s; ++s)
       {
         std::array<ExactSum, 6> total{};
         for (const auto &t : partial)
           for (int c = 0; c < 6; ++c)
             total[c] += t[s][c];
+        if (mode == 1)
+          {
+            std::array<ExactSum, 6> slow{};
+            for (const auto &t : partial_slow)
+              for (int c = 0; c < 6; ++c)
+                slow[c] += t[s][c];
+            structure_slow[s] = slow;
+          }
+        if (mode != 0)
+          for (int c = 0; c < 6; ++c)
+            total[c] += structure_slow[s][c];
         structure_sum[s] = total;
       }
   }

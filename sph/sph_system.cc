@@ -108,6 +108,20 @@ namespace tsunamix::sph
     double       dt = prm.cfl_number * l / (prm.speed_of_sound + v_max);
     if (a_max > 0)
       dt = std::min(dt, prm.force_cfl_number * std::sqrt(l / a_max));
+    // dual: the viscous limit bounds the advection step instead
+    if (nu_max > 0 && !dual())
+      dt = std::min(dt, prm.viscous_cfl_number * l * l / nu_max);
+    return dt;
+  }
+
+  template <int dim>
+  double SphSystem<dim>::advection_limit() const
+  {
+    // Zhang, Hu & Adams (2017): C l / |v|max and the viscous limit; the speed is
+    // at least c0 / 10 (the reference speed of a weakly compressible model), so
+    // that water at rest still refreshes its viscous terms
+    const double l  = W.l;
+    double       dt = prm.advection_cfl_number * l / std::max(v_max, 0.1 * prm.speed_of_sound);
     if (nu_max > 0)
       dt = std::min(dt, prm.viscous_cfl_number * l * l / nu_max);
     return dt;
@@ -212,6 +226,10 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::evaluate()
   {
+    // dual time stepping: the slow terms afresh once the held ones are one
+    // advection step old (adv_step = 0 before the first evaluation)
+    if (dual())
+      slow_now = !(adv_clock < std::min(adv_step, advection_limit()) * (1.0 - 1e-12));
     rebuild_if_needed();
     {
       Timer             t{times.wall};
@@ -228,7 +246,7 @@ namespace tsunamix::sph
         std::vector<double *> f{P.p.data(), P.rho.data()};
         for (int d = 0; d < dim; ++d)
           f.push_back(P.v[d].data());
-        if (prm.wall_condition == WallCondition::log_law)
+        if (prm.wall_condition == WallCondition::log_law && slow_now)
           for (int d = 0; d < dim; ++d)
             f.push_back(traction[d].data());
         wall_halo.update(f);
@@ -239,6 +257,12 @@ namespace tsunamix::sph
       {
         Timer t{times.wall};
         structure_pass();
+      }
+    if (dual() && slow_now)
+      {
+        adv_clock = 0;
+        adv_step  = advection_limit();
+        ++advection_steps;
       }
     if (periodic_x.on)
       // the probes' water criterion reads the images' fluid-neighbour counts
@@ -281,7 +305,10 @@ namespace tsunamix::sph
     const double              rho0 = eos_.rho0;
     const double              area = std::pow(dx, dim - 1);
     const double              alpha_g = W.alpha_g, inv_l = W.inv_l;
-    if (log_law)
+    // dual time stepping, acoustic sub-step: the wall-law stress is held (the
+    // fluid holds its share in a_slow), traction and force stay as they are
+    const bool law_now = log_law && slow_now;
+    if (law_now)
       for (int d = 0; d < dim; ++d)
         traction[d].assign(P.size(), 0.0);
     double force[3] = {0, 0, 0};
@@ -300,7 +327,7 @@ namespace tsunamix::sph
             ni[d] = P.normal[d][i];
             surface |= ni[d] != 0.0;
           }
-        surface = surface && log_law;
+        surface = surface && law_now;
         for (int d = 0; d < dim; ++d)
           xs[d] = xi[d] + (half + ys) * ni[d];
         double   s_w = 0, s_y = 0, s_f = 0;
@@ -389,8 +416,9 @@ namespace tsunamix::sph
               }
           }
       }
-    for (int d = 0; d < dim; ++d)
-      wall_shear_force_[d] = force[d];
+    if (law_now)
+      for (int d = 0; d < dim; ++d)
+        wall_shear_force_[d] = force[d];
   }
 
   template <int dim>
@@ -435,14 +463,17 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::fluid_pass()
   {
-    if (prm.wall_condition == WallCondition::log_law)
-      fluid_pass_impl<true>();
+    const bool ll = prm.wall_condition == WallCondition::log_law;
+    if (!dual())
+      ll ? fluid_pass_impl<true, 0>() : fluid_pass_impl<false, 0>();
+    else if (slow_now)
+      ll ? fluid_pass_impl<true, 1>() : fluid_pass_impl<false, 1>();
     else
-      fluid_pass_impl<false>();
+      ll ? fluid_pass_impl<true, 2>() : fluid_pass_impl<false, 2>();
   }
 
   template <int dim>
-  template <bool log_law>
+  template <bool log_law, int mode>
   void SphSystem<dim>::fluid_pass_impl()
   {
     const double t_start = omp_get_wtime();
@@ -508,7 +539,11 @@ namespace tsunamix::sph
     {
       double ax, ay, az, drho, inside, nf, tx, ty, tz, yw;
       double gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz;
+      double avx, avy, avz; ///< mode 1: the viscous part, apart from ax, ay, az
     };
+    // mode 2 (an acoustic sub-step of dual time stepping) leaves out the slow
+    // terms: viscosity, velocity gradient, wall-law traction
+    constexpr bool slow = mode != 2;
     // the pair sums of fluid particle i; with_wall: also the log-law wall
     // terms (only for particles with a wall in their list, near_wall)
     auto pair_sums = [&](const std::size_t i, auto with_wall) -> PairSums {
@@ -519,9 +554,10 @@ namespace tsunamix::sph
         double ax = 0, ay = 0, az = 0, drho = 0, inside = 0, nf = 0;
         double tx = 0, ty = 0, tz = 0, yw = 1e30;
         double gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+        double avx = 0, avy = 0, avz = 0;
         const std::uint64_t k0 = list.offsets[i], k1 = list.offsets[i + 1];
 #pragma omp simd reduction(+ : ax, ay, az, drho, inside, nf, gxx, gxy, gxz, gyx, gyy, gyz, gzx, \
-                             gzy, gzz, tx, ty, tz) reduction(min : yw)
+                             gzy, gzz, tx, ty, tz, avx, avy, avz) reduction(min : yw)
         for (std::uint64_t k = k0; k < k1; ++k)
           {
             const std::uint32_t j  = NB[k];
@@ -542,12 +578,31 @@ namespace tsunamix::sph
             const double reg = r2 / (r2 + eta2_);
             // eq. (3): pressure term and laminar + eddy viscous term (walls take the fluid's nu)
             const double fp  = pair::pressure_factor(mj, pr_i, PR[j], F);
-            const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
-            const double fv  = pair::viscous_factor(mj, nui, nuj, rhoi, RHO[j], F, reg);
-            ax += fp * rx + fv * vx;
-            az += fp * rz + fv * vz;
-            if constexpr (dim == 3)
-              ay += fp * ry + fv * vy;
+            if constexpr (mode == 0)
+              {
+                const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
+                const double fv  = pair::viscous_factor(mj, nui, nuj, rhoi, RHO[j], F, reg);
+                ax += fp * rx + fv * vx;
+                az += fp * rz + fv * vz;
+                if constexpr (dim == 3)
+                  ay += fp * ry + fv * vy;
+              }
+            else
+              {
+                ax += fp * rx;
+                az += fp * rz;
+                if constexpr (dim == 3)
+                  ay += fp * ry;
+                if constexpr (mode == 1)
+                  {
+                    const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
+                    const double fv  = pair::viscous_factor(mj, nui, nuj, rhoi, RHO[j], F, reg);
+                    avx += fv * vx;
+                    avz += fv * vz;
+                    if constexpr (dim == 3)
+                      avy += fv * vy;
+                  }
+              }
             // eq. (4): against the wall's own (zero) velocity for wall neighbours
             const double cx = vxi - fj * VX[j], cz = vzi - fj * VZ[j];
             double       cr = cx * rx + cz * rz;
@@ -559,6 +614,10 @@ namespace tsunamix::sph
             // resolved velocity gradient sum_j V_j (v_j - v_i) (x) grad_i W_ij from fluid
             // neighbours only (see the note in docs/theory.md: the mirrored no-slip ghost
             // velocity would put the wall jump u/dx into |S|)
+            inside += in * (mj > 0.0 ? 1.0 : 0.0);
+            nf += in * fj;
+            if constexpr (!slow)
+              continue;
             const double s = -fj * Vj * F;
             gxx += s * vx * rx;
             gxz += s * vx * rz;
@@ -572,8 +631,6 @@ namespace tsunamix::sph
                 gyz += s * vy * rz;
                 gzy += s * vz * ry;
               }
-            inside += in * (mj > 0.0 ? 1.0 : 0.0);
-            nf += in * fj;
             if constexpr (decltype(with_wall)::value)
               {
                 // the wall force's share (F = 0 beyond the support)
@@ -589,7 +646,7 @@ namespace tsunamix::sph
               }
           }
       return {ax, ay, az, drho, inside, nf, tx, ty, tz, yw,
-              gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz};
+              gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz, avx, avy, avz};
     };
 #pragma omp parallel for schedule(static) reduction(max : vmax, amax, numax, reach) \
   reduction(+ : n_int, n_upd) reduction(| : bad)
@@ -598,6 +655,9 @@ namespace tsunamix::sph
         if (P.kind[i] != fluid)
           {
             nu_next[i] = 0;
+            if constexpr (mode == 1)
+              for (int d = 0; d < dim; ++d)
+                P.a_slow[d][i] = 0; // a buffer particle turned fluid starts without
             if (is_buffer(P.kind[i]))
               {
                 // moves with the boundary state, which changes slowly: bound
@@ -624,13 +684,50 @@ namespace tsunamix::sph
         const double gxx = S_.gxx, gxy = S_.gxy, gxz = S_.gxz, gyx = S_.gyx, gyy = S_.gyy,
                      gyz = S_.gyz, gzx = S_.gzx, gzy = S_.gzy, gzz = S_.gzz;
         (void)tx, (void)ty, (void)tz, (void)yw;
-        if constexpr (log_law)
+        if constexpr (mode == 0)
           {
-            const double inv_m = 1.0 / P.mass[i];
-            ax += tx * inv_m;
-            az += tz * inv_m;
+            if constexpr (log_law)
+              {
+                const double inv_m = 1.0 / P.mass[i];
+                ax += tx * inv_m;
+                az += tz * inv_m;
+                if constexpr (dim == 3)
+                  ay += ty * inv_m;
+              }
+          }
+        else
+          {
+            // dual: the slow part afresh (mode 1) or held (mode 2)
+            double sx, sy = 0, sz;
+            if constexpr (mode == 1)
+              {
+                sx = S_.avx, sz = S_.avz;
+                if constexpr (dim == 3)
+                  sy = S_.avy;
+                if constexpr (log_law)
+                  {
+                    const double inv_m = 1.0 / P.mass[i];
+                    sx += tx * inv_m;
+                    sz += tz * inv_m;
+                    if constexpr (dim == 3)
+                      sy += ty * inv_m;
+                  }
+                P.a_slow[0][i]    = sx;
+                P.a_slow[vert][i] = sz;
+                if constexpr (dim == 3)
+                  P.a_slow[1][i] = sy;
+              }
+            else
+              {
+                sx = P.a_slow[0][i];
+                sz = P.a_slow[vert][i];
+                if constexpr (dim == 3)
+                  sy = P.a_slow[1][i];
+              }
+            ax += sx;
+            az += sz;
             if constexpr (dim == 3)
-              ay += ty * inv_m;
+              ay += sy;
           }
         az -= g;
         ax += gx;
@@ -642,17 +739,24 @@ namespace tsunamix::sph
         P.drho[i]               = drho;
         P.n_fluid_neighbours[i] = static_cast<std::uint16_t>(std::min(nf, 65535.0));
         // eq. (6): nu_LES = (Cs l)^2 |S|, |S| = sqrt(2 S:S), S = (G + G^T)/2
-        double ss = gxx * gxx + gzz * gzz + 0.5 * (gxz + gzx) * (gxz + gzx);
-        if constexpr (dim == 3)
-          ss += gyy * gyy + 0.5 * (gxy + gyx) * (gxy + gyx) + 0.5 * (gyz + gzy) * (gyz + gzy);
-        double lm2 = cs_l2;
-        if constexpr (log_law)
+        double nu_les = P.nu_les[i]; // mode 2: held
+        if constexpr (slow)
           {
-            const double lm = std::min(cs_l, kappa * (std::max(yw, 0.0) + ks30));
-            lm2             = lm * lm;
+            double ss = gxx * gxx + gzz * gzz + 0.5 * (gxz + gzx) * (gxz + gzx);
+            if constexpr (dim == 3)
+              ss += gyy * gyy + 0.5 * (gxy + gyx) * (gxy + gyx) +
+                    0.5 * (gyz + gzy) * (gyz + gzy);
+            double lm2 = cs_l2;
+            if constexpr (log_law)
+              {
+                const double lm = std::min(cs_l, kappa * (std::max(yw, 0.0) + ks30));
+                lm2             = lm * lm;
+              }
+            nu_les     = pair::smagorinsky(lm2, ss);
+            nu_next[i] = nu_les;
           }
-        const double nu_les = pair::smagorinsky(lm2, ss);
-        nu_next[i]          = nu_les;
+        (void)gxx, (void)gxy, (void)gxz, (void)gyx, (void)gyy, (void)gyz, (void)gzx, (void)gzy,
+          (void)gzz;
         const double a2 = ax * ax + ay * ay + az * az;
         // how far from its build position this particle can be after the next drift
         {
@@ -676,7 +780,8 @@ namespace tsunamix::sph
         ++n_upd;
         bad |= !(std::isfinite(a2) && std::isfinite(drho));
       }
-    P.nu_les.swap(nu_next);
+    if constexpr (slow)
+      P.nu_les.swap(nu_next);
     times.fluid += omp_get_wtime() - t_start;
     // global maxima for the time step (exact: the same on any rank count)
     // and global sums of the counters and of the outflow
@@ -751,6 +856,11 @@ namespace tsunamix::sph
     const std::size_t n = owned;
     // the last evaluation bounded this drift assuming dt <= dt_cap
     collective_check = dt > dt_cap * (1.0 + 1e-12) || max_buffer_speed() > buffer_speed_assumed;
+    if (dual())
+      {
+        adv_clock += dt; // the evaluation at the end of this step decides (evaluate())
+        ++acoustic_steps;
+      }
     if (prm.integrator == TimeIntegrator::symplectic_euler)
       {
         {

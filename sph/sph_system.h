@@ -163,6 +163,11 @@ namespace tsunamix::sph
 
     double max_speed() const { return v_max; }
 
+    /// Time integrator = dual (docs/theory.md, "Dual time stepping"): the
+    /// advection steps made so far (evaluations of the viscous, eddy-viscosity
+    /// and wall-law terms), and the acoustic steps (every step).
+    unsigned long long advection_steps = 0, acoustic_steps = 0;
+
     /// Log-law walls: the wall-law shear force on this rank's owned wall
     /// particles at the last evaluation (N, 2D: N/m; minus the force on the
     /// fluid). Not collective; zero for the other wall conditions.
@@ -206,7 +211,11 @@ namespace tsunamix::sph
     /// the fluid pass's); summed per structure into structure_sum.
     void structure_pass();
     void fluid_pass();
-    template <bool log_law>
+    /// mode 0: every term, fused (verlet, symplectic Euler); 1: dual, an
+    /// advection step: every term, the viscous and wall-law part kept in
+    /// P.a_slow; 2: dual, an acoustic sub-step: pressure, continuity and
+    /// density diffusion afresh, P.a_slow held
+    template <bool log_law, int mode>
     void fluid_pass_impl();
     void prepare_pair_data();
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
@@ -275,6 +284,17 @@ namespace tsunamix::sph
     double                         max_buffer_speed() const;
 
     double v_max = 0, a_max = 0, nu_max = 0;
+    // dual time stepping: does this evaluation refresh the slow terms; time
+    // since the last advection step and that step's length (global, so every
+    // rank decides alike)
+    bool   slow_now  = true;
+    double adv_clock = 0, adv_step = 0;
+    bool   dual() const { return prm.integrator == TimeIntegrator::dual; }
+    /// dual: the longest advection step the last evaluation allows
+    double advection_limit() const;
+    /// dual: this rank's share of each structure's slow (viscous + wall-law)
+    /// load at the last advection step, held like P.a_slow
+    std::vector<std::array<ExactSum, 6>> structure_slow;
     std::vector<double> nu_next;
     /// log-law walls: -T_w / s_f of every surface wall particle (wall_pass), 0 elsewhere
     std::array<std::vector<double>, dim> traction;

@@ -100,9 +100,11 @@ namespace
 {
   /// A layer of water moving at u0 along x in a closed tank; one evaluation.
   template <int dim>
-  SphSystem<dim> moving_layer(const WallCondition wc, const double ks)
+  SphSystem<dim> moving_layer(const WallCondition wc, const double ks,
+                              const TimeIntegrator ti = TimeIntegrator::verlet)
   {
     SphParameters prm;
+    prm.integrator                = ti;
     prm.particle_spacing          = 0.01;
     prm.speed_of_sound            = 20.0;
     prm.smagorinsky_constant      = 0.0; // the laminar viscous term alone: the same for both
@@ -183,4 +185,65 @@ TEST(WallLawForce, ExactBalance2D)
 TEST(WallLawForce, ExactBalance3D)
 {
   check_balance<3>();
+}
+
+namespace
+{
+  template <int dim>
+  void check_dual_split()
+  {
+    // An advection step of dual time stepping evaluates the same terms as the
+    // fused pass, the slow part apart: the same accelerations to round-off
+    // (the sums are grouped differently), the same density rates, eddy
+    // viscosities and wall-law force exactly.
+    auto fused = moving_layer<dim>(WallCondition::log_law, 1e-3);
+    auto dual  = moving_layer<dim>(WallCondition::log_law, 1e-3, TimeIntegrator::dual);
+    const auto &A = fused.particles(), &B = dual.particles();
+    ASSERT_EQ(fused.n_owned(), dual.n_owned());
+    double amax = 0, slow = 0;
+    for (std::size_t i = 0; i < fused.n_owned(); ++i)
+      for (int d = 0; d < dim; ++d)
+        {
+          amax = std::max(amax, std::abs(A.a[d][i]));
+          slow = std::max(slow, std::abs(B.a_slow[d][i]));
+        }
+    ASSERT_GT(slow, 0.0);
+    for (std::size_t i = 0; i < fused.n_owned(); ++i)
+      {
+        ASSERT_EQ(A.id[i], B.id[i]);
+        for (int d = 0; d < dim; ++d)
+          EXPECT_NEAR(A.a[d][i], B.a[d][i], 1e-12 * amax) << "particle " << i;
+        EXPECT_EQ(A.drho[i], B.drho[i]);
+        EXPECT_EQ(A.nu_les[i], B.nu_les[i]);
+      }
+    EXPECT_EQ(fused.wall_shear_force(), dual.wall_shear_force());
+    // acoustic sub-steps hold the slow terms (bitwise) and the wall-law force,
+    // until the advection step is over
+    const auto   held  = B.a_slow;
+    const auto   Fw    = dual.wall_shear_force();
+    const double dt    = dual.stable_time_step();
+    dual.step(dt);
+    EXPECT_EQ(dual.advection_steps, 1u);
+    EXPECT_EQ(dual.particles().a_slow, held);
+    EXPECT_EQ(dual.wall_shear_force(), Fw);
+    int n = 1;
+    while (dual.advection_steps == 1u && n < 1000)
+      {
+        dual.step(dual.stable_time_step());
+        ++n;
+      }
+    EXPECT_EQ(dual.advection_steps, 2u);
+    EXPECT_GT(n, 3) << "acoustic steps per advection step";
+    EXPECT_NE(dual.particles().a_slow, held);
+  }
+} // namespace
+
+TEST(DualTimeStepping, AdvectionStepEqualsFusedPassAndHoldsBetween2D)
+{
+  check_dual_split<2>();
+}
+
+TEST(DualTimeStepping, AdvectionStepEqualsFusedPassAndHoldsBetween3D)
+{
+  check_dual_split<3>();
 }
