@@ -265,6 +265,13 @@ namespace tsunamix
                         "SWE passes: the ledger has no trend); characteristic imposes the "
                         "incoming invariant u + 2 sqrt(g h) only. Supercritical inflow "
                         "imposes both.");
+      prm.declare_entry("Exchange filter time", "0", Double(0),
+                        "s: the SPH's section state at x_R, averaged over each SWE step, "
+                        "passes a first-order low-pass of this time constant before it "
+                        "becomes the SWE's exterior state (0 = no filter). The SPH carries "
+                        "non-hydrostatic waves (the undulations of a bore, Favre waves) that "
+                        "the SWE cannot; the filter keeps them from entering it as a taller "
+                        "bore (docs/coupling.md).");
       prm.declare_entry("Overlap polygon file", "", Anything(),
                         "Optional: the overlap as a closed plan-view polygon, 'x y' per line "
                         "(m; the last vertex repeats the first; '#' comments), relative to "
@@ -768,6 +775,7 @@ namespace tsunamix
     p.coupling.overlap_width      = prm.get_double("Overlap width");
     p.coupling.overlap_polygon_file = prm.get("Overlap polygon file");
     p.coupling.inlet_condition      = prm.get("Inlet condition");
+    p.coupling.exchange_filter_time = prm.get_double("Exchange filter time");
     if (!p.coupling.overlap_polygon_file.empty() &&
         std::filesystem::path(p.coupling.overlap_polygon_file).is_relative() && !case_file.empty())
       p.coupling.overlap_polygon_file =

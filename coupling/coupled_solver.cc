@@ -127,9 +127,21 @@ namespace tsunamix::coupling
             ts += h_s;
             ++sph_substeps;
           }
-        // 4. the SPH's mean section state at x_R over the step: the SWE's
-        //    exterior state for the next step
-        exterior = sph_face->take_station_means()[0];
+        // 4. the SPH's mean section state at x_R over the step, low-passed
+        //    with Coupling/Exchange filter time: the SWE's exterior state for
+        //    the next step
+        {
+          const auto   mean = sph_face->take_station_means()[0];
+          const double T_f  = prm.coupling.exchange_filter_time;
+          if (T_f > 0.0)
+            {
+              const double w = -std::expm1(-dt / T_f); // 1 - exp(-dt / T_f)
+              for (int k = 0; k < 2; ++k)
+                exterior[k] += w * (mean[k] - exterior[k]);
+            }
+          else
+            exterior = mean;
+        }
         t        = target;
         ++counters.steps;
         const auto &ws = sph->work();

@@ -39,14 +39,15 @@ run steady "${flow[@]}" -s "Dam break/Channel end=outflow" -s "Outflow/Reference
   -s "Gauges/Names=S1,S2,P1,P2" -s "Gauges/Positions=-3,-1.5,0.0,1.0" &
 run bore "${flow[@]}" -s "Dam break/Channel end=wall" -s "SPH/Wall height ratio=4" \
   -s "Dam break/Reservoir length=9" -s "Dam break/Channel length=1.5" -s "End time=12.8" \
-  -s "Gauges/Names=G1,G2,G3" -s "Gauges/Positions=-7.0,-4.0,0.5"
+  -s "Gauges/Names=G1,G2,G3" -s "Gauges/Positions=-7.0,-4.0,0.5" -s "Coupling/Exchange filter time=0.25"
 wait
 $py "$checks" steady steady S2 P1 0.1 || fails=$((fails+1))
-# The SPH's reflected bore is undular (Froude 1.25); its leading wave enters
-# the SWE as a front ~6 % above the plateau that runs ~5 % faster than
-# Rankine-Hugoniot over the first metres: bounds 7 % (celerity) and 8 %
-# (plateau change), not the 3 % and 5 % the issue asks for (docs/coupling.md §6).
-$py "$src/tests/tools/bore_reflection.py" bore -7.0 -4.0 0.07 0.08 || fails=$((fails+1))
+# The SPH's reflected bore is undular (Froude 1.25); unfiltered, its leading
+# wave enters the SWE as a front ~6 % above the plateau that runs 5.4 % faster
+# than Rankine-Hugoniot. The exchange filter (0.25 s) takes the undulations
+# out of the SWE's exterior state: the issue's bounds, celerity 3 % and
+# re-reflection 5 % (docs/coupling.md §6 has the filter-time scan).
+$py "$src/tests/tools/bore_reflection.py" bore -7.0 -4.0 0.03 0.05 || fails=$((fails+1))
 
 # coupled against SPH-only, dry and wet; the SPH-only reservoir is the SWE's;
 # the interface 3 d0 upstream of the dam, out of the dam's non-hydrostatic
