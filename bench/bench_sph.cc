@@ -14,7 +14,8 @@
 
 using namespace tsunamix;
 
-static void dam_break_steps(benchmark::State &state, const WallCondition wc)
+static void dam_break_steps(benchmark::State &state, const WallCondition wc,
+                            const TimeIntegrator ti = TimeIntegrator::verlet)
 {
   // Reservoir of d0 = 0.4 m; the spacing sets the particle count.
   const double        dx = 0.4 / state.range(0);
@@ -27,6 +28,7 @@ static void dam_break_steps(benchmark::State &state, const WallCondition wc)
   sph.speed_of_sound   = 30;
   sph.wall_condition   = wc;
   sph.equivalent_sand_roughness = 2e-6;
+  sph.integrator       = ti;
   sph::SphSystem<2> system(sph, dx, MPI_COMM_SELF);
   const sph::TaitEOS eos(sph.reference_density, sph.speed_of_sound);
   auto G = sph::make_dam_break_geometry<2>(db, sph, eos);
@@ -60,6 +62,20 @@ static void BM_WallCondition2D(benchmark::State &state)
   dam_break_steps(state, wc[state.range(2)]);
 }
 
+// BM_Integrator2D: SPH/Time integrator = verlet (0) or dual (1), with the no-slip (0) or
+// the log-law (2) wall: the cost of an acoustic step of dual time stepping against a
+// leapfrog step (the same acoustic step length; dual makes ~14 of its steps per advection
+// step on this case):
+//   build/bench/bench_sph --benchmark_filter=Integrator --benchmark_repetitions=5 \
+//     --benchmark_enable_random_interleaving=true
+static void BM_Integrator2D(benchmark::State &state)
+{
+  const WallCondition wc[] = {WallCondition::no_slip, WallCondition::free_slip,
+                              WallCondition::log_law};
+  dam_break_steps(state, wc[state.range(3)],
+                  state.range(2) ? TimeIntegrator::dual : TimeIntegrator::verlet);
+}
+
 // (particles over d0, reservoir length in cm): ~21 000 and ~101 000 fluid particles
 BENCHMARK(BM_DamBreak2D)->Args({80, 131})->Args({160, 158})->Unit(benchmark::kMillisecond)->UseRealTime();
 // ~21 000 fluid particles, each wall condition
@@ -67,6 +83,14 @@ BENCHMARK(BM_WallCondition2D)
   ->Args({80, 131, 0})
   ->Args({80, 131, 1})
   ->Args({80, 131, 2})
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+BENCHMARK(BM_Integrator2D)
+  ->Args({80, 131, 0, 0})
+  ->Args({80, 131, 1, 0})
+  ->Args({80, 131, 0, 2})
+  ->Args({80, 131, 1, 2})
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 
