@@ -684,17 +684,20 @@ namespace tsunamix::sph
         const double gxx = S_.gxx, gxy = S_.gxy, gxz = S_.gxz, gyx = S_.gyx, gyy = S_.gyy,
                      gyz = S_.gyz, gzx = S_.gzx, gzy = S_.gzy, gzz = S_.gzz;
         (void)tx, (void)ty, (void)tz, (void)yw;
+        // the log-law wall force's share T_w / m (wall_pass)
+        const auto add_traction = [&](double &x, double &y, double &z) {
+          if constexpr (log_law)
+            {
+              const double inv_m = 1.0 / P.mass[i];
+              x += tx * inv_m;
+              z += tz * inv_m;
+              if constexpr (dim == 3)
+                y += ty * inv_m;
+            }
+          (void)x, (void)y, (void)z;
+        };
         if constexpr (mode == 0)
-          {
-            if constexpr (log_law)
-              {
-                const double inv_m = 1.0 / P.mass[i];
-                ax += tx * inv_m;
-                az += tz * inv_m;
-                if constexpr (dim == 3)
-                  ay += ty * inv_m;
-              }
-          }
+          add_traction(ax, ay, az);
         else
           {
             // dual: the slow part afresh (mode 1) or held (mode 2)
@@ -704,14 +707,7 @@ namespace tsunamix::sph
                 sx = S_.avx, sz = S_.avz;
                 if constexpr (dim == 3)
                   sy = S_.avy;
-                if constexpr (log_law)
-                  {
-                    const double inv_m = 1.0 / P.mass[i];
-                    sx += tx * inv_m;
-                    sz += tz * inv_m;
-                    if constexpr (dim == 3)
-                      sy += ty * inv_m;
-                  }
+                add_traction(sx, sy, sz);
                 P.a_slow[0][i]    = sx;
                 P.a_slow[vert][i] = sz;
                 if constexpr (dim == 3)
