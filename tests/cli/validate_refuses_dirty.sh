@@ -36,6 +36,17 @@ echo "# note" >> docs/user_guide.md && git commit -qam "docs only"
 grep -q "one report stamps one version" docs.log && fail "runs of $v refused after a docs-only commit" ||
   echo "ok   runs of the parent commit are accepted after a docs-only commit"
 git checkout -q -- .
+# a new case no run reads is not a change to the runs; a change to a case they read is
+mkdir -p cases/elsewhere && echo "set Mode = sph" > cases/elsewhere/new_case.prm &&
+  git add cases/elsewhere && git commit -qm "a case the suite does not run"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > unused.log 2>&1
+grep -q "one report stamps one version" unused.log && fail "runs refused after adding a case no run reads" ||
+  echo "ok   ... accepted after adding a case that no run reads"
+echo "# change" >> cases/dam_break/test1_dry_d040.prm && git commit -qam "a case the suite runs"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > used.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "one report stamps one version" used.log && echo "ok   ... refused after changing a case a run reads (exit 2)" ||
+  fail "used case change: exit $rc, $(tail -2 used.log)"
+git reset -q --hard HEAD~1
 echo "// change" >> sph/kernel.h && git commit -qam "solver change"
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > solver.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "one report stamps one version" solver.log && echo "ok   ... and refused after a solver commit (exit 2)" ||
