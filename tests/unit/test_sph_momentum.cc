@@ -49,14 +49,17 @@ namespace
     for (std::size_t i = 0; i < system.n_owned(); ++i)
       if (P.kind[i] == fluid)
         M += P.mass[i];
-    auto momentum = [&] {
-      std::array<double, dim> p{};
+    // sum over the fluid of m times a per-particle vector (v: momentum, a: force)
+    auto mass_weighted = [&](const std::array<std::vector<double>, dim> &f) {
+      std::array<double, dim> s{};
       for (std::size_t i = 0; i < system.n_owned(); ++i)
         if (P.kind[i] == fluid)
           for (int d = 0; d < dim; ++d)
-            p[d] += P.mass[i] * P.v[d][i];
-      return p;
+            s[d] += P.mass[i] * f[d][i];
+      return s;
     };
+    auto momentum    = [&] { return mass_weighted(P.v); };
+    auto fluid_force = [&] { return mass_weighted(P.a); };
     // the fluid's total force from the loads: M g - F_walls
     auto total_force = [&] {
       const auto              L = system.structure_loads()[0];
@@ -65,14 +68,6 @@ namespace
       for (int d = 0; d < dim; ++d)
         A[d] = -F3[d == vert ? 2 : d];
       A[vert] -= M * prm.gravity;
-      return A;
-    };
-    auto fluid_force = [&] {
-      std::array<double, dim> A{};
-      for (std::size_t i = 0; i < system.n_owned(); ++i)
-        if (P.kind[i] == fluid)
-          for (int d = 0; d < dim; ++d)
-            A[d] += P.mass[i] * P.a[d][i];
       return A;
     };
     const double weight = M * prm.gravity;
