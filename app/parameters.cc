@@ -162,6 +162,16 @@ namespace tsunamix
       prm.declare_entry("Smagorinsky filter width ratio", "1", Double(0, 10),
                         "Delta / l in eq. (6): nu_LES = (Cs Delta)^2 |S|; the seed takes "
                         "Delta = l (= 2.1 dx).");
+      prm.declare_entry("Outer layer model", "smagorinsky", Selection("smagorinsky|mixing-length"),
+                        "Eddy viscosity away from the wall. smagorinsky: eq. (6) only (the "
+                        "seed); mixing-length (needs Wall condition = log-law): also the "
+                        "log-wake mixing length of an equilibrium open-channel layer, "
+                        "nu_t = max(nu_LES, l_m^2 |omega|), l_m from the distances to the "
+                        "wall and to the free surface (docs/theory.md, W6).");
+      prm.declare_entry("Wake strength", "0.2", Double(0, 1),
+                        "Coles' wake strength Pi of the mixing-length outer layer (0: the "
+                        "pure log law up to the surface; 0.2: open channels, Nezu & "
+                        "Nakagawa 1993).");
       prm.declare_entry("Threads", "0", Integer(0, 1024),
                         "Threads per rank; 0 = OMP_NUM_THREADS or every core.");
       prm.declare_entry("Buffer layers", "0", Integer(0, 100),
@@ -730,6 +740,12 @@ namespace tsunamix
     s.buffer_layers        = prm.get_integer("Buffer layers");
     s.boundary_relaxation_time  = prm.get_double("Boundary relaxation time");
     s.equivalent_sand_roughness = prm.get_double("Equivalent sand roughness");
+    s.mixing_length_outer_layer = prm.get("Outer layer model") == "mixing-length";
+    s.wake_strength             = prm.get_double("Wake strength");
+    check(!s.mixing_length_outer_layer || s.wall_condition == WallCondition::log_law, where,
+          "SPH/Outer layer model",
+          "mixing-length is the outer layer of the log-law wall model: it needs SPH/Wall "
+          "condition = log-law (this case has " + prm.get("Wall condition") + ")");
     prm.leave_subsection();
 
     parse_swe_parameters(prm, p.swe);

@@ -109,6 +109,10 @@ namespace tsunamix
     int    buffer_layers          = 0;     ///< open-boundary buffers; 0 = ceil((2 l + skin) / dx)
     double boundary_relaxation_time = 0.05; ///< s: low-pass time of the open-boundary state
     double equivalent_sand_roughness = 0.0; ///< k_s, m (log-law wall and inflow profile: k_s / 30)
+    /// log-law: the outer layer's eddy viscosity from the log-wake mixing
+    /// length (docs/theory.md, W6) besides Smagorinsky; false = Smagorinsky only
+    bool   mixing_length_outer_layer = false;
+    double wake_strength             = 0.2; ///< Coles' Pi of the log-wake law (W6)
   };
 
   /// Shallow-water solver (CONTRACT §3, "SWE").

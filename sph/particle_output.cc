@@ -91,7 +91,7 @@ namespace tsunamix::sph
       if (P.kind[i] != gone)
         live.push_back(i);
     const std::size_t  n = live.size();
-    std::vector<float>        pos(3 * n), vel(3 * n), rho(n), p(n), nu(n);
+    std::vector<float>        pos(3 * n), vel(3 * n), rho(n), p(n), nu(n), dw(n), ds(n);
     std::vector<std::int64_t> kind(n), id(n), cells(n);
     for (std::size_t k = 0; k < n; ++k)
       {
@@ -108,6 +108,8 @@ namespace tsunamix::sph
         kind[k] = P.kind[i];
         id[k]   = static_cast<std::int64_t>(P.id[i]);
         nu[k]   = static_cast<float>(P.nu_les[i]);
+        dw[k]   = static_cast<float>(P.wall_distance[i]);
+        ds[k]   = static_cast<float>(P.surface_distance[i]);
       }
     unsigned long long local = n, offset = 0, total = 0;
     MPI_Exscan(&local, &offset, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
@@ -137,6 +139,8 @@ namespace tsunamix::sph
       cells[k] = static_cast<std::int64_t>(offset + k);
     write_dataset(file, "/cells", cells, n, offset, total, 1);
     write_dataset(file, "/eddy_viscosity", nu, n, offset, total, 1);
+    write_dataset(file, "/wall_distance", dw, n, offset, total, 1);
+    write_dataset(file, "/surface_distance", ds, n, offset, total, 1);
     H5Fclose(file);
 
     series.push_back({time, name, static_cast<std::size_t>(total)});
@@ -183,7 +187,10 @@ namespace tsunamix::sph
                                          {"kind", "Scalar",
                                           "0 fluid, 1 wall, 3 inlet, 4 outlet, 5 dormant inlet"},
                                          {"id", "Scalar", "1"},
-                                         {"eddy_viscosity", "Scalar", "m^2/s"}};
+                                         {"eddy_viscosity", "Scalar", "m^2/s"},
+                                         // W6 (Outer layer model = mixing-length)
+                                         {"wall_distance", "Scalar", "m; 1e30 = not known"},
+                                         {"surface_distance", "Scalar", "m; 1e30 = not known"}};
           for (const auto &a : attributes)
             {
               x << "        <Attribute Name=\"" << a[0] << "\" AttributeType=\"" << a[1]

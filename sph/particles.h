@@ -58,6 +58,11 @@ namespace tsunamix::sph
     std::vector<double>        p;                ///< pressure, Pa
     std::vector<double>        mass;             ///< kg (2D: kg per m of width)
     std::vector<double>        nu_les;           ///< Smagorinsky eddy viscosity, m^2/s
+    /// Outer layer model = mixing-length: the fluid's distance to the nearest
+    /// wall surface and to the free surface along the pair graph, m (1e30 =
+    /// not known yet; relaxed once per evaluation, docs/theory.md W6)
+    std::vector<double>        wall_distance;
+    std::vector<double>        surface_distance;
     std::vector<std::uint16_t> n_fluid_neighbours;
     std::vector<std::uint8_t>  kind;
     /// Which solid a wall particle belongs to: 0 = the channel walls, k >= 1
@@ -92,6 +97,8 @@ namespace tsunamix::sph
       p.push_back(0.0);
       mass.push_back(m);
       nu_les.push_back(0.0);
+      wall_distance.push_back(1e30);
+      surface_distance.push_back(1e30);
       n_fluid_neighbours.push_back(0);
       kind.push_back(k);
       body.push_back(0);
@@ -119,6 +126,8 @@ namespace tsunamix::sph
       f(p);
       f(mass);
       f(nu_les);
+      f(wall_distance);
+      f(surface_distance);
       f(n_fluid_neighbours);
       f(kind);
       f(body);

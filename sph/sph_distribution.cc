@@ -260,6 +260,11 @@ namespace tsunamix::sph
       f.push_back(P.v[d].data());
     f.push_back(P.rho.data());
     f.push_back(P.nu_les.data());
+    if (prm.mixing_length_outer_layer)
+      {
+        f.push_back(P.wall_distance.data());
+        f.push_back(P.surface_distance.data());
+      }
     // with open boundaries kinds change between rebuilds (buffer <-> fluid,
     // inlet <-> dormant, gone): the ghosts take their owner's
     const bool kinds = !boundaries.empty();

@@ -147,6 +147,8 @@ namespace tsunamix::sph
           P.v[d][i] = P.v[d][s];
         P.rho[i]    = P.rho[s];
         P.nu_les[i] = P.nu_les[s];
+        P.wall_distance[i]    = P.wall_distance[s];
+        P.surface_distance[i] = P.surface_distance[s];
         P.kind[i]   = P.kind[s];
       }
   }

@@ -786,6 +786,8 @@ namespace tsunamix::sph
               {"mpi_ranks", ranks},
               {"smoothing_length", system.kernel().l},
               {"neighbour_list_builds", system.neighbour_list().n_builds()},
+              {"outer_layer_model",
+               prm.sph.mixing_length_outer_layer ? "mixing-length" : "smagorinsky"},
               {"time_integrator",
                prm.sph.integrator == TimeIntegrator::dual ? "dual" :
                prm.sph.integrator == TimeIntegrator::verlet ? "verlet" : "symplectic euler"},
@@ -820,7 +822,7 @@ namespace tsunamix::sph
 
     void save_checkpoint(std::ostream &o) const override
     {
-      put(o, std::uint32_t(0x54535049)); // "TSPI": "TSPH" of before P.a_slow
+      put(o, std::uint32_t(0x5453504A)); // "TSPJ": "TSPI" of before the outer-layer distances
       put(o, std::int32_t(dim));
       put(o, t);
       put(o, counters);
@@ -859,7 +861,7 @@ namespace tsunamix::sph
       std::int32_t  d_in  = 0;
       get(in, magic);
       get(in, d_in);
-      if (magic != 0x54535049 || d_in != dim)
+      if (magic != 0x5453504A || d_in != dim)
         throw InputError("checkpoint: not an SPH checkpoint of dimension " +
                          std::to_string(dim) + " of this tsunamix version");
       get(in, t);

@@ -75,6 +75,17 @@ namespace tsunamix::sph
     MPI_Comm_size(comm, &size);
     if (size > 1)
       decomposition = std::make_unique<Decomposition>(comm, dim, 1.02);
+    {
+      // neighbours of a lattice particle inside the support 2 l
+      const int    k  = static_cast<int>(std::ceil(W.support / dx));
+      const double r2 = (W.support / dx) * (W.support / dx);
+      int          n  = 0;
+      for (int a = -k; a <= k; ++a)
+        for (int b = -k; b <= k; ++b)
+          for (int c = (dim == 3 ? -k : 0); c <= (dim == 3 ? k : 0); ++c)
+            n += (a != 0 || b != 0 || c != 0) && double(a * a + b * b + c * c) < r2;
+      surface_neighbour_count = 0.6 * n;
+    }
   }
 
   template <int dim>
@@ -445,6 +456,18 @@ namespace tsunamix::sph
         nu_eff[i]   = nu_k + P.nu_les[i];
         is_fluid[i] = acts_as_fluid(P.kind[i]) ? 1.0 : 0.0;
       }
+    if (prm.mixing_length_outer_layer)
+      {
+        dist_in[0].resize(n);
+        dist_in[1].resize(n);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            const bool f  = P.kind[i] == fluid;
+            dist_in[0][i] = f ? P.wall_distance[i] : 1e30;
+            dist_in[1][i] = f ? P.surface_distance[i] : 1e30;
+          }
+      }
     if (prm.wall_condition == WallCondition::log_law)
       {
         wall_offset.resize(n);
@@ -463,19 +486,26 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::fluid_pass()
   {
-    const bool ll = prm.wall_condition == WallCondition::log_law;
+    // 0: no wall law; 1: log-law; 2: log-law with the mixing-length outer layer
+    const int wm = prm.wall_condition != WallCondition::log_law ? 0 :
+                   prm.mixing_length_outer_layer                ? 2 :
+                                                                  1;
     if (!dual())
-      ll ? fluid_pass_impl<true, 0>() : fluid_pass_impl<false, 0>();
+      wm == 0 ? fluid_pass_impl<0, 0>() : wm == 1 ? fluid_pass_impl<1, 0>() : fluid_pass_impl<2, 0>();
     else if (slow_now)
-      ll ? fluid_pass_impl<true, 1>() : fluid_pass_impl<false, 1>();
-    else
-      ll ? fluid_pass_impl<true, 2>() : fluid_pass_impl<false, 2>();
+      wm == 0 ? fluid_pass_impl<0, 1>() : wm == 1 ? fluid_pass_impl<1, 1>() : fluid_pass_impl<2, 1>();
+    else // the acoustic sub-step holds the eddy viscosity: no outer-layer variant
+      wm == 0 ? fluid_pass_impl<0, 2>() : fluid_pass_impl<1, 2>();
   }
 
   template <int dim>
-  template <bool log_law, int mode>
+  template <int wall_model, int mode>
   void SphSystem<dim>::fluid_pass_impl()
   {
+    constexpr bool log_law = wall_model >= 1;
+    // the outer layer's distances and mixing length, on the steps that
+    // refresh the eddy viscosity
+    constexpr bool outer = wall_model == 2 && mode != 2;
     const double t_start = omp_get_wtime();
     prepare_pair_data();
     const std::size_t n       = owned;
@@ -520,6 +550,15 @@ namespace tsunamix::sph
     const double *const OFF = wall_offset.data();
     const double        ks30 = prm.equivalent_sand_roughness / 30.0;
     const double        kappa = wall_law::kappa;
+    // mixing-length outer layer (W6): the neighbours' distances to the wall
+    // and to the free surface at the last evaluation (1e30 for non-fluid)
+    const double *const DWI = outer ? dist_in[0].data() : nullptr;
+    const double *const DSI = outer ? dist_in[1].data() : nullptr;
+    const double        wake_pi = prm.wake_strength * M_PI;
+    const double        surface_count = surface_neighbour_count;
+    if constexpr (outer)
+      for (auto &d : dist_next)
+        d.resize(P.size());
 
     double             vmax = 0, amax = 0, numax = 0, reach = 0;
     unsigned long long n_int = 0, n_upd = 0;
@@ -537,7 +576,7 @@ namespace tsunamix::sph
     births_near_plane = 0;
     struct PairSums
     {
-      double ax, ay, az, drho, inside, nf, tx, ty, tz, yw;
+      double ax, ay, az, drho, inside, nf, tx, ty, tz, yw, dwn, dsn;
       double gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz;
       double avx, avy, avz; ///< mode 1: the viscous part, apart from ax, ay, az
     };
@@ -552,12 +591,12 @@ namespace tsunamix::sph
         const double vxi = VX[i], vyi = dim == 3 ? VY[i] : 0.0, vzi = VZ[i];
         const double rhoi = RHO[i], pr_i = PR[i], nui = NU[i];
         double ax = 0, ay = 0, az = 0, drho = 0, inside = 0, nf = 0;
-        double tx = 0, ty = 0, tz = 0, yw = 1e30;
+        double tx = 0, ty = 0, tz = 0, yw = 1e30, dwn = 1e30, dsn = 1e30;
         double gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
         double avx = 0, avy = 0, avz = 0;
         const std::uint64_t k0 = list.offsets[i], k1 = list.offsets[i + 1];
 #pragma omp simd reduction(+ : ax, ay, az, drho, inside, nf, gxx, gxy, gxz, gyx, gyy, gyz, gzx, \
-                             gzy, gzz, tx, ty, tz, avx, avy, avz) reduction(min : yw)
+                             gzy, gzz, tx, ty, tz, avx, avy, avz) reduction(min : yw, dwn, dsn)
         for (std::uint64_t k = k0; k < k1; ++k)
           {
             const std::uint32_t j  = NB[k];
@@ -578,10 +617,13 @@ namespace tsunamix::sph
             const double reg = r2 / (r2 + eta2_);
             // eq. (3): pressure term and laminar + eddy viscous term (walls take the fluid's nu)
             const double fp  = pair::pressure_factor(mj, pr_i, PR[j], F);
+            // log-law walls: the wall law is the whole wall shear stress, so
+            // the viscous term acts between fluid particles only (mv = 0 for walls)
+            const double mv = log_law ? mj * fj : mj;
             if constexpr (mode == 0)
               {
                 const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
-                const double fv  = pair::viscous_factor(mj, nui, nuj, rhoi, RHO[j], F, reg);
+                const double fv  = pair::viscous_factor(mv, nui, nuj, rhoi, RHO[j], F, reg);
                 ax += fp * rx + fv * vx;
                 az += fp * rz + fv * vz;
                 if constexpr (dim == 3)
@@ -596,7 +638,7 @@ namespace tsunamix::sph
                 if constexpr (mode == 1)
                   {
                     const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
-                    const double fv  = pair::viscous_factor(mj, nui, nuj, rhoi, RHO[j], F, reg);
+                    const double fv  = pair::viscous_factor(mv, nui, nuj, rhoi, RHO[j], F, reg);
                     avx += fv * vx;
                     avz += fv * vz;
                     if constexpr (dim == 3)
@@ -618,6 +660,13 @@ namespace tsunamix::sph
             nf += in * fj;
             if constexpr (!slow)
               continue;
+            if constexpr (outer)
+              {
+                // the distances along the pair graph, relaxed once per evaluation
+                const double r = std::sqrt(r2);
+                dwn            = std::min(dwn, DWI[j] + r);
+                dsn            = std::min(dsn, DSI[j] + r);
+              }
             const double s = -fj * Vj * F;
             gxx += s * vx * rx;
             gxz += s * vx * rz;
@@ -645,7 +694,7 @@ namespace tsunamix::sph
                 yw = std::min(yw, dn + OFF[j]);
               }
           }
-      return {ax, ay, az, drho, inside, nf, tx, ty, tz, yw,
+      return {ax, ay, az, drho, inside, nf, tx, ty, tz, yw, dwn, dsn,
               gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz, avx, avy, avz};
     };
 #pragma omp parallel for schedule(static) reduction(max : vmax, amax, numax, reach) \
@@ -655,6 +704,8 @@ namespace tsunamix::sph
         if (P.kind[i] != fluid)
           {
             nu_next[i] = 0;
+            if constexpr (outer)
+              dist_next[0][i] = dist_next[1][i] = 1e30;
             if constexpr (mode == 1)
               for (int d = 0; d < dim; ++d)
                 P.a_slow[d][i] = 0; // a buffer particle turned fluid starts without
@@ -748,7 +799,28 @@ namespace tsunamix::sph
                 const double lm = std::min(cs_l, kappa * (std::max(yw, 0.0) + ks30));
                 lm2             = lm * lm;
               }
-            nu_les     = pair::smagorinsky(lm2, ss);
+            nu_les = pair::smagorinsky(lm2, ss);
+            if constexpr (outer)
+              {
+                // W6: the wall distance from the nearest surface wall in the
+                // list or through a fluid neighbour; the surface distance
+                // dx/2 for a particle with a deficient support (the free
+                // surface), else through a fluid neighbour
+                const double dw = std::min(S_.dwn, std::max(yw, 0.0));
+                const double ds = inside < surface_count ? 0.5 * dx : S_.dsn;
+                dist_next[0][i] = dw;
+                dist_next[1][i] = ds;
+                if (dw < 1e29 && ds < 1e29)
+                  {
+                    const double eta = dw / (dw + ds);
+                    const double lo  = kappa * (dw + ks30) * std::sqrt(1.0 - eta) /
+                                      (1.0 + wake_pi * eta * std::sin(M_PI * eta));
+                    double w2 = (gxz - gzx) * (gxz - gzx);
+                    if constexpr (dim == 3)
+                      w2 += (gzy - gyz) * (gzy - gyz) + (gyx - gxy) * (gyx - gxy);
+                    nu_les = std::max(nu_les, lo * lo * std::sqrt(w2));
+                  }
+              }
             nu_next[i] = nu_les;
           }
         (void)gxx, (void)gxy, (void)gxz, (void)gyx, (void)gyy, (void)gyz, (void)gzx, (void)gzy,
@@ -778,6 +850,11 @@ namespace tsunamix::sph
       }
     if constexpr (slow)
       P.nu_les.swap(nu_next);
+    if constexpr (outer)
+      {
+        P.wall_distance.swap(dist_next[0]);
+        P.surface_distance.swap(dist_next[1]);
+      }
     times.fluid += omp_get_wtime() - t_start;
     // global maxima for the time step (exact: the same on any rank count)
     // and global sums of the counters and of the outflow

@@ -215,7 +215,9 @@ namespace tsunamix::sph
     /// advection step: every term, the viscous and wall-law part kept in
     /// P.a_slow; 2: dual, an acoustic sub-step: pressure, continuity and
     /// density diffusion afresh, P.a_slow held
-    template <bool log_law, int mode>
+    /// wall_model 0: no wall law; 1: log-law; 2: log-law with the
+    /// mixing-length outer layer (W6)
+    template <int wall_model, int mode>
     void fluid_pass_impl();
     void prepare_pair_data();
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
@@ -299,6 +301,12 @@ namespace tsunamix::sph
     /// log-law walls: -T_w / s_f of every surface wall particle (wall_pass), 0 elsewhere
     std::array<std::vector<double>, dim> traction;
     std::vector<double>                  wall_offset; ///< -dx/2 (surface wall) or 1e30
+    /// Outer layer model = mixing-length: P.wall_distance, P.surface_distance
+    /// for fluid, 1e30 otherwise (pair-loop input), and the next values
+    std::array<std::vector<double>, 2>   dist_in, dist_next;
+    /// a fluid particle with fewer neighbours than this in its support (0.6
+    /// of a full lattice support) is at the free surface (W6)
+    double                               surface_neighbour_count = 0;
     std::vector<std::uint8_t>            near_wall; ///< owned: a surface wall in the list
     std::array<double, 3>                wall_shear_force_{};
     std::vector<double> pr, vol, m_eff, nu_eff, is_fluid; ///< per-particle pair factors

@@ -47,7 +47,9 @@ expect2 "buffer thinner than kernel" "SPH/Buffer layers" run case.prm -o o14 "${
 expect2 "buffer wider than domain"   "SPH/Buffer layers" run case.prm -o o15 "${inl[@]}" -s "SPH/Buffer layers=100" -s "Dam break/Reservoir length=0.3" -s "Dam break/Channel length=0.3" -s "SPH/Particle spacing=0.01"
 expect2 "bad channel end"        "Channel end"        run case.prm -o o16 -s "Dam break/Channel end=weir"
 expect2 "no reservoir, no inlet" "Reservoir length"   run case.prm -o o17 -s "Dam break/Reservoir length=0"
-for d in o1 o2 o3 o3b o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20; do
+expect2 "outer layer without log-law" "Outer layer model" run case.prm -o o21 -s "SPH/Outer layer model=mixing-length"
+expect2 "bad outer layer model"  "Outer layer model"  run case.prm -o o22 -s "SPH/Outer layer model=k-epsilon"
+for d in o1 o2 o3 o3b o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20 o21 o22; do
   if [ -e "$d" ]; then echo "FAIL bad input still created $d"; fails=$((fails+1)); fi
 done
 mkdir -p nockpt && cp case.prm nockpt/run.prm

@@ -2,7 +2,8 @@
 # Structure loads on 1 and 3 MPI ranks (3 oversubscribed on 2 cores): a block
 # on the bed of the tiny dam break, hit by the surge. forces.csv and
 # pressures.csv are bitwise the same (ExactSum of the per-particle forces),
-# with the no-slip and the log-law wall condition; the block takes a
+# with the no-slip and the log-law wall condition (also with the
+# mixing-length outer layer, 2D and 3D); the block takes a
 # downstream push once the surge arrives; stop + resume gives the same files.
 set -u
 source "$(dirname "$0")/../tools/cli_common.sh"
@@ -12,9 +13,12 @@ cp "$src/tests/cli/tiny_sph.prm" tiny.prm
 block=( -s "Structures/Files=$src/meshes/square_0.1.xz" -s "Structures/Names=block"
         -s "Structures/Offsets=0.5 0" -s "Structures/Pressure probes=front: 0.5 0.02; top: 0.55 0.1"
         -s "Output/Field interval=0" -s "Gauges/Velocity profile interval=0" )
-for wc in no-slip log-law; do
+# mixing-length: the log-law wall with the outer layer (its distances travel in the halos)
+for wc in no-slip log-law mixing-length; do
+  walls=( -s "SPH/Wall condition=$wc" )
+  [ $wc = mixing-length ] && walls=( -s "SPH/Wall condition=log-law" -s "SPH/Outer layer model=mixing-length" )
   for np in 1 3; do
-    mpi $np run tiny.prm -o ${wc}_$np "${block[@]}" -s "SPH/Wall condition=$wc" > ${wc}_$np.log 2>&1 \
+    mpi $np run tiny.prm -o ${wc}_$np "${block[@]}" "${walls[@]}" > ${wc}_$np.log 2>&1 \
       || { rc=$?; cat ${wc}_$np.log; fail "$wc np $np exit $rc"; }
   done
   for f in forces.csv pressures.csv gauges.csv; do
@@ -47,8 +51,13 @@ d3=( -s Dimension=3 -s "End time=0.15" -s "Dam break/Channel width=0.1" -s "SPH/
      -s "SPH/Wall condition=log-law" )
 for np in 1 3; do
   mpi $np run tiny.prm -o d3_$np "${d3[@]}" > d3_$np.log 2>&1 || { rc=$?; cat d3_$np.log; fail "3D np $np exit $rc"; }
+  mpi $np run tiny.prm -o d3ml_$np "${d3[@]}" -s "SPH/Outer layer model=mixing-length" > d3ml_$np.log 2>&1 \
+    || { rc=$?; cat d3ml_$np.log; fail "3D mixing-length np $np exit $rc"; }
 done
-for f in forces.csv pressures.csv; do cmp -s d3_1/$f d3_3/$f || fail "3D: $f differs between 1 and 3 ranks"; done
+for f in forces.csv pressures.csv; do
+  cmp -s d3_1/$f d3_3/$f || fail "3D: $f differs between 1 and 3 ranks"
+  cmp -s d3ml_1/$f d3ml_3/$f || fail "3D mixing-length: $f differs between 1 and 3 ranks"
+done
 /usr/bin/python3 - d3_1/forces.csv <<'PY' || fail "3D loads"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -211,55 +212,193 @@ TEST(SphPeriodic, FreeSlipUniformFlowStaysUniform)
   EXPECT_NEAR(x_id, x_expected, 0.02 * U * t);
 }
 
+namespace
+{
+  /// Fields of the owned particles that differ bit for bit between @p A and @p B.
+  std::size_t n_differ(const SphSystem<2> &A, const SphSystem<2> &B)
+  {
+    const auto &PA = A.particles(), &PB = B.particles();
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < A.n_owned(); ++i)
+      differ += PA.id[i] != PB.id[i] || PA.x[0][i] != PB.x[0][i] || PA.x[1][i] != PB.x[1][i] ||
+                PA.v[0][i] != PB.v[0][i] || PA.v[1][i] != PB.v[1][i] ||
+                PA.rho[i] != PB.rho[i] || PA.nu_les[i] != PB.nu_les[i] ||
+                PA.wall_distance[i] != PB.wall_distance[i] ||
+                PA.surface_distance[i] != PB.surface_distance[i];
+    return differ;
+  }
+
+  /// 150 steps (several rebuilds, wraps across the seam) on 1 and on 2 threads.
+  void expect_bitwise_on_one_and_two_threads(const SphParameters &prm,
+                                             const PeriodicChannelParameters &channel,
+                                             const char *what)
+  {
+    const int threads = omp_get_max_threads();
+    std::vector<std::unique_ptr<SphSystem<2>>> runs;
+    for (const int n : {1, 2})
+      {
+        omp_set_num_threads(n);
+        runs.push_back(periodic_system(prm, channel));
+        for (int s = 0; s < 150; ++s)
+          runs.back()->step(runs.back()->stable_time_step());
+      }
+    omp_set_num_threads(threads);
+    ASSERT_EQ(runs[0]->n_owned(), runs[1]->n_owned());
+    ASSERT_GT(runs[0]->neighbour_list().n_builds(), 3u);
+    const std::size_t differ = n_differ(*runs[0], *runs[1]);
+    EXPECT_EQ(differ, 0u) << what;
+    std::printf("[ periodic threads ] %s: %zu particles, %u list builds, %zu differ\n", what,
+                runs[0]->n_owned(), runs[0]->neighbour_list().n_builds(), differ);
+  }
+
+  /// Save mid-run (particles beyond the ends not yet wrapped, images in
+  /// place), load into a fresh system: the continuation is bit for bit the
+  /// uninterrupted run.
+  void expect_restart_bitwise(const SphParameters &prm, const PeriodicChannelParameters &channel,
+                              const char *what)
+  {
+    auto A = periodic_system(prm, channel);
+    for (int s = 0; s < 60; ++s)
+      A->step(A->stable_time_step());
+    std::stringstream state;
+    A->save(state);
+    auto B = periodic_system(prm, channel);
+    B->load(state);
+    for (int s = 0; s < 60; ++s)
+      {
+        A->step(A->stable_time_step());
+        B->step(B->stable_time_step());
+      }
+    ASSERT_EQ(A->n_owned(), B->n_owned());
+    EXPECT_EQ(n_differ(*A, *B), 0u) << what;
+  }
+
+  /// The sloped film with the log-law wall and the mixing-length outer layer.
+  std::pair<SphParameters, PeriodicChannelParameters> sloped_film_outer_layer()
+  {
+    auto [prm, channel]           = sloped_film();
+    prm.kinematic_viscosity       = 1e-6;
+    prm.wall_condition            = WallCondition::log_law;
+    prm.mixing_length_outer_layer = true;
+    return {prm, channel};
+  }
+} // namespace
+
 TEST(SphPeriodic, BitwiseTheSameOnOneAndTwoThreads)
 {
-  // sloped no-slip film, 150 steps (several rebuilds, wraps across the seam)
   const auto [prm, channel] = sloped_film();
-  const int threads = omp_get_max_threads();
-  std::vector<std::unique_ptr<SphSystem<2>>> runs;
-  for (const int n : {1, 2})
-    {
-      omp_set_num_threads(n);
-      runs.push_back(periodic_system(prm, channel));
-      for (int s = 0; s < 150; ++s)
-        runs.back()->step(runs.back()->stable_time_step());
-    }
-  omp_set_num_threads(threads);
-  const auto &A = runs[0]->particles(), &B = runs[1]->particles();
-  ASSERT_EQ(runs[0]->n_owned(), runs[1]->n_owned());
-  ASSERT_GT(runs[0]->neighbour_list().n_builds(), 3u);
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < runs[0]->n_owned(); ++i)
-    differ += A.id[i] != B.id[i] || A.x[0][i] != B.x[0][i] || A.x[1][i] != B.x[1][i] ||
-              A.v[0][i] != B.v[0][i] || A.v[1][i] != B.v[1][i] || A.rho[i] != B.rho[i];
-  EXPECT_EQ(differ, 0u);
-  std::printf("[ periodic threads ] %zu particles, %u list builds, %zu differ\n",
-              runs[0]->n_owned(), runs[0]->neighbour_list().n_builds(), differ);
+  expect_bitwise_on_one_and_two_threads(prm, channel, "no-slip");
+  const auto [prm_o, channel_o] = sloped_film_outer_layer();
+  expect_bitwise_on_one_and_two_threads(prm_o, channel_o, "log-law, mixing-length outer layer");
 }
 
 TEST(SphPeriodic, RestartIsBitwiseTheSame)
 {
-  // save mid-run (particles beyond the ends not yet wrapped, images in
-  // place), load into a fresh system: the continuation is bit for bit the
-  // uninterrupted run
   const auto [prm, channel] = sloped_film();
-  auto A = periodic_system(prm, channel);
-  for (int s = 0; s < 60; ++s)
-    A->step(A->stable_time_step());
-  std::stringstream state;
-  A->save(state);
-  auto B = periodic_system(prm, channel);
-  B->load(state);
-  for (int s = 0; s < 60; ++s)
+  expect_restart_bitwise(prm, channel, "no-slip");
+  const auto [prm_o, channel_o] = sloped_film_outer_layer();
+  expect_restart_bitwise(prm_o, channel_o, "log-law, mixing-length outer layer");
+}
+
+namespace
+{
+  /// A periodic layer h = 0.1 m deep at dx = 1 cm with the log-law wall and
+  /// the mixing-length outer layer, its velocity set to @p u(z) (z above the
+  /// floor's surface), evaluated @p n times in place (no motion).
+  std::unique_ptr<SphSystem<2>> evaluated_layer(const std::function<double(double)> &u,
+                                                const int n, const double wake)
+  {
+    SphParameters prm;
+    prm.particle_spacing          = 0.01;
+    prm.speed_of_sound            = 15.0;
+    prm.wall_condition            = WallCondition::log_law;
+    prm.mixing_length_outer_layer = true;
+    prm.wake_strength             = wake;
+    PeriodicChannelParameters channel;
+    channel.length = 0.3;
+    channel.depth  = 0.1;
+    const TaitEOS eos(prm.reference_density, prm.speed_of_sound, prm.gamma);
+    auto          G = make_periodic_channel_geometry<2>(channel, 0.0, prm, eos);
+    for (std::size_t i = 0; i < G.particles.size(); ++i)
+      if (G.particles.kind[i] == fluid)
+        G.particles.v[0][i] = u(G.particles.x[1][i]);
+    auto S = std::make_unique<SphSystem<2>>(prm, prm.particle_spacing);
+    S->box_low    = G.box_low;
+    S->box_high   = G.box_high;
+    S->outflow_x  = G.outflow_x;
+    S->periodic_x = {G.periodic, G.period_x0, G.period_x1};
+    S->initialise(std::move(G.particles));
+    for (int k = 0; k < n; ++k)
+      S->evaluate();
+    return S;
+  }
+} // namespace
+
+TEST(OuterLayer, DistancesToTheWallAndTheSurface)
+{
+  // Relaxed once per evaluation along the pair graph (2 l = 4.2 dx per
+  // pass): unknown (1e30) beyond the first layers after one pass, the
+  // lattice's exact distances after a few (floor surface z = 0, free
+  // surface h = 0.1 m, the top layer at h - dx/2 counts dx/2).
+  const double dx = 0.01, h = 0.1;
+  const auto   one = evaluated_layer([](double) { return 0.0; }, 1, 0.2);
+  std::size_t  unknown = 0;
+  for (std::size_t i = 0; i < one->n_owned(); ++i)
+    unknown += one->particles().kind[i] == fluid && one->particles().wall_distance[i] > 1e29;
+  EXPECT_GT(unknown, 0u) << "one pass cannot reach the whole depth";
+  const auto   S = evaluated_layer([](double) { return 0.0; }, 4, 0.2);
+  const auto  &P = S->particles();
+  double       e_wall = 0, e_surface = 0;
+  std::size_t  n = 0;
+  for (std::size_t i = 0; i < S->n_owned(); ++i)
+    if (P.kind[i] == fluid)
+      {
+        const double z = P.x[1][i];
+        e_wall         = std::max(e_wall, std::abs(P.wall_distance[i] - z));
+        e_surface      = std::max(e_surface, std::abs(P.surface_distance[i] - (h - z)));
+        ++n;
+      }
+  std::printf("[ outer layer ] %zu particles: distance to the wall max error %.2e dx, to the "
+              "surface %.2e dx\n", n, e_wall / dx, e_surface / dx);
+  EXPECT_EQ(n, 300u);
+  EXPECT_LT(e_wall, 1e-9 * dx);
+  EXPECT_LT(e_surface, 1e-9 * dx);
+}
+
+TEST(OuterLayer, MixingLengthOfTheLogWakeLaw)
+{
+  // A linear shear u = a z, whose SPH gradient is exact where the support
+  // is whole: nu_t = l_m^2 a with the log-wake mixing length (W6)
+  //   l_m = kappa z sqrt(1 - eta) / (1 + Pi pi eta sin(pi eta)),  eta = z / h,
+  // in the interior layers (supports inside the water), for Pi = 0.2 and
+  // Pi = 0 (pure log law); a wrong distance, damping or wake term fails.
+  const double kappa = 0.41, a = 2.0, h = 0.1, dx = 0.01;
+  for (const double Pi : {0.2, 0.0})
     {
-      A->step(A->stable_time_step());
-      B->step(B->stable_time_step());
+      const auto S = evaluated_layer([&](double z) { return a * z; }, 4, Pi);
+      const auto &P = S->particles();
+      std::map<long, std::array<double, 3>> layers; // z, sum nu_t / (l_m^2 a), count
+      for (std::size_t i = 0; i < S->n_owned(); ++i)
+        if (P.kind[i] == fluid)
+          {
+            const double z = P.x[1][i], eta = z / h;
+            const double lm = kappa * z * std::sqrt(1 - eta) /
+                              (1 + Pi * M_PI * eta * std::sin(M_PI * eta));
+            auto &l = layers[std::lround(z / dx - 0.5)];
+            l[0]    = z;
+            l[1] += P.nu_les[i] / (lm * lm * a);
+            l[2] += 1;
+          }
+      double e_max = 0;
+      for (const auto &[k, l] : layers)
+        {
+          const double ratio = l[1] / l[2];
+          const bool   whole = l[0] > 2.1 * 2 * dx && l[0] < h - 2.1 * 2 * dx;
+          std::printf("[ outer layer ] Pi %.1f z %.3f m: nu_t / (l_m^2 a) = %.4f%s\n", Pi, l[0],
+                      ratio, whole ? "" : " (support cut by the wall or the surface)");
+          if (whole)
+            e_max = std::max(e_max, std::abs(ratio - 1));
+        }
+      EXPECT_LT(e_max, 0.02) << "Pi = " << Pi;
     }
-  const auto &PA = A->particles(), &PB = B->particles();
-  ASSERT_EQ(A->n_owned(), B->n_owned());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < A->n_owned(); ++i)
-    differ += PA.id[i] != PB.id[i] || PA.x[0][i] != PB.x[0][i] || PA.v[0][i] != PB.v[0][i] ||
-              PA.v[1][i] != PB.v[1][i] || PA.rho[i] != PB.rho[i];
-  EXPECT_EQ(differ, 0u);
 }

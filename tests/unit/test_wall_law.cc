@@ -98,10 +98,12 @@ TEST(WallLaw, FrictionFactorAgainstColebrook)
 
 namespace
 {
-  /// A layer of water moving at u0 along x in a closed tank; one evaluation.
+  /// A layer of water moving along x in a closed tank, sheared (u = 0.5 ..
+  /// 1.5 m/s over the depth) or uniform (0.65 m/s); one evaluation.
   template <int dim>
   SphSystem<dim> moving_layer(const WallCondition wc, const double ks,
-                              const TimeIntegrator ti = TimeIntegrator::verlet)
+                              const TimeIntegrator ti = TimeIntegrator::verlet,
+                              const bool sheared = true)
   {
     SphParameters prm;
     prm.integrator                = ti;
@@ -118,7 +120,7 @@ namespace
       if (Q.kind[i] == fluid)
         {
           // a sheared layer: u = u0 (0.5 + z / H), and w = 0.1 u0 across (3D)
-          const double u = 1.0 * (0.5 + Q.x[dim - 1][i] / H);
+          const double u = sheared ? 1.0 * (0.5 + Q.x[dim - 1][i] / H) : 0.65;
           Q.v[0][i] = Q.v_half[0][i] = u;
           if constexpr (dim == 3)
             Q.v[1][i] = Q.v_half[1][i] = 0.1 * u;
@@ -145,12 +147,23 @@ namespace
   template <int dim>
   void check_balance()
   {
-    // the only difference between free-slip and log-law (with Cs = 0) is the
-    // wall-law force: the fluid's loss must be the wall's gain, to round-off
+    // In a uniform layer the only difference between free-slip and log-law
+    // is the wall-law force: free-slip's ghost velocity is the fluid's own,
+    // so its viscous term across the wall vanishes, and the log-law has none
+    // (the wall law is the whole wall shear). The fluid's loss must be the
+    // wall's gain, to round-off.
     for (const double ks : {0.0, 1e-3})
       {
-        const auto free = moving_layer<dim>(WallCondition::free_slip, ks);
-        const auto law  = moving_layer<dim>(WallCondition::log_law, ks);
+        // In the sheared layer (at rest in its mirror-symmetric tank, so the
+        // end walls' pressures cancel along x) the wall law is the only x
+        // force on the fluid: a viscous term across the wall would add one.
+        {
+          const auto sheared = moving_layer<dim>(WallCondition::log_law, ks);
+          const auto Fw      = sheared.wall_shear_force();
+          EXPECT_NEAR(fluid_force(sheared)[0], -Fw[0], 1e-9 * std::abs(Fw[0])) << "ks " << ks;
+        }
+        const auto free = moving_layer<dim>(WallCondition::free_slip, ks, TimeIntegrator::verlet, false);
+        const auto law  = moving_layer<dim>(WallCondition::log_law, ks, TimeIntegrator::verlet, false);
         const auto F0 = fluid_force(free), F1 = fluid_force(law);
         const auto Fw = law.wall_shear_force();
         ASSERT_GT(Fw[0], 0.0); // the flow drags the wall along +x
@@ -166,7 +179,7 @@ namespace
         else
           {
             // the stress on the floor: rho u_tau^2 with u_tau of the law at the
-            // sample (u ~ 0.5..0.8 m/s at y = 1-2 cm)
+            // sample (u = 0.65 m/s at y = 1-2 cm)
             const double tau = Fw[0] / 0.3;
             const double lo  = 1000 * std::pow(wl::friction_velocity(0.5, 0.02, nu, ks), 2);
             const double hi  = 1000 * std::pow(wl::friction_velocity(0.8, 0.01, nu, ks), 2);
