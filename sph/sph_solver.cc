@@ -638,16 +638,74 @@ namespace tsunamix::sph
       return out;
     }
 
+    /// The unit normal of the structure face under each probe point: that
+    /// of the nearest structure wall particle of the surface layer (the
+    /// smallest (distance, id) over every rank, so the same on any rank
+    /// count); 0 if there is none. Collective.
+    std::vector<Vec<dim>> probe_normals(const std::vector<std::array<double, 3>> &points) const
+    {
+      const auto           &P = system.particles();
+      const int             n = static_cast<int>(points.size());
+      // per probe: (distance^2, id, normal)
+      std::vector<double> best(static_cast<std::size_t>(n) * (2 + dim), 0.0);
+      for (int k = 0; k < n; ++k)
+        {
+          double *b = &best[k * (2 + dim)];
+          b[0]      = std::numeric_limits<double>::infinity();
+          const double pk[3] = {points[k][0], dim == 3 ? points[k][1] : points[k][2], points[k][2]};
+          for (std::size_t j = 0; j < system.n_owned(); ++j)
+            {
+              if (P.kind[j] != wall || P.body[j] < 1)
+                continue;
+              double nn = 0, r2 = 0;
+              for (int d = 0; d < dim; ++d)
+                {
+                  nn += P.normal[d][j] * P.normal[d][j];
+                  r2 += (P.x[d][j] - pk[d]) * (P.x[d][j] - pk[d]);
+                }
+              if (nn == 0 || r2 > b[0] || (r2 == b[0] && double(P.id[j]) >= b[1]))
+                continue;
+              b[0] = r2;
+              b[1] = double(P.id[j]);
+              for (int d = 0; d < dim; ++d)
+                b[2 + d] = P.normal[d][j];
+            }
+        }
+      const MPI_Comm comm = system.communicator();
+      int            size = 1;
+      MPI_Comm_size(comm, &size);
+      std::vector<double> all(best.size() * size);
+      MPI_Allgather(best.data(), static_cast<int>(best.size()), MPI_DOUBLE, all.data(),
+                    static_cast<int>(best.size()), MPI_DOUBLE, comm);
+      std::vector<Vec<dim>> out(n);
+      for (int k = 0; k < n; ++k)
+        {
+          const double *w = nullptr;
+          for (int r = 0; r < size; ++r)
+            {
+              const double *c = &all[(static_cast<std::size_t>(r) * n + k) * (2 + dim)];
+              if (std::isfinite(c[0]) && (!w || c[0] < w[0] || (c[0] == w[0] && c[1] < w[1])))
+                w = c;
+            }
+          for (int d = 0; d < dim; ++d)
+            out[k][d] = w ? w[2 + d] : 0.0;
+        }
+      return out;
+    }
+
     /// Shepard interpolation of the fluid pressure carried to the probe
     /// point x by the hydrostatic head, the wall particles' own extrapolation
     /// (Adami et al. 2012, eq. 27, static wall):
     /// p(x) = sum_f V_f W_f (p_f + rho_f g (z_f - z)) / sum_f V_f W_f over the
-    /// fluid and buffer particles only (a probe on a face sees the water's
-    /// side, whose particles lie up to 2 l from it); 0 where
-    /// sum_f V_f W_f < 0.1 (dry). docs/theory.md.
+    /// fluid and buffer particles on the water's side of the probe's face
+    /// only, n . (x_f - x) > 0 with n the face's normal (probe_normals): the
+    /// support 2 l can be wider than the structure, whose other side must
+    /// not be seen; 0 where sum_f V_f W_f < 0.1 (dry). docs/theory.md.
     std::vector<double> pressures(const std::vector<std::array<double, 3>> &points) const override
     {
       const double        start = omp_get_wtime();
+      if (probe_normal.size() != points.size())
+        probe_normal = probe_normals(points);
       std::vector<double> xs;
       for (const auto &q : points)
         xs.push_back(q[0]);
@@ -663,10 +721,16 @@ namespace tsunamix::sph
           if constexpr (dim == 3)
             point[1] = points[k][1];
           const auto [b, e] = line_range(gathered, point[0], supp);
+          const Vec<dim> &nk = probe_normal[k];
           double sp = 0, sw = 0;
           for (std::size_t m = b; m < e; ++m)
             {
-              const Near  &q = gathered[m];
+              const Near &q    = gathered[m];
+              double      side = 0;
+              for (int d = 0; d < dim; ++d)
+                side += nk[d] * (q.x[d] - point[d]);
+              if (side <= 0.0 && norm<dim>(nk) > 0.0)
+                continue; // behind the face
               const double w = weight(point, q);
               sp += w * (q.p + q.rho * g * (q.x[dim - 1] - point[dim - 1]));
               sw += w;
@@ -937,6 +1001,7 @@ namespace tsunamix::sph
     std::array<double, 3> wall_impulse{};   ///< log-law: sum dt F_wall, t > end/2, this rank
     double              wall_impulse_time = 0;
     mutable double      probe_seconds   = 0;
+    mutable std::vector<Vec<dim>> probe_normal; ///< pressures(): the faces' normals
     double              initial_mass    = 0;
     std::size_t         n_fluid_initial = 0, n_wall = 0;
   };

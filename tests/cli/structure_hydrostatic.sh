@@ -63,6 +63,24 @@ assert abs(d["surge_Fx"] - 9 * d["hydrostatic_Fx"]) < 1e-9 * Fh
 assert "FEMA P-646" in d["sources"]["surge_Fx"]
 assert abs(d["simulated_quasi_steady_Fx"]) < 0.02 * Fz_exact
 PY
+# a 3 cm plate (3 particle layers, thinner than the probe's support 2 l =
+# 4.2 cm) holding 0.3 m of water upstream and 0.1 m downstream: each face
+# probe reads its own side's rho g (h - z) (it failed by -27 % downstream
+# when the probe also saw the water behind the plate)
+printf '0 0\n0.03 0\n0.03 0.4\n0 0.4\n0 0\n' > plate.xz
+"$exe" run tank.prm -o plate -s "Dam break/Still water depth=0.1" -s "Structures/Files=$w/plate.xz" \
+  -s "Structures/Offsets=0 0" -s "Structures/Names=plate" \
+  -s "Structures/Pressure probes=up: 0 0.05; down: 0.03 0.05" > plate.log 2>&1 \
+  || { rc=$?; cat plate.log; fail "plate run exit $rc"; }
+/usr/bin/python3 - <<'PY' || fail "plate probes"
+import csv
+rows = [r for r in csv.DictReader(open("plate/pressures.csv")) if float(r["t"]) >= 0.5]
+for k, h in [("up", 0.3), ("down", 0.1)]:
+    p = sum(float(r[k]) for r in rows) / len(rows)
+    want = 1000 * 9.81 * (h - 0.05)
+    print("plate probe %-4s p = %7.1f Pa, rho g (h - z) = %7.1f Pa: %+.1f %%" % (k, p, want, 100 * (p / want - 1)))
+    assert abs(p / want - 1) < 0.05, (k, p, want)
+PY
 grep -q "^design checks block" straight/log.txt && echo "ok   log.txt has the design-check table" || fail "no design checks in log.txt"
 head -1 straight/design_stations.csv | grep -qx "t,block.h,block.q" || fail "design_stations.csv header"
 head -1 straight/forces.csv | grep -qx "t,block.Fx,block.Fz" || fail "forces.csv header"
