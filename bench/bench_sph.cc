@@ -2,7 +2,8 @@
 // particle-neighbour interactions/s, one force evaluation per step.
 //   build/bench/bench_sph --benchmark_counters_tabular=true
 // BM_WallCondition2D: the same step with each SPH/Wall condition (0 no-slip,
-// 1 free-slip, 2 log-law), for the cost of the log-law wall model:
+// 1 free-slip, 2 log-law, 3 log-law with the mixing-length outer layer), for
+// the cost of the log-law wall model:
 //   build/bench/bench_sph --benchmark_filter=WallCondition --benchmark_repetitions=5
 // Threads: OMP_NUM_THREADS (default every core). One MPI rank (the MPI
 // scaling benchmark is bench/sph_scaling.py).
@@ -15,7 +16,8 @@
 using namespace tsunamix;
 
 static void dam_break_steps(benchmark::State &state, const WallCondition wc,
-                            const TimeIntegrator ti = TimeIntegrator::verlet)
+                            const TimeIntegrator ti = TimeIntegrator::verlet,
+                            const bool outer_layer = false)
 {
   // Reservoir of d0 = 0.4 m; the spacing sets the particle count.
   const double        dx = 0.4 / state.range(0);
@@ -29,6 +31,7 @@ static void dam_break_steps(benchmark::State &state, const WallCondition wc,
   sph.wall_condition   = wc;
   sph.equivalent_sand_roughness = 2e-6;
   sph.integrator       = ti;
+  sph.mixing_length_outer_layer = outer_layer;
   sph::SphSystem<2> system(sph, dx, MPI_COMM_SELF);
   const sph::TaitEOS eos(sph.reference_density, sph.speed_of_sound);
   auto G = sph::make_dam_break_geometry<2>(db, sph, eos);
@@ -57,9 +60,10 @@ static void BM_DamBreak2D(benchmark::State &state)
 
 static void BM_WallCondition2D(benchmark::State &state)
 {
+  // 3: log-law with the mixing-length outer layer (SPH/Outer layer model)
   const WallCondition wc[] = {WallCondition::no_slip, WallCondition::free_slip,
-                              WallCondition::log_law};
-  dam_break_steps(state, wc[state.range(2)]);
+                              WallCondition::log_law, WallCondition::log_law};
+  dam_break_steps(state, wc[state.range(2)], TimeIntegrator::verlet, state.range(2) == 3);
 }
 
 // BM_Integrator2D: SPH/Time integrator = verlet (0) or dual (1), with the no-slip (0) or
@@ -83,6 +87,7 @@ BENCHMARK(BM_WallCondition2D)
   ->Args({80, 131, 0})
   ->Args({80, 131, 1})
   ->Args({80, 131, 2})
+  ->Args({80, 131, 3})
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 
