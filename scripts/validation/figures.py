@@ -277,8 +277,10 @@ def velocity(runs, out_dir, test):
             label="%s depth-averaged u = %.2f m/s, h = %.3f m" % ("Stoker" if h0 else "Ritter", u_ref, h_ref))
     drew = False
     sph_styles = {"": ("D", False, ", no-slip wall"), "-loglaw": ("o", True, ", log-law wall"),
+                  "-loglaw-ml": ("s", True, ", log-law + mixing-length outer layer"),
                   "-seed": ("v", True, ", seed scheme")}
-    for mode, tag in (("sph", ""), ("sph", "-loglaw"), ("sph", "-seed"), ("swe", "")):
+    for mode, tag in (("sph", ""), ("sph", "-loglaw"), ("sph", "-loglaw-ml"), ("sph", "-seed"),
+                      ("swe", "")):
         data = _ok(runs, "%s-t%d%s" % (mode, test, tag))
         if data is None:
             continue

@@ -60,6 +60,9 @@ MM_A = 0.05715  # Martin & Moyce column width a (2.25 in), m
 # SPH/Wall condition = log-law runs of test 1: (tag, k_s in m); the first is the flume's
 # smooth PVC bed (a few micrometres), the others rough beds.
 WALL_LAW_RUNS = [("-loglaw", 2e-6), ("-ks1mm", 1e-3), ("-ks5mm", 5e-3)]
+# The log-law wall (smooth) with the mixing-length outer layer (SPH/Outer layer model,
+# docs/theory.md W6): test 1, and tests 3 and 6 for the velocity profiles of Figs. 6 and 10.
+OUTER_LAYER_TESTS = (1, 3, 6)
 
 # The seed's SPH scheme as far as its text says (eqs. 1-7, explicit time integration,
 # no density diffusion term, no-slip smooth floor), for the "seed scheme" column.
@@ -306,6 +309,13 @@ def build(resolution, modes):
             run = table2_sph(test, res, tag="-loglaw")
             run.overrides += [("SPH/Wall condition", "log-law"),
                               ("SPH/Equivalent sand roughness", "%g" % WALL_LAW_RUNS[0][1])]
+            run.meta["group"] = "wall"
+            runs.append(run)
+        for test in OUTER_LAYER_TESTS:
+            run = table2_sph(test, res, tag="-loglaw-ml")
+            run.overrides += [("SPH/Wall condition", "log-law"),
+                              ("SPH/Equivalent sand roughness", "%g" % WALL_LAW_RUNS[0][1]),
+                              ("SPH/Outer layer model", "mixing-length")]
             run.meta["group"] = "wall"
             runs.append(run)
         # The seed's scheme as printed (issue 14, item 3): its symplectic-Euler integrator

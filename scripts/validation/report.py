@@ -704,18 +704,25 @@ class Report:
         """Issue 14 item 3: the seed's scheme as printed, tsunamix's default and the log-law wall."""
         w = self.w
         cols = [("-seed", "seed scheme"), ("", "tsunamix default"), ("-loglaw", "default + log-law wall")]
+        # the outer layer's column once its runs exist (tests 1, 3, 6)
+        if any(getattr(self.data.get("sph-t%d-loglaw-ml" % t), "ok", False)
+               for t in plan.OUTER_LAYER_TESTS):
+            cols.append(("-loglaw-ml", "log-law + mixing-length outer layer"))
         tests = [t for t in plan.SEED_SCHEME_TESTS
                  if any(self.data.get("sph-t%d%s" % (t, tag)) is not None for tag, _ in cols)]
         if not tests:
             return
         w("## The seed's scheme against tsunamix's")
         w("")
-        w("Three SPH columns at the same resolution: **seed scheme** = the seed's scheme as far as "
+        w(("Three" if len(cols) == 3 else "Four") + " SPH columns at the same resolution: **seed scheme** = the seed's scheme as far as "
           "its text says (`SPH/Time integrator = symplectic euler`: kick, then drift; `SPH/Density "
           "diffusion = false`; no-slip smooth floor), **tsunamix default** (Verlet leapfrog, δ-SPH "
           "δ = 0.1, no-slip), and the default with the wall model of docs/theory.md (`SPH/Wall "
-          "condition = log-law`, k_s = 2 µm, the flume's smooth PVC). Errors against Ritter "
-          "(dry) / Stoker (wet); celerities from sustained arrivals.")
+          "condition = log-law`, k_s = 2 µm, the flume's smooth PVC)" +
+          ("" if len(cols) == 3 else ", and that with the mixing-length outer layer (`SPH/Outer "
+           "layer model = mixing-length`, docs/theory.md W6; tests %s)" %
+           ", ".join(str(t) for t in plan.OUTER_LAYER_TESTS)) +
+          ". Errors against Ritter (dry) / Stoker (wet); celerities from sustained arrivals.")
         w("")
         w("| test | metric | reference | %s |" % " | ".join("%s | error" % name for _t, name in cols))
         w("|---|---|---|" + "---|---|" * len(cols))
@@ -758,7 +765,7 @@ class Report:
     def scheme_findings(self, tests, cols):
         out = []
         for test in tests:
-            seed, default, law = self.scheme_rows[test]
+            seed, default, law = self.scheme_rows[test][:3]
             r = references(test)
             if not (seed and default):
                 continue
