@@ -359,7 +359,7 @@ namespace tsunamix
 #endif
         }
 #ifdef TSUNAMIX_SWE_AVAILABLE
-      return coupling::make_solver(prm, MPI_COMM_WORLD);
+      return coupling::make_solver(prm, MPI_COMM_WORLD, make_structure_sites);
 #else
       throw InputError("Mode = coupled: this build has no shallow-water solver "
                        "(configure with TSUNAMIX_WITH_SWE=ON)");

@@ -628,10 +628,10 @@ namespace tsunamix
           S.probe_names.push_back(name);
           S.probe_points.push_back(v);
         }
-      check((S.files.empty() && S.probe_names.empty()) || p.mode == "sph", where,
+      check((S.files.empty() && S.probe_names.empty()) || p.mode != "swe", where,
             "Structures/Files",
-            "and Pressure probes: structures are supported in Mode = sph only (this run: " +
-              p.mode + ")");
+            "and Pressure probes: structures are supported in Mode = sph and coupled (in the "
+            "SPH), not in Mode = swe (this run: " + p.mode + ")");
     }
   } // namespace
 

@@ -30,6 +30,8 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from validation import measure, plan, runner, sweep  # noqa: E402
 from validation import reference as ref  # noqa: E402
 
+LOG_LAW = [("SPH/Wall condition", "log-law"), ("SPH/Equivalent sand roughness", "2e-06")]
+
 # (label, overrides); the first is tsunamix's default, the baseline of the ratios (its runs
 # are the validation suite's own, reused from --out)
 CONFIGS = [("default: Verlet, l = 2.1 dx, CFL 0.2", []),
@@ -37,21 +39,35 @@ CONFIGS = [("default: Verlet, l = 2.1 dx, CFL 0.2", []),
            ("l = 1.3 dx", [("SPH/Smoothing length ratio", "1.3")]),
            ("CFL 0.3", [("SPH/CFL number", "0.3")]),
            ("l = 1.3 dx, CFL 0.3", [("SPH/Smoothing length ratio", "1.3"), ("SPH/CFL number", "0.3")]),
-           ("symplectic Euler (the seed's), l = 2.1 dx", [("SPH/Time integrator", "symplectic euler")])]
+           ("symplectic Euler (the seed's), l = 2.1 dx", [("SPH/Time integrator", "symplectic euler")]),
+           # the wall model (issue 11) is a time-to-solution question too: its front is
+           # right at a coarser spacing ("dx factor" scales the suite's spacing)
+           ("log-law wall (k_s = 2 um)", LOG_LAW),
+           ("log-law wall, dx x 2 (10 particles over d0), l = 1.3 dx, CFL 0.3",
+            LOG_LAW + [("dx factor", "2"), ("SPH/Smoothing length ratio", "1.3"),
+                       ("SPH/CFL number", "0.3")])]
 
 
 def config_runs(label, overrides, tests, res):
     out = []
+    factor = float(dict(overrides).get("dx factor", 1))
     for test in tests:
         if test in sweep.REGRESSION:
+            if factor != 1:
+                continue
             run = sweep.runs("SPH/Particle spacing", ["0.025"], [test], res)[0]
             run.key = "tts-%s" % test
         else:
-            run = plan.table2_sph(int(test), res)
+            spec = plan.TESTS[int(test)]
+            dx = (res["wet_dx"] if spec["h0"] > 0 else spec["d0"] / res["dry_layers"]) * factor
+            if spec["h0"] > 0 and (abs(spec["h0"] / dx - round(spec["h0"] / dx)) > 1e-9 or
+                                   round(spec["h0"] / dx) < 2):
+                continue  # the still water must be whole layers, at least two
+            run = plan.table2_sph(int(test), res, dx=dx)
         if overrides:
             run.key = "tts-%s-%s" % (run.key.replace("tts-", ""), sweep.slug(
                 "-".join("%s-%s" % (n.split("/")[-1], v) for n, v in overrides)))
-        run.overrides += overrides
+        run.overrides += [(n, v) for n, v in overrides if n != "dx factor"]
         run.meta["label"] = label
         run.meta["test"] = test
         out.append(run)

@@ -55,7 +55,7 @@ namespace tsunamix::coupling
     class CoupledSolver final : public Solver
     {
     public:
-      CoupledSolver(const RunParameters &p, MPI_Comm world)
+      CoupledSolver(const RunParameters &p, MPI_Comm world, const StructureSiteMaker &sites)
         : prm(p)
         , overlap(Overlap::from(p))
         , rho0(p.sph.reference_density)
@@ -65,7 +65,23 @@ namespace tsunamix::coupling
         swe_prm = swe_parameters(p);
         sph_prm = sph_parameters(p);
         swe     = swe::make_solver(swe_prm, swe_comm);
-        sph     = sph::make_solver(sph_prm, sph_comm);
+        sph     = sph::make_solver(sph_prm, sph_comm,
+                                   sites ? sites(sph_prm) : sph::StructureSites{});
+        // a structure inside the overlap would stand in the inlet buffer or
+        // the SWE's sampling station: downstream of x_R plus the support
+        const double reach = overlap.x_swe + 2.0 * p.sph.smoothing_length_ratio *
+                                               p.sph.particle_spacing;
+        const auto   boxes = sph->structure_boxes();
+        for (std::size_t k = 0; k < boxes.size(); ++k)
+          if (boxes[k][0] < reach)
+            throw InputError(p.case_file + ": Structures/Files: structure '" +
+                             (k < p.structures.names.size() ? p.structures.names[k] :
+                                                              std::to_string(k + 1)) +
+                             "' starts at x = " + std::to_string(boxes[k][0]) +
+                             " m; in coupled mode a structure must lie in the SPH downstream "
+                             "of the overlap and its kernel support, x >= " +
+                             std::to_string(reach) + " m (Coupling/Interface position + "
+                             "Overlap width + 2 l)");
         swe_face = dynamic_cast<swe::PrescribedStateBoundary *>(swe.get());
         sph_face = dynamic_cast<sph::CouplingFace *>(sph.get());
         if (!swe_face || !sph_face)
@@ -173,6 +189,20 @@ namespace tsunamix::coupling
       std::vector<std::array<double, 2>> velocity_profile(const double x) const override
       {
         return sph->velocity_profile(x); // collective on the SPH; empty upstream of x_i
+      }
+
+      // structures live in the SPH (downstream of the overlap)
+      std::vector<std::array<double, 6>> structure_loads() const override
+      {
+        return sph->structure_loads();
+      }
+      std::vector<std::array<double, 6>> structure_boxes() const override
+      {
+        return sph->structure_boxes();
+      }
+      std::vector<double> pressures(const std::vector<std::array<double, 3>> &points) const override
+      {
+        return sph->pressures(points);
       }
 
       MassBalance mass_balance() const override
@@ -387,12 +417,13 @@ namespace tsunamix::coupling
     };
   } // namespace
 
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm world)
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm world,
+                                      const StructureSiteMaker &sites)
   {
     if (prm.dimension != 2 && prm.dimension != 3)
       throw InputError("Dimension = " + std::to_string(prm.dimension) +
                        ": coupled mode allows 2 (SPH x-z plane + 1D SWE) or 3 (3D SPH + 2D "
                        "plan-view SWE)");
-    return std::make_unique<CoupledSolver>(prm, world);
+    return std::make_unique<CoupledSolver>(prm, world, sites);
   }
 } // namespace tsunamix::coupling

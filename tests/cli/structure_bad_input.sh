@@ -72,6 +72,6 @@ expect2 d3_below_bed  "cube.off.*below the bed"            "${d3[@]}" -s "$(S Fi
 expect2 d3_outside    "cube.off.*outside the domain"       "${d3[@]}" -s "$(S Files)=$w/cube.off" -s "$(S Offsets)=3 0.05 0"
 expect2 d3_overlap    "'b'.*overlaps.*'a'"                 "${d3[@]}" -s "$(S Files)=$w/cube.off,$w/cube.off" -s "$(S Names)=a,b" -s "$(S Offsets)=0.2 0.05 0; 0.25 0.08 0.02"
 expect2 d3_offset_2d  "Structures/Offsets"                 "${d3[@]}" -s "$(S Files)=$w/cube.off" -s "$(S Offsets)=0.2 0"
-expect2 swe_mode      "Mode = sph only"                    -s "$(S Files)=$w/box.xz" -s Mode=swe -s Dimension=1
+expect2 swe_mode      "not in Mode = swe"                   -s "$(S Files)=$w/box.xz" -s Mode=swe -s Dimension=1
 echo "$fails failures"
 [ $fails -eq 0 ]
