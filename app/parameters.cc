@@ -268,13 +268,18 @@ namespace tsunamix
                         "section state (sampled there, averaged over the SWE step) is the "
                         "exterior state of the SWE's weak boundary. At least 2 l + "
                         "buffer layers x dx (kernel support plus the inlet buffer).");
-      prm.declare_entry("Inlet condition", "discharge", Selection("discharge|characteristic"),
+      prm.declare_entry("Inlet condition", "state",
+                        Selection("discharge|characteristic|state"),
                         "What the SPH inlet takes from the SWE state at x_i (interpolated in "
                         "time between two SWE levels): discharge imposes q = h u, the depth "
                         "follows from the SPH's outgoing invariant (the SPH receives what the "
                         "SWE passes: the ledger has no trend); characteristic imposes the "
-                        "incoming invariant u + 2 sqrt(g h) only. Supercritical inflow "
-                        "imposes both.");
+                        "incoming invariant u + 2 sqrt(g h) only; state imposes the SWE's "
+                        "depth and discharge both (the SPH's downstream state reaches the "
+                        "inlet through the SWE over the overlap, not through the SPH's "
+                        "station 2 l + 2 dx inside, which reads back the buffer's own "
+                        "whole-spacing depth; docs/validation/interface_artefact.md). "
+                        "Supercritical inflow imposes both.");
       prm.declare_entry("Exchange filter time", "0", Double(0),
                         "s: the SPH's section state at x_R, averaged over each SWE step, "
                         "passes a first-order low-pass of this time constant before it "

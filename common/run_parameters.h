@@ -147,7 +147,7 @@ namespace tsunamix
     double interface_position = 8.0; ///< m: x_i, the SPH inlet plane (2D/1D and 3D/2D)
     double overlap_width      = 0.5; ///< m: the SWE ends at x_i + overlap width
     std::string overlap_polygon_file; ///< closed "x y" polygon (absolute path); empty = strip
-    std::string inlet_condition = "discharge"; ///< SPH inlet: discharge (conservative) | characteristic
+    std::string inlet_condition = "state"; ///< SPH inlet: state (default) | discharge | characteristic
     /// s: time constant of the first-order low-pass of the SPH's section state at
     /// x_R before it becomes the SWE's exterior state (0 = the step mean as it is)
     double exchange_filter_time = 0.0;

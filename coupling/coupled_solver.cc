@@ -339,7 +339,9 @@ namespace tsunamix::coupling
           const double w = span > 0 ? std::clamp((time - t_a) / span, 0.0, 1.0) : 1.0;
           return std::array<double, 2>{level_a[0] + w * (level_b[0] - level_a[0]),
                                        level_a[1] + w * (level_b[1] - level_a[1])};
-        }, prm.coupling.inlet_condition == "discharge");
+        }, prm.coupling.inlet_condition == "state"          ? sph::CouplingFace::InletImposes::state :
+           prm.coupling.inlet_condition == "characteristic" ? sph::CouplingFace::InletImposes::characteristic :
+                                                              sph::CouplingFace::InletImposes::discharge);
         sph_face->set_coupling_stations({overlap.x_swe});
       }
 

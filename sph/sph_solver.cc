@@ -132,7 +132,9 @@ namespace tsunamix::sph
           const double hp = source ? src[0] : inflow.depth_at(t);
           const double Up = source ? src[1] : inflow.velocity_at(t);
           if (b.side == OpenBoundary::upstream)
-            target = source && source_discharge ?
+            target = source && source_imposes == InletImposes::state ?
+                       SectionState{hp, Up} :
+                     source && source_imposes == InletImposes::discharge ?
                        Characteristics::inlet_discharge(hp * Up, hp, fluid, g) :
                      source || inflow.type == InflowData::state ?
                        Characteristics::inlet_state({hp, Up}, fluid, g) :
@@ -162,7 +164,7 @@ namespace tsunamix::sph
                 {
                   if (!source && inflow.type == InflowData::discharge)
                     U_particles = inflow.discharge_at(t) / h_d;
-                  else if (source && source_discharge)
+                  else if (source && source_imposes != InletImposes::characteristic)
                     U_particles = hp * Up / h_d;
                   else if (Up < std::sqrt(g * hp))
                     U_particles = Up + 2.0 * std::sqrt(g * hp) - 2.0 * std::sqrt(g * h_d);
@@ -180,10 +182,10 @@ namespace tsunamix::sph
     }
 
     // ---- CouplingFace --------------------------------------------------
-    void set_inflow_source(Source s, const bool impose_discharge) override
+    void set_inflow_source(Source s, const InletImposes imposes) override
     {
-      source           = std::move(s);
-      source_discharge = impose_discharge;
+      source         = std::move(s);
+      source_imposes = imposes;
     }
 
     void set_coupling_stations(const std::vector<double> &x) override
@@ -990,7 +992,7 @@ namespace tsunamix::sph
     StructureSites      structures;
     InflowData          inflow;
     Source              source; ///< coupling: the inlet's prescribed state in time
-    bool                source_discharge = true; ///< coupling: impose q (else R+)
+    InletImposes        source_imposes = InletImposes::discharge; ///< coupling: what the inlet imposes
     std::vector<double> coupling_x; ///< coupling stations
     std::vector<std::array<double, 3>> extra_fluid; ///< ExtraParticlesFace
     std::vector<std::array<double, 2>> coupling_sum; ///< sum of dt (h, q) at them

@@ -31,14 +31,23 @@ namespace tsunamix::sph
   {
   public:
     virtual ~CouplingFace() = default;
-    /// (h, U): depth and depth-mean velocity the inlet's prescribed state
-    /// takes at time t, replacing the Inflow section's constants. With
-    /// @p impose_discharge the inlet imposes q = h U (its depth follows from
-    /// the outgoing invariant of the fluid), so the SPH receives exactly the
-    /// discharge it is given; otherwise the incoming invariant U + 2 sqrt(g h).
+    /// What the inlet imposes of the source's state (docs/coupling.md §3.2):
+    /// discharge: q = h U, its depth from the outgoing invariant of the fluid
+    /// (the SPH receives exactly the discharge it is given); characteristic:
+    /// the incoming invariant U + 2 sqrt(g h) only; state: depth and
+    /// discharge both (the fluid's outgoing invariant is not read: the
+    /// source, the SWE over the overlap, carries the SPH's downstream state).
     /// Supercritical inflow imposes both either way.
+    enum class InletImposes
+    {
+      discharge,
+      characteristic,
+      state
+    };
+    /// (h, U): depth and depth-mean velocity the inlet's prescribed state
+    /// takes at time t, replacing the Inflow section's constants.
     using Source = std::function<std::array<double, 2>(double t)>;
-    virtual void set_inflow_source(Source source, bool impose_discharge) = 0;
+    virtual void set_inflow_source(Source source, InletImposes imposes) = 0;
     /// Sections sampled at the start of every step (with the open
     /// boundaries' own stations, one gather).
     virtual void set_coupling_stations(const std::vector<double> &x) = 0;

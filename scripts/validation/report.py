@@ -640,9 +640,13 @@ class Report:
                 w("**An interface artefact at this spacing.** Between the interface x_i = %.2f m and the "
                   "dam the SPH's profile at t = %.2f s stands up to %.3f m (%.0f %% of d0) above Ritter, "
                   "at x = %.2f m, with undulations; the SWE side of x_i follows Ritter, and the depth at "
-                  "the dam is %s of 4 d0/9. The coupled runs at 2 cm (docs/coupling.md §6) do not show it "
-                  "at their gauges; its cause (the inlet's discharge condition at c0 = 40 m/s and 5 mm, "
-                  "the buffer, the station at x_R) is not established yet." % (
+                  "the dam is %s of 4 d0/9. Its cause (docs/validation/interface_artefact.md): with "
+                  "`Coupling/Inlet condition = discharge`, the default when the run was made, the inlet "
+                  "buffer's whole-spacing depth followed the SPH's own reading 6 dx inside, where the fluid "
+                  "still carried the buffer's depth, and locked while the SWE's depth fell; the 2 cm runs "
+                  "show it too (+0.023 m across x_i at 5.5-7 s). `state`, the default since, imposes the "
+                  "SWE's depth and discharge and removes it at 2 cm (-0.0003 m); the 5 mm run has not been "
+                  "repeated with it." % (
                       x_i, tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
                       fmt_err(m["h_dam"] if m else None, r["h_dam"])))
                 w("")

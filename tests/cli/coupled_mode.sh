@@ -62,5 +62,12 @@ run wet_sph "${vs[@]}" -s "Dam break/Still water depth=0.1" -s "Mode=sph"
 wait
 $py "$checks" versus dry_cpl dry_sph 0.4 0.01 || fails=$((fails+1))
 $py "$checks" versus wet_cpl wet_sph 0.4 0.11 || fails=$((fails+1))
+# the inlet follows the SWE's falling depth: test 1 dry, 2 cm, 7 s; with
+# Inlet condition = discharge the whole-spacing buffer depth locks on its own
+# station reading from t = 3 s and the SPH stands +0.023 m above the SWE
+# across x_i at 5.5-7 s (docs/validation/interface_artefact.md)
+run inlet -s "Coupling/Inlet condition=state" -s "Dam break/Channel length=4" -s "End time=7" \
+  -s "Gauges/Names=SWE,SPH" -s "Gauges/Positions=-1.30,-1.16"
+$py "$checks" inlet inlet SWE SPH -1.30 -1.16 0.4 5.5 7 0.012 || fails=$((fails+1))
 echo "$fails failures"
 [ $fails -eq 0 ]

@@ -103,6 +103,31 @@ def versus(d_cpl, d_sph, d0, threshold):
     return f
 
 
+def ritter_depth(x, t, d0, g=9.81):
+    """Ritter's dry-bed dam-break depth (docs/analytic.md)."""
+    c0 = math.sqrt(g * d0)
+    if x <= -c0 * t:
+        return d0
+    if x >= 2 * c0 * t:
+        return 0.0
+    return (2 * c0 - x / t) ** 2 / (9 * g)
+
+
+def inlet(d, swe, sph, x_swe, x_sph, d0, t0, t1, bound):
+    """Depth continuity across the SPH inlet x_i in a dry dam break: the SPH's
+    depth just downstream of x_i minus the SWE's just upstream, less Ritter's
+    difference between the two stations, as a mean over [t0, t1]. A locked
+    inlet (its whole-spacing buffer depth held by its own station,
+    docs/validation/interface_artefact.md) stands up to 6 % of d0 above."""
+    g = table(d + "/gauges.csv")
+    t = g["t"]
+    jump = [a - b - (ritter_depth(x_sph, tt, d0) - ritter_depth(x_swe, tt, d0))
+            for a, b, tt in zip(g[sph], g[swe], t)]
+    j = mean(jump, t, t0, t1)
+    return report(abs(j) < bound, "%s: depth jump across the inlet SPH %s - SWE %s, less Ritter's, "
+                  "mean over %g-%g s: %+.4f m (|.| < %g)" % (d, sph, swe, t0, t1, j, bound))
+
+
 if __name__ == "__main__":
     what = sys.argv[1]
     if what == "lake":
@@ -111,4 +136,6 @@ if __name__ == "__main__":
         sys.exit(steady(sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5])))
     if what == "versus":
         sys.exit(versus(sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5])))
+    if what == "inlet":
+        sys.exit(inlet(sys.argv[2], sys.argv[3], sys.argv[4], *map(float, sys.argv[5:11])))
     sys.exit("unknown check " + what)
