@@ -28,16 +28,16 @@ for f in forces.csv pressures.csv; do
 done
 grep -q "^design checks block" cpl/log.txt && echo "ok   coupled log.txt has the design checks" \
   || fail "no design checks in the coupled log.txt"
-/usr/bin/python3 - <<'PY' || fail "coupled vs SPH-only loads"
+PYTHONPATH="$src/tests/tools" /usr/bin/python3 - <<'PY' || fail "coupled vs SPH-only loads"
 import csv, json
+from coupled_checks import report
 def series(d, f, col):
     rows = list(csv.DictReader(open("%s/%s" % (d, f))))
     return [float(r["t"]) for r in rows], [float(r[col]) for r in rows], list(rows[0])
 bad = 0
 def check(ok, text):
     global bad
-    print(("ok   " if ok else "FAIL ") + text)
-    bad += not ok
+    bad += report(ok, text)
 out = {}
 for d in ("sph", "cpl"):
     t, fx, cols = series(d, "forces.csv", "block.Fx")

@@ -23,11 +23,15 @@ using namespace tsunamix::sph;
 
 namespace
 {
-  std::unique_ptr<SphSystem<2>> periodic_system(const SphParameters &prm,
-                                                const PeriodicChannelParameters &channel)
+  /// The periodic channel's system; @p edit may change the particles first.
+  std::unique_ptr<SphSystem<2>>
+  periodic_system(const SphParameters &prm, const PeriodicChannelParameters &channel,
+                  const std::function<void(ParticleSet<2> &)> &edit = {})
   {
     const TaitEOS eos(prm.reference_density, prm.speed_of_sound, prm.gamma);
     auto          G = make_periodic_channel_geometry<2>(channel, 0.0, prm, eos);
+    if (edit)
+      edit(G.particles);
     auto          S = std::make_unique<SphSystem<2>>(prm, prm.particle_spacing);
     S->box_low    = G.box_low;
     S->box_high   = G.box_high;
@@ -317,17 +321,11 @@ namespace
     PeriodicChannelParameters channel;
     channel.length = 0.3;
     channel.depth  = 0.1;
-    const TaitEOS eos(prm.reference_density, prm.speed_of_sound, prm.gamma);
-    auto          G = make_periodic_channel_geometry<2>(channel, 0.0, prm, eos);
-    for (std::size_t i = 0; i < G.particles.size(); ++i)
-      if (G.particles.kind[i] == fluid)
-        G.particles.v[0][i] = u(G.particles.x[1][i]);
-    auto S = std::make_unique<SphSystem<2>>(prm, prm.particle_spacing);
-    S->box_low    = G.box_low;
-    S->box_high   = G.box_high;
-    S->outflow_x  = G.outflow_x;
-    S->periodic_x = {G.periodic, G.period_x0, G.period_x1};
-    S->initialise(std::move(G.particles));
+    auto S = periodic_system(prm, channel, [&](ParticleSet<2> &Q) {
+      for (std::size_t i = 0; i < Q.size(); ++i)
+        if (Q.kind[i] == fluid)
+          Q.v[0][i] = u(Q.x[1][i]);
+    });
     for (int k = 0; k < n; ++k)
       S->evaluate();
     return S;
