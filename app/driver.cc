@@ -1219,8 +1219,21 @@ namespace tsunamix
                         json::object();
     if (root && !prm.structures.names.empty())
       design_checks(out_dir, prm, solver->structure_boxes(), structures, log);
-    const json summary =
-      make_summary(*solver, prm, rec.state, n_ranks, setup_seconds, structures);
+    json summary = make_summary(*solver, prm, rec.state, n_ranks, setup_seconds, structures);
+    if (!prm.structures.probe_names.empty())
+      {
+        // which face each probe reads (docs/theory.md, "Pressure probes")
+        const auto &S = prm.structures;
+        std::vector<std::array<double, 3>> points;
+        for (const auto &q : S.probe_points)
+          points.push_back(q.size() == 3 ? std::array<double, 3>{q[0], q[1], q[2]} :
+                                           std::array<double, 3>{q[0], 0.0, q[1]});
+        const auto normals = solver->probe_normals(points); // collective
+        json       probes  = json::object();
+        for (std::size_t k = 0; k < points.size() && k < normals.size(); ++k)
+          probes[S.probe_names[k]] = {{"position", points[k]}, {"face_normal", normals[k]}};
+        summary["pressure_probes"] = probes;
+      }
     if (root)
       std::ofstream(out_dir / "summary.json") << summary.dump(2) << "\n";
     {

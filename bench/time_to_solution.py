@@ -45,7 +45,13 @@ CONFIGS = [("default: Verlet, l = 2.1 dx, CFL 0.2", []),
            ("log-law wall (k_s = 2 um)", LOG_LAW),
            ("log-law wall, dx x 2 (10 particles over d0), l = 1.3 dx, CFL 0.3",
             LOG_LAW + [("dx factor", "2"), ("SPH/Smoothing length ratio", "1.3"),
-                       ("SPH/CFL number", "0.3")])]
+                       ("SPH/CFL number", "0.3")]),
+           ("log-law wall, dx x 2, CFL 0.3", LOG_LAW + [("dx factor", "2"), ("SPH/CFL number", "0.3")]),
+           ("log-law wall, dx x 4/3 (15 particles over d0), l = 1.3 dx, CFL 0.3",
+            LOG_LAW + [("dx factor", "1.333333333333"), ("SPH/Smoothing length ratio", "1.3"),
+                       ("SPH/CFL number", "0.3")]),
+           ("log-law wall, dx x 4/3, CFL 0.3",
+            LOG_LAW + [("dx factor", "1.333333333333"), ("SPH/CFL number", "0.3")])]
 
 
 def config_runs(label, overrides, tests, res):

@@ -85,6 +85,16 @@ namespace tsunamix
       return std::vector<double>(points.size(), 0.0);
     }
 
+    /// The unit outward normal of the structure face that each pressure
+    /// probe at @p points reads (x, y, z; 2D: y = 0), 0 where none; empty if
+    /// the solver has no structures. Collective.
+    virtual std::vector<std::array<double, 3>>
+    probe_normals(const std::vector<std::array<double, 3>> &points) const
+    {
+      (void)points;
+      return {};
+    }
+
     /// Write one field snapshot into @p fields_dir (HDF5 + XDMF series).
     virtual void write_fields(const std::string &fields_dir) = 0;
 

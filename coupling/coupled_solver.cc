@@ -204,6 +204,11 @@ namespace tsunamix::coupling
       {
         return sph->pressures(points);
       }
+      std::vector<std::array<double, 3>>
+      probe_normals(const std::vector<std::array<double, 3>> &points) const override
+      {
+        return sph->probe_normals(points);
+      }
 
       MassBalance mass_balance() const override
       {

@@ -641,10 +641,13 @@ namespace tsunamix::sph
     }
 
     /// The unit normal of the structure face under each probe point: that
-    /// of the nearest structure wall particle of the surface layer (the
-    /// smallest (distance, id) over every rank, so the same on any rank
-    /// count); 0 if there is none. Collective.
-    std::vector<Vec<dim>> probe_normals(const std::vector<std::array<double, 3>> &points) const
+    /// of the nearest structure wall particle of the surface layer whose
+    /// face the point is on, n . (x - x_w) > dx/4 (the face lies dx/2 from
+    /// the particle along n; a particle at an edge may carry the other
+    /// face's normal, e.g. the bottom's of a box on the bed), the smallest
+    /// (distance, id) over every rank, so the same on any rank count; 0 if
+    /// there is none. Collective.
+    std::vector<Vec<dim>> face_normals(const std::vector<std::array<double, 3>> &points) const
     {
       const auto           &P = system.particles();
       const int             n = static_cast<int>(points.size());
@@ -659,13 +662,15 @@ namespace tsunamix::sph
             {
               if (P.kind[j] != wall || P.body[j] < 1)
                 continue;
-              double nn = 0, r2 = 0;
+              double nn = 0, r2 = 0, on = 0;
               for (int d = 0; d < dim; ++d)
                 {
                   nn += P.normal[d][j] * P.normal[d][j];
                   r2 += (P.x[d][j] - pk[d]) * (P.x[d][j] - pk[d]);
+                  on += P.normal[d][j] * (pk[d] - P.x[d][j]);
                 }
-              if (nn == 0 || r2 > b[0] || (r2 == b[0] && double(P.id[j]) >= b[1]))
+              if (nn == 0 || on <= 0.25 * prm.sph.particle_spacing || r2 > b[0] ||
+                  (r2 == b[0] && double(P.id[j]) >= b[1]))
                 continue;
               b[0] = r2;
               b[1] = double(P.id[j]);
@@ -695,6 +700,16 @@ namespace tsunamix::sph
       return out;
     }
 
+    std::vector<std::array<double, 3>>
+    probe_normals(const std::vector<std::array<double, 3>> &points) const override
+    {
+      std::vector<std::array<double, 3>> out;
+      for (const auto &n : face_normals(points))
+        out.push_back(dim == 3 ? std::array<double, 3>{n[0], n[1], n[dim - 1]} :
+                                 std::array<double, 3>{n[0], 0.0, n[dim - 1]});
+      return out;
+    }
+
     /// Shepard interpolation of the fluid pressure carried to the probe
     /// point x by the hydrostatic head, the wall particles' own extrapolation
     /// (Adami et al. 2012, eq. 27, static wall):
@@ -707,7 +722,7 @@ namespace tsunamix::sph
     {
       const double        start = omp_get_wtime();
       if (probe_normal.size() != points.size())
-        probe_normal = probe_normals(points);
+        probe_normal = face_normals(points);
       std::vector<double> xs;
       for (const auto &q : points)
         xs.push_back(q[0]);

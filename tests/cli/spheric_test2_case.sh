@@ -30,6 +30,21 @@ assert all(float(g[0][k]) == 0.0 for k in ("H1", "H2", "H3")), g[0]
 # no water reaches the box in 0.04 s (the front needs about 0.4 s)
 assert all(math.isfinite(float(r[k])) and float(r[k]) == 0.0 for r in p for k in r if k != "t")
 PY
+# at the case's own spacing (0.04 m, set-up and one step) every probe reads
+# the face it is on: P1-P4 the face to the water (-x), P5-P8 the top (+z);
+# the nearest surface particle alone gave P1 the bottom's, P4 the top's and
+# P8 the far face's normal (edge particles carry one face's normal)
+"$exe" run "$src/cases/structures/spheric_test2.prm" -o normals -s "End time=0.002" \
+  -s "Output/Field interval=0" -s "Output/Checkpoint interval=0" > normals.log 2>&1 \
+  || { rc=$?; cat normals.log; fail "normals run exit $rc"; }
+$py - <<'PY' || fail "probe face normals"
+import json
+pp = json.load(open("normals/summary.json"))["pressure_probes"]
+want = {"P%d" % i: ([-1.0, 0.0, 0.0] if i <= 4 else [0.0, 0.0, 1.0]) for i in range(1, 9)}
+bad = {k: pp[k]["face_normal"] for k in want if pp[k]["face_normal"] != want[k]}
+print("probe face normals:", {k: v["face_normal"] for k, v in pp.items()})
+assert not bad, bad
+PY
 # a synthetic record in the experiment's two files (1 ms steps, 0-0.5 s):
 # P_i a triangle of 1000 i Pa at t = 0.01 i s; heights ramp up from t = 0.1 k
 # (H_k, k = 1..3, at 1 m/s; H4 falls from 0.55 m at 0.5 m/s from t = 0.01);

@@ -36,7 +36,7 @@ assert abs(er) < 0.03, er   # 5 particles across: the staircase of the slanted f
 assert abs(Fx) < 0.02 * Fz_exact and abs(Fy) < 0.02 * Fz_exact, (Fx, Fy)
 for M in (Mx, My, Mz):
     assert abs(M) < 0.02 * Fz_exact * 0.05, M
-want = {"top": rho * g * (h - 0.16), "bottom": rho * g * (h - 0.06)}
+want = {"top": rho * g * (h - 0.16), "bottom": rho * g * (h - 0.06), "low_side": rho * g * (h - 0.07)}
 got = dict(zip(want, mean_after("cube/pressures.csv", 0.3, list(want))))
 for k in want:
     e = (got[k] - want[k]) / want[k]
