@@ -558,6 +558,12 @@ namespace tsunamix
 
       DriverState state;
 
+      /// The pressure probes' points (x, y, z; 2D: y = 0), on every rank.
+      const std::vector<std::array<double, 3>> &pressure_probe_points() const
+      {
+        return probe_points;
+      }
+
       /// Open the CSV files (after the state is known: a resume truncates
       /// them back to the checkpoint's sizes).
       void open_files()
@@ -1223,12 +1229,9 @@ namespace tsunamix
     if (!prm.structures.probe_names.empty())
       {
         // which face each probe reads (docs/theory.md, "Pressure probes")
-        const auto &S = prm.structures;
-        std::vector<std::array<double, 3>> points;
-        for (const auto &q : S.probe_points)
-          points.push_back(q.size() == 3 ? std::array<double, 3>{q[0], q[1], q[2]} :
-                                           std::array<double, 3>{q[0], 0.0, q[1]});
-        const auto normals = solver->probe_normals(points); // collective
+        const auto &S       = prm.structures;
+        const auto &points  = rec.pressure_probe_points();
+        const auto  normals = solver->probe_normals(points); // collective
         json       probes  = json::object();
         for (std::size_t k = 0; k < points.size() && k < normals.size(); ++k)
           probes[S.probe_names[k]] = {{"position", points[k]}, {"face_normal", normals[k]}};

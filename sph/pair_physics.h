@@ -42,6 +42,14 @@ namespace tsunamix::sph::pair
     return m_j * (nu_i + nu_j) / (rho_i + rho_j) * 2.0 * F * reg;
   }
 
+  /// The mass with which neighbour j enters the viscous term: m_j, except
+  /// across a log-law wall (f_j = 0), whose wall law is the whole wall shear
+  /// stress (docs/theory.md, W4): 0 there. Fluid pass and structure loads alike.
+  inline double viscous_mass(const double m_j, const double f_j, const bool log_law)
+  {
+    return log_law ? m_j * f_j : m_j;
+  }
+
   /// The eddy viscosity a neighbour contributes: its own for fluid (f_j = 1),
   /// the fluid particle's for a wall (f_j = 0).
   inline double neighbour_viscosity(const double nu_i, const double nu_j, const double f_j)

@@ -703,8 +703,10 @@ namespace tsunamix::sph
     std::vector<std::array<double, 3>>
     probe_normals(const std::vector<std::array<double, 3>> &points) const override
     {
+      if (probe_normal.size() != points.size()) // else those pressures() found
+        probe_normal = face_normals(points);
       std::vector<std::array<double, 3>> out;
-      for (const auto &n : face_normals(points))
+      for (const auto &n : probe_normal)
         out.push_back(dim == 3 ? std::array<double, 3>{n[0], n[1], n[dim - 1]} :
                                  std::array<double, 3>{n[0], 0.0, n[dim - 1]});
       return out;

@@ -99,10 +99,8 @@ namespace tsunamix::sph
                   continue;
                 }
               const double nuj = pair::neighbour_viscosity(nu_eff[j], nu_eff[w], 0.0);
-              // log-law: no viscous term across the wall (the fluid pass's mv)
-              const double fv =
-                log_law ? 0.0 :
-                          pair::viscous_factor(m_eff[w], nu_eff[j], nuj, P.rho[j], P.rho[w], F, reg);
+              const double fv  = pair::viscous_factor(pair::viscous_mass(m_eff[w], 0.0, log_law),
+                                                      nu_eff[j], nuj, P.rho[j], P.rho[w], F, reg);
               for (int d = 0; d < dim; ++d)
                 {
                   if (mode == 1)

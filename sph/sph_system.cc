@@ -456,7 +456,7 @@ namespace tsunamix::sph
         nu_eff[i]   = nu_k + P.nu_les[i];
         is_fluid[i] = acts_as_fluid(P.kind[i]) ? 1.0 : 0.0;
       }
-    if (prm.mixing_length_outer_layer)
+    if (prm.mixing_length_outer_layer && slow_now) // acoustic sub-steps do not relax them
       {
         dist_in[0].resize(n);
         dist_in[1].resize(n);
@@ -617,9 +617,7 @@ namespace tsunamix::sph
             const double reg = r2 / (r2 + eta2_);
             // eq. (3): pressure term and laminar + eddy viscous term (walls take the fluid's nu)
             const double fp  = pair::pressure_factor(mj, pr_i, PR[j], F);
-            // log-law walls: the wall law is the whole wall shear stress, so
-            // the viscous term acts between fluid particles only (mv = 0 for walls)
-            const double mv = log_law ? mj * fj : mj;
+            const double mv  = pair::viscous_mass(mj, fj, log_law);
             if constexpr (mode == 0)
               {
                 const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
