@@ -4,7 +4,12 @@ line per metric and exits non-zero when a metric misses its bound."""
 import csv
 import json
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "scripts"))
+from validation.reference import stoker_profile  # noqa: E402
 
 
 def table(path):
@@ -103,14 +108,9 @@ def versus(d_cpl, d_sph, d0, threshold):
     return f
 
 
-def ritter_depth(x, t, d0, g=9.81):
+def ritter_depth(x, t, d0):
     """Ritter's dry-bed dam-break depth (docs/analytic.md)."""
-    c0 = math.sqrt(g * d0)
-    if x <= -c0 * t:
-        return d0
-    if x >= 2 * c0 * t:
-        return 0.0
-    return (2 * c0 - x / t) ** 2 / (9 * g)
+    return float(stoker_profile(x, t, d0, 0.0)[0])
 
 
 def inlet(d, swe, sph, x_swe, x_sph, d0, t0, t1, bound):
