@@ -51,7 +51,14 @@ CONFIGS = [("default: Verlet, l = 2.1 dx, CFL 0.2", []),
             LOG_LAW + [("dx factor", "1.333333333333"), ("SPH/Smoothing length ratio", "1.3"),
                        ("SPH/CFL number", "0.3")]),
            ("log-law wall, dx x 4/3, CFL 0.3",
-            LOG_LAW + [("dx factor", "1.333333333333"), ("SPH/CFL number", "0.3")])]
+            LOG_LAW + [("dx factor", "1.333333333333"), ("SPH/CFL number", "0.3")]),
+           ("log-law wall, dx x 4/3, CFL 0.4",
+            LOG_LAW + [("dx factor", "1.333333333333"), ("SPH/CFL number", "0.4")]),
+           ("log-law wall, dx x 4/3, l = 1.6 dx, CFL 0.3",
+            LOG_LAW + [("dx factor", "1.333333333333"), ("SPH/Smoothing length ratio", "1.6"),
+                       ("SPH/CFL number", "0.3")]),
+           ("log-law wall, dx x 1.6 (12.5 particles over d0), CFL 0.3",
+            LOG_LAW + [("dx factor", "1.6"), ("SPH/CFL number", "0.3")])]
 
 
 def config_runs(label, overrides, tests, res):
@@ -103,6 +110,17 @@ def metrics(data):
         exact = 2 * ref.c0_of(d0) - 3 * (ref.G * plan.THRESHOLD) ** 0.5
     c = m.get("celerity")
     m["celerity_err_pct"] = 100 * (c - exact) / exact if c is not None else None
+    # the arrival at every gauge (first crossing of h0 + threshold, the seed's and
+    # CONTRACT's definition) against the exact solution's at the same threshold
+    arr = data.arrivals()
+    errs = {}
+    for name, x in data.gauge_positions().items():
+        t_ref = ref.arrival(x, d0, h0, plan.THRESHOLD)
+        if arr.get(name) is not None and t_ref:
+            errs[name] = 100 * (arr[name] - t_ref) / t_ref
+    m["arrival_err_pct"] = errs
+    m["arrival_rms_pct"] = (sum(e * e for e in errs.values()) / len(errs)) ** 0.5 if errs else None
+    m["arrival_worst_pct"] = max(errs.values(), key=abs) if errs else None
     s = data.summary
     m["wall"] = (data.record or {}).get("wall_seconds") or s.get("wall_seconds")
     m["steps"] = s.get("steps")
@@ -161,6 +179,14 @@ def main(argv=None):
         ok_cel = (r.get("celerity_err_pct") is None or b.get("celerity_err_pct") is None or
                   abs(r["celerity_err_pct"]) <= abs(b["celerity_err_pct"]) + 1.0)
         r["same_accuracy"] = bool(ok_rms and ok_cel)
+        # arrivals: RMS over the gauges no larger than the default's, and (stricter) every
+        # gauge's error no larger than the default's at that gauge plus one point
+        ra, ba = r.get("arrival_err_pct") or {}, b.get("arrival_err_pct") or {}
+        r["arrival_rms_ok"] = (r.get("arrival_rms_pct") is not None and b.get("arrival_rms_pct")
+                               is not None and r["arrival_rms_pct"] <= b["arrival_rms_pct"])
+        r["arrival_every_gauge_ok"] = bool(ba) and all(
+            g in ra and abs(ra[g]) <= abs(ba[g]) + 1.0 for g in ba)
+        r["later_gauges"] = sorted(g for g in ba if g in ra and abs(ra[g]) > abs(ba[g]) + 1.0)
     os.makedirs(args.results, exist_ok=True)
     fmt = lambda v, f: (f % v) if isinstance(v, (int, float)) else "–"  # noqa: E731
     md = ["# Time to solution", "",
@@ -168,17 +194,30 @@ def main(argv=None):
           "one thread per run, %d run%s at a time; wall times on a shared machine vary by "
           "±25 %%)." % (",".join(tests), args.resolution, ", ".join(sorted(versions)) or "?",
                         platform.machine(), os.cpu_count() or 1, args.jobs, "s" if args.jobs > 1 else ""),
+          "", "\"Same accuracy\": profile RMS within 10 % of the default's (or below) and the "
+          "celerity error no more than one point worse. Arrivals: the first crossing of h0 + 1 cm "
+          "at the seven gauges against the exact solution's; \"RMS ok\" = their RMS error no "
+          "larger than the default's, \"every gauge\" = each gauge's error no more than one "
+          "point worse than the default's there (else the gauges that are).",
           "", "| test | configuration | wall (s) | speed-up vs default | particle-steps/s | steps | "
-          "profile RMS (m) | celerity error | same accuracy |", "|---|---|---|---|---|---|---|---|---|"]
+          "profile RMS (m) | celerity error | same accuracy | arrival error RMS (worst) | "
+          "arrivals: RMS ok / every gauge |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    yes_no = {True: "yes", False: "no"}
     for r in rows:
         if r["status"] != "ok":
-            md.append("| %s | %s | %s | | | | | | |" % (r["test"], r["label"], r["status"]))
+            md.append("| %s | %s | %s | | | | | | | | |" % (r["test"], r["label"], r["status"]))
             continue
-        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        every = yes_no.get(r.get("arrival_every_gauge_ok"), "–")
+        if r.get("later_gauges"):
+            every += " (%s)" % ", ".join(r["later_gauges"])
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s |" % (
             r["test"], r["label"], fmt(r.get("wall"), "%.0f"), fmt(r.get("time_ratio"), "%.2f ×"),
             fmt(r.get("throughput"), "%.3g"), fmt(r.get("steps"), "%d"),
             fmt(r.get("profile_rms"), "%.4f"), fmt(r.get("celerity_err_pct"), "%+.1f %%"),
-            {True: "yes", False: "no"}.get(r.get("same_accuracy"), "–")))
+            yes_no.get(r.get("same_accuracy"), "–"),
+            "%s (%s)" % (fmt(r.get("arrival_rms_pct"), "%.1f %%"),
+                         fmt(r.get("arrival_worst_pct"), "%+.1f %%")),
+            yes_no.get(r.get("arrival_rms_ok"), "–"), every))
     tag = "_".join(sweep.slug(t) for t in tests)
     with open(os.path.join(args.results, "time_to_solution_%s.md" % tag), "w", encoding="utf-8") as stream:
         stream.write("\n".join(md) + "\n")
