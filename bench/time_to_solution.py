@@ -140,6 +140,8 @@ def main(argv=None):
     parser.add_argument("--report-only", action="store_true")
     parser.add_argument("--configs", default=None,
                         help="comma-separated indices into CONFIGS (0 = the default, always kept)")
+    parser.add_argument("--skip-dual", action="store_true",
+                        help="leave out the two dual-time-stepping configurations")
     args = parser.parse_args(argv)
     tests = [t.strip() for t in args.tests.split(",") if t.strip()]
     res = plan.RESOLUTIONS[args.resolution]
@@ -148,7 +150,7 @@ def main(argv=None):
     if args.configs:
         keep = {0} | {int(k) for k in args.configs.split(",") if k.strip()}
         configs = [c for k, c in enumerate(configs) if k in keep]
-    if accepts(args.exe, "SPH/Time integrator", "dual"):
+    if not args.skip_dual and accepts(args.exe, "SPH/Time integrator", "dual"):
         configs.append(("dual time stepping, l = 2.1 dx", [("SPH/Time integrator", "dual")]))
         configs.append(("dual time stepping, l = 1.3 dx, CFL 0.3",
                         [("SPH/Time integrator", "dual"), ("SPH/Smoothing length ratio", "1.3"),
