@@ -544,3 +544,121 @@ def coupled_headline(runs, headline, out_dir):
         ax.grid(alpha=0.3)
     axes[0, 1].legend(fontsize=6.5)
     return _save(fig, out_dir, "coupled_test1_dx5mm.png")
+
+
+def front_shapes(runs, out_dir):
+    """Figs. 3 and 7 analogue: the particles near the front at plan.SHAPE_TIMES (rows: the
+    shape runs; columns: the times), coloured by speed, with the theory's surface."""
+    keys = ["sph-t%d%s" % (test, tag) for tag, test, _extra in plan.SHAPE_RUNS]
+    rows = [(k, _ok(runs, k)) for k in keys]
+    rows = [(k, d) for k, d in rows if d is not None and d.sph_particles(plan.SHAPE_TIMES[0])]
+    if not rows:
+        return None
+    times = plan.SHAPE_TIMES
+    fig, axes = plt.subplots(len(rows), len(times), figsize=(11.0, 2.5 * len(rows)), squeeze=False)
+    vmax = 0.0
+    clouds = {}
+    for key, data in rows:
+        for t in times:
+            cloud = data.sph_particles(t)
+            shape = measure.front_shape(data, t)
+            clouds[key, t] = (cloud, shape)
+            if cloud is not None:
+                vmax = max(vmax, float(np.percentile(cloud[2], 99)))
+    scatter = None
+    for (key, data), ax_row in zip(rows, axes):
+        d0, h0 = data.d0, data.h0
+        for t, ax in zip(times, ax_row):
+            cloud, shape = clouds[key, t]
+            if cloud is None or shape is None:
+                ax.set_visible(False)
+                continue
+            x, z, speed, tk = cloud
+            xf = shape["x_front"]
+            lo, hi = xf - 3.0, xf + 0.5
+            sel = (x > lo) & (x < hi)
+            scatter = ax.scatter(x[sel], z[sel], c=speed[sel], s=2.0, cmap="viridis", vmin=0.0,
+                                 vmax=vmax, lw=0)
+            xe = np.linspace(lo, hi, 600)
+            ax.plot(xe, ref.stoker_profile(xe, tk, d0, h0)[0], "--", color="k", lw=0.9,
+                    label="Stoker (1957)" if h0 > 0 else "Ritter (1892)")
+            if h0 == 0.0:
+                ax.plot(xe, ref.chanson_profile(xe, tk, d0, FRICTION), ":", color="tab:red", lw=1.1,
+                        label="friction front, f = %g" % FRICTION)
+            else:
+                ax.axhline(ref.stoker_states(d0, h0)[0], color="0.5", lw=0.6, ls="-.",
+                           label="Stoker plateau h2")
+            top = max(float(z[sel].max()) if sel.any() else 0.0, 0.05)
+            ax.set_xlim(lo, hi)
+            ax.set_ylim(-0.005, 1.25 * top + 0.02)
+            title = "%s, t = %.1f s" % (key, tk)
+            if "face_width" in shape:
+                title += ", face %.2f m" % shape["face_width"]
+            ax.set_title(title, fontsize=7.5)
+            ax.tick_params(labelsize=7)
+            ax.grid(alpha=0.3)
+            if t == times[0]:
+                ax.set_ylabel("z (m)", fontsize=8)
+                ax.legend(fontsize=6, loc="upper right")
+    for ax in axes[-1]:
+        ax.set_xlabel("x (m)", fontsize=8)
+    if scatter is not None:
+        fig.subplots_adjust(right=0.9, hspace=0.45, wspace=0.25)
+        cax = fig.add_axes([0.92, 0.15, 0.012, 0.7])
+        fig.colorbar(scatter, cax=cax).set_label("|u| (m/s)", fontsize=8)
+    fig.savefig(os.path.join(out_dir, "fig3_fig7_front_shapes.png"), dpi=DPI)
+    plt.close(fig)
+    return "fig3_fig7_front_shapes.png"
+
+
+def reflection_time(x, d0, h0, reservoir, t_max=60.0):
+    """First time the back wall's reflection (reference.reflected_wave_position) reaches x."""
+    lo, hi = reservoir / ref.c0_of(d0), t_max
+    if ref.reflected_wave_position(hi, d0, h0, reservoir) < x:
+        return None
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        if ref.reflected_wave_position(mid, d0, h0, reservoir, dt=5e-3) < x:
+            lo = mid
+        else:
+            hi = mid
+    return hi
+
+
+LONG_GAUGES = ("US1", "US4", "US7")
+LONG_STYLE = {"coupled-t1-40s": dict(color="tab:green", lw=1.3, label="coupled (1D SWE + 2D SPH)"),
+              "swe-t1-40s": dict(color="tab:orange", lw=1.0, label="SWE alone, f = 0"),
+              "swe-t1-f002-40s": dict(color="tab:purple", lw=1.0, ls="-.", label="SWE alone, f = 0.02")}
+
+
+def long_run(runs, out_dir):
+    """Test 1 over the seed's 40 s: depth at three gauges, coupled and SWE, and Ritter until
+    the back wall's reflection reaches the gauge."""
+    if _ok(runs, "coupled-t1-40s") is None:
+        return None
+    d0 = plan.TESTS[1]["d0"]
+    pos = dict(plan.GAUGES)
+    fig, axes = plt.subplots(len(LONG_GAUGES), 1, figsize=(9.0, 2.4 * len(LONG_GAUGES)), sharex=True)
+    for ax, name in zip(axes, LONG_GAUGES):
+        for key, style in LONG_STYLE.items():
+            data = _ok(runs, key)
+            if data is None:
+                continue
+            times, series = data.gauges()
+            if times is not None and name in series:
+                ax.plot(times, series[name], **style)
+        t_r = reflection_time(pos[name], d0, 0.0, 50.0)
+        te = np.linspace(0.0, t_r or plan.LONG_END, 800)
+        ax.plot(te, ref.stoker_profile(pos[name], te, d0, 0.0)[0], "k--", lw=0.8,
+                label="Ritter (1892), until the reflection")
+        if t_r:
+            ax.axvline(t_r, color="0.5", lw=0.7, ls=":")
+            ax.text(t_r + 0.3, 0.9 * ax.get_ylim()[1], "back-wall reflection\narrives", fontsize=6.5,
+                    va="top", color="0.35")
+        ax.set_title("%s, x = %.2f m" % (name, pos[name]), fontsize=8.5)
+        ax.set_ylabel("h (m)")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=6.5, loc="upper right")
+    axes[-1].set_xlabel("t (s)")
+    axes[-1].set_xlim(0.0, plan.LONG_END)
+    return _save(fig, out_dir, "long_test1_40s.png")

@@ -228,6 +228,31 @@ class RunData:
             return (x, np.bincount(inverse, depth) / count, np.bincount(inverse, u) / count,
                     float(times[k]))
 
+    def sph_particles(self, t):
+        """(x, z, speed, time) of the fluid particles in the SPH field nearest to t (2D), or None."""
+        xmf = os.path.join(self.dir, "fields", "particles.xmf")
+        if not os.path.isfile(xmf):
+            return None
+        try:
+            import h5py
+        except ImportError:
+            return None
+        text = open(xmf, encoding="utf-8").read()
+        frames = re.findall(r'<Time Value="([^"]+)"/>.*?(particles_\d+\.h5):', text, re.S)
+        if not frames:
+            return None
+        times = np.array([float(v) for v, _ in frames])
+        k = int(np.argmin(np.abs(times - t)))
+        if abs(times[k] - t) > 0.051:
+            return None
+        with h5py.File(os.path.join(self.dir, "fields", frames[k][1]), "r") as h5:
+            pos = np.array(h5["position"])
+            vel = np.array(h5["velocity"])
+            fluid = np.array(h5["kind"]).ravel() == 0
+        up = 1 if pos.shape[1] == 2 or np.allclose(pos[:, 2], pos[0, 2]) else 2
+        speed = np.sqrt((vel[fluid] ** 2).sum(axis=1))
+        return pos[fluid, 0], pos[fluid, up], speed, float(times[k])
+
     def mass_imbalance(self):
         mass = self.summary.get("mass") or {}
         try:
@@ -356,3 +381,56 @@ def front_fallback(data):
     dx = np.diff(x)
     k = int(np.argmin(dx))
     return dict(jump=float(-dx[k]) if dx[k] < 0 else 0.0, t=float(t[k + 1]))
+
+
+def column_depth(x, z, dx, x_lo, x_hi):
+    """Depth on columns of width dx from particles (x, z): the highest particle's z + dx/2
+    (a particle stands for a dx square), 0 where a column holds none."""
+    edges = np.arange(x_lo, x_hi + dx, dx)
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    top = np.full(centres.size, -np.inf)
+    k = np.floor((x - x_lo) / dx).astype(int)
+    keep = (k >= 0) & (k < centres.size)
+    np.maximum.at(top, k[keep], z[keep])
+    return centres, np.where(np.isfinite(top), top + 0.5 * dx, 0.0)
+
+
+def front_shape(data, t, behind=(0.25, 0.5, 1.0)):
+    """The shape of the front at t (seed Figs. 3 and 7) from the SPH field nearest to t.
+
+    Dry bed: the front x_f (front.csv at t) and the depth `behind` metres behind it.
+    Wet bed: the bore x_f (the first column ahead of the last one at h0 + 90 % of h2 - h0
+    that is back below h0 + 10 %), the depth behind it, and its face width, the distance
+    over which the depth falls from h0 + 90 % to h0 + 10 % of (h2 - h0) (Stoker's bore is a
+    jump: 0). None without fields.
+    """
+    cloud = data.sph_particles(t)
+    dx = data.prm_float("SPH/Particle spacing")
+    if cloud is None or dx is None:
+        return None
+    x, z, _speed, tk = cloud
+    h0, d0 = data.h0, data.d0
+    out = dict(t=tk, dx=dx)
+    if h0 > 0.0:
+        xc, h = column_depth(x, z, dx, 0.0, float(x.max()) + dx)
+        h2 = ref.stoker_states(d0, h0)[0]
+        lo, hi = h0 + 0.1 * (h2 - h0), h0 + 0.9 * (h2 - h0)
+        above = np.nonzero(h >= hi)[0]
+        if not above.size:
+            return None
+        i_hi = above[-1]
+        below = np.nonzero(h[i_hi:] <= lo)[0]
+        if not below.size:
+            return None
+        xf = float(xc[i_hi + below[0]])
+        out["face_width"] = float(xc[i_hi + below[0]] - xc[i_hi])
+    else:
+        table = read_table(os.path.join(data.dir, "front.csv"))
+        if table is None:
+            return None
+        ft = table[1]
+        xf = float(ft[int(np.argmin(np.abs(ft[:, 0] - tk))), 1])
+    xc, h = column_depth(x, z, dx, xf - 6.0, xf + 1.0)
+    out["x_front"] = xf
+    out["depth_behind"] = {b: float(np.interp(xf - b, xc, h)) for b in behind}
+    return out

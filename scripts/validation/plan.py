@@ -69,6 +69,19 @@ OUTER_LAYER_TESTS = (1, 3, 6)
 SEED_SCHEME = [("SPH/Time integrator", "symplectic euler"), ("SPH/Density diffusion", "false"),
                ("SPH/Wall condition", "no-slip")]
 SEED_SCHEME_TESTS = (1, 3, 4, 6)
+# The front shapes of the seed's Figs. 3 (dry bed) and 7 (wet bed, h0 = 0.05 m): the
+# particles near the front at these times, from field output (the suite's other runs
+# write none). (tag, test, extra overrides); each is its Table 2 run with fields, to 6 s.
+SHAPE_TIMES = (2.0, 4.0, 6.0)
+SHAPE_RUNS = [("-shape", 1, []), ("-loglaw-shape", 1, [("SPH/Wall condition", "log-law"),
+                                                       ("SPH/Equivalent sand roughness", "2e-06")]),
+              ("-shape", 4, [])]
+
+# The seed's 40 s of flow (its runs' length; its figures stop at 10 s): test 1 in coupled
+# mode, the 50 m reservoir in the SWE, the SPH over the channel, against the SWE alone
+# (frictionless and with the flume's f = 0.02) over the same 40 s.
+LONG_END = 40.0
+LONG_CASE = "cases/multiscale/test1_dry_d040.prm"
 
 RESOLUTIONS = {
     "coarse": dict(dry_layers=20, wet_dx=0.025, swe_cell=0.02,
@@ -327,9 +340,40 @@ def build(resolution, modes):
             run.overrides += SEED_SCHEME
             run.meta["group"] = "seed_scheme"
             runs.append(run)
+        for tag, test, extra in SHAPE_RUNS:
+            run = table2_sph(test, res, tag=tag)
+            run.meta["cost"] *= SHAPE_TIMES[-1] / run.end_time
+            run.overrides += extra + [("End time", "%g" % SHAPE_TIMES[-1]),
+                                      ("Output/Field interval", "0.5")]
+            run.extend = False
+            run.meta["group"] = "shape"
+            runs.append(run)
         runs.append(martin_moyce("sph", res))
         runs.append(janosi("sph", res))
+    if not res["paper"]:
+        # the SWE's 40 s runs with the SWE runs, the coupled one with the SPH runs
+        runs += [r for r in long_runs(res) if ("swe" if r.mode == "swe" else "sph") in modes]
     return runs
+
+
+def long_runs(res):
+    """Test 1 to the seed's 40 s: coupled, and the SWE alone (f = 0 and 0.02)."""
+    d0 = TESTS[1]["d0"]
+    dx = d0 / res["dry_layers"]
+    over = [("SPH/Particle spacing", "%.10g" % dx), ("SPH/Speed of sound", "%g" % sound_speed(d0, False)),
+            ("End time", "%g" % LONG_END), ("Output/Field interval", "0"),
+            ("Output/Checkpoint interval", "0")]
+    steps = LONG_END / (0.2 * 2.1 * dx / (sound_speed(d0, False) + 2.0 * c0_of(d0)))
+    out = [Run("coupled-t1-40s", "coupled", LONG_CASE, over,
+               dict(test=1, d0=d0, h0=0.0, dx=dx, reservoir=50.0, group="long",
+                    cost=round(d0 / dx) * round(4.0 / dx) * steps))]
+    for friction, tag in ((0.0, "-40s"), (0.02, "-f002-40s")):
+        run = table2_swe(1, res, friction=friction, tag=tag)
+        run.overrides += [("End time", "%g" % LONG_END), ("Output/Field interval", "0")]
+        run.extend = False
+        run.meta["group"] = "long"
+        out.append(run)
+    return out
 
 
 def martin_moyce(mode, res):

@@ -75,8 +75,10 @@ def git_describe(src):
 # can, so runs of a commit that differs from the tree there are not the tree's runs.
 REPORT_ONLY_PATHS = ("docs/", "tests/", "bench/", ".ci/", "README.md", "scripts/test",
                      "scripts/validate", "scripts/validation/")
-# ... except these, which decide what runs and how
-RUN_PATHS = ("scripts/validation/plan.py", "scripts/validation/runner.py")
+# ... except this one, which decides how a run is made. The run plan (plan.py) is not in
+# it: every run records its spec (mode, case, overrides) and scripts/validate refuses runs
+# whose spec is not the plan's, so a plan that adds runs leaves the others valid.
+RUN_PATHS = ("scripts/validation/runner.py",)
 
 
 def same_solver(src, run_version, head, cases_used=None):
@@ -121,21 +123,24 @@ HEADLINE_DIR = os.path.join("out", "headline", "coupled_t1_dx5mm")
 
 def load_headline(src, head):
     """The headline coupled run (bench/coupled_headline.py) if it is there, finished, and made
-    with the solver of this tree: {"data": RunData or None, "why": why not}."""
+    with the solver of this tree: {"data": RunData or None, "why": why not, "older": the run's
+    version when it was made with another solver (shown, and marked so), else None}."""
     directory = os.path.join(src, HEADLINE_DIR)
     if not os.path.isfile(os.path.join(directory, "validate.json")):
-        return {"data": None, "why": "not run here"}
+        return {"data": None, "why": "not run here", "older": None}
     run = plan.Run("coupled-t1-dx5mm", "coupled", "cases/multiscale/test1_dry_d040.prm", [],
                    dict(test=1, d0=0.4, h0=0.0, dx=0.005, reservoir=50.0, layers=80, still_layers=0,
                         group="headline", cost=0.0))
     data = measure.RunData(directory, run)
     if not data.ok:
-        return {"data": None, "why": "the run in %s did not finish (%s)" % (HEADLINE_DIR, data.status)}
+        return {"data": None, "why": "the run in %s did not finish (%s)" % (HEADLINE_DIR, data.status),
+                "older": None}
     version = data.summary.get("version", "?")
     if version != head and not same_solver(src, version, head, {run.case}):
-        return {"data": None, "why": "the run was made with tsunamix %s, and the solver has changed "
-                                     "since" % version}
-    return {"data": data, "why": ""}
+        # a 2 h run is not redone for every solver change: it is shown, marked as an
+        # older version's result (`older`), never as this tree's
+        return {"data": data, "why": "", "older": version}
+    return {"data": data, "why": "", "older": None}
 
 
 # --------------------------------------------------------------------------- metrics per test
@@ -247,6 +252,8 @@ class Report:
         self.headline_section(figs)
         self.celerity_section(figs)
         self.velocity_section(figs)
+        self.shapes_section(figs)
+        self.long_section(figs)
         self.scheme_section()
         self.convergence_section(figs)
         self.sweeps_section()
@@ -279,6 +286,8 @@ class Report:
         f["mm"] = figures.martin_moyce(self.data, self.fig_dir, self.mm)
         f["jan"] = figures.janosi(self.data, self.fig_dir, self.jan)
         f["headline"] = figures.coupled_headline(self.data, self.headline["data"], self.fig_dir)
+        f["shapes"] = figures.front_shapes(self.data, self.fig_dir)
+        f["long"] = figures.long_run(self.data, self.fig_dir)
         return f
 
     def header(self):
@@ -420,9 +429,12 @@ class Report:
         hd = self.headline["data"]
         if hd is not None and hd.ok:
             hours = (hd.summary.get("wall_seconds") or 0.0) / 3600.0
+            older = self.headline.get("older")
             w("| test 1 coupled at the seed's 5 mm spacing, 10 s of flow, on this machine in under 3 h "
-              "| coupled (2D SPH + 1D SWE) | 1 | %.2f h on %d threads | %s |" % (
-                  hours, hd.summary.get("threads_per_rank") or 0, "**met**" if hours < 3.0 else "**not met**"))
+              "| coupled (2D SPH + 1D SWE) | 1 | %.2f h on %d threads%s | %s |" % (
+                  hours, hd.summary.get("threads_per_rank") or 0,
+                  " (tsunamix %s, an older solver than this page's)" % older if older else "",
+                  ("**met**" if hours < 3.0 else "**not met**") + (" at %s" % older if older else "")))
         w("")
 
     # per test
@@ -567,6 +579,15 @@ class Report:
         cpl = s.get("coupling") or {}
         sizes = s.get("sizes") or {}
         tm = cpl.get("time") or {}
+        if hl.get("older"):
+            page = sorted({x.summary.get("version", "?") for x in self.data.values() if x.ok}) or [self.head]
+            w("**This run is of an older solver (tsunamix %s) than the rest of this page (%s).** It "
+              "takes 2 h on this machine and was not redone for the changes since (`git log %s..%s "
+              "-- sph swe coupling common`), among them the coupled inlet's default, now `Coupling/"
+              "Inlet condition = state` (docs/validation/interface_artefact.md). Its numbers are "
+              "that version's; `/usr/bin/python3 bench/coupled_headline.py` redoes it." % (
+                  hl["older"], ", ".join(page), hl["older"], page[-1]))
+            w("")
         w("`Mode = coupled` (`cases/multiscale/test1_dry_d040.prm`): the seed's 50 m reservoir in "
           "the 1D SWE (%g m cells), the 2D SPH from the interface x_i = -1.20 m (3 d0 upstream of "
           "the dam) over the dam and the whole 14 m channel, every gauge inside it; the seed's "
@@ -703,6 +724,138 @@ class Report:
         w("")
         self.fig(figs["fig6"], "Fig. 6 analogue: test 3 (dry, d0 = 0.82 m), t = 9.1 s")
         self.fig(figs["fig10"], "Fig. 10 analogue: test 6 (wet, d0 = 0.82 m, h0 = 0.05 m), t = 9.6 s")
+
+    def shapes_section(self, figs):
+        """The front shapes of the seed's Figs. 3 (dry) and 7 (wet), from the shape runs."""
+        keys = ["sph-t%d%s" % (test, tag) for tag, test, _extra in plan.SHAPE_RUNS]
+        rows = []
+        for key in keys:
+            d = self.data.get(key)
+            if d is None or not d.ok:
+                continue
+            for t in plan.SHAPE_TIMES:
+                shape = measure.front_shape(d, t)
+                if shape is not None:
+                    rows.append((key, d, shape))
+        if not rows:
+            return
+        w = self.w
+        w("## Front shapes (Figs. 3 and 7)")
+        w("")
+        w("The seed's Figs. 3 and 7 are snapshots of the simulated and the filmed front, dry and "
+          "wet (h0 = 0.05 m), judged by eye (\"good agreement\", \"very good agreement\"); the "
+          "photographs are not available. Here: the particles near the front at t = %s s, from "
+          "runs that are the suite's Table 2 runs with field output, to %g s (`%s`), against the "
+          "theory's surface at the same time, and two numbers a reader can hold a photograph "
+          "against: the depth at fixed distances behind the front (dry; Ritter's is nearly zero "
+          "there, the friction front's is not), and for the bore the width of its face (the "
+          "distance over which the depth falls from h0 + 90 %% to h0 + 10 %% of h2 − h0; "
+          "Stoker's bore is a jump)." % (", ".join("%g" % t for t in plan.SHAPE_TIMES),
+                                          plan.SHAPE_TIMES[-1], "`, `".join(keys)))
+        w("")
+        w("| run | t (s) | front x (m) | theory's front x (m) | depth 0.25 / 0.5 / 1.0 m behind (m) | "
+          "theory's, behind its front (m) | bore face width |")
+        w("|---|---|---|---|---|---|---|")
+        for key, d, sh in rows:
+            d0, h0, t = d.d0, d.h0, sh["t"]
+            behind = sh["depth_behind"]
+            if h0 > 0.0:
+                x_ref = ref.stoker_states(d0, h0)[2] * t
+                theory = "Stoker: h2 = %.3f" % ref.stoker_states(d0, h0)[0]
+                face = "%.2f m (%.0f dx)" % (sh["face_width"], sh["face_width"] / sh["dx"]) \
+                    if "face_width" in sh else "–"
+                ref_x = "%.2f (Stoker)" % x_ref
+            else:
+                c2 = 2.0 * math.sqrt(ref.G * d0)
+                x_ritter = c2 * t
+                xs = np.linspace(0.0, x_ritter, 20001)
+                hf = ref.chanson_profile(xs, t, d0, figures.FRICTION)
+                wet_x = xs[hf > 1e-6]
+                x_fric = float(wet_x.max()) if wet_x.size else None
+                fr = [float(ref.chanson_profile(np.array([x_fric - b]), t, d0, figures.FRICTION)[0])
+                      if x_fric else None for b in sorted(behind)]
+                ri = [(b / (3.0 * t)) ** 2 / ref.G for b in sorted(behind)]
+                theory = "Ritter %s; friction front %s" % (
+                    " / ".join("%.3f" % v for v in ri),
+                    " / ".join("%.3f" % v if v is not None else "–" for v in fr))
+                face = "–"
+                ref_x = "%.2f (Ritter), %s (friction front)" % (
+                    x_ritter, "%.2f" % x_fric if x_fric else "–")
+            w("| %s | %.1f | %.2f | %s | %s | %s | %s |" % (
+                key, t, sh["x_front"], ref_x,
+                " / ".join("%.3f" % behind[b] for b in sorted(behind)), theory, face))
+        w("")
+        w("Read with the figure: the coarse SPH's dry front is a blunt tongue, its depth 0.25–1 m "
+          "behind the tip far above Ritter's (a tip that thins to zero) and nearer the friction "
+          "front's, which is what a rough or viscous bed does to the tip (the seed: \"a little "
+          "higher, and the wave front shape was steeper\" for d0 = 0.40 m). The bore's face spans "
+          "a few particle spacings: the SPH resolves a steep front where Stoker's theory has a "
+          "discontinuity, and the head above h2 (see *Where tsunamix disagrees*) rides on it.")
+        w("")
+        self.fig(figs.get("shapes"), "Figs. 3 and 7 analogue: particles near the front (colour: speed), "
+                                     "with the theory's surface (dashed) and, dry, the friction front "
+                                     "(dotted, f = 0.02)")
+
+    def long_section(self, figs):
+        """Test 1 over the seed's 40 s: coupled against the SWE alone."""
+        cpl = self.data.get("coupled-t1-40s")
+        if cpl is None or not cpl.ok:
+            return
+        w = self.w
+        d0 = plan.TESTS[1]["d0"]
+        pos = dict(plan.GAUGES)
+        runs = [(k, self.data.get(k)) for k in figures.LONG_STYLE]
+        runs = [(k, d) for k, d in runs if d is not None and d.ok]
+        s = cpl.summary
+        ledger = (s.get("coupling") or {}).get("counted_once") or {}
+        sizes = s.get("sizes") or {}
+        w("## The seed's 40 s (test 1, coupled)")
+        w("")
+        w("The seed ran 40 s of flow with the 50 m reservoir and a 64 m channel (12 h on 96 nodes "
+          "of the K computer); its figures stop at 10 s. Here test 1 runs 40 s in `Mode = coupled` "
+          "(`%s`: the 50 m reservoir in the 1D SWE, the 2D SPH from x_i = -1.20 m over the dam and "
+          "the 14 m channel, SPH dx = %g m, c0 = %g m/s), against the 1D SWE alone on the same "
+          "geometry, frictionless and with the flume's f = 0.02. Ritter's solution holds at a gauge "
+          "until the negative wave reflected from the reservoir's back wall reaches it (dotted "
+          "line); after that the reference is the SWE. Wall time %.0f s (%.1f min) on one thread, "
+          "%s to %s fluid particles, counted-once mass imbalance of the ledger %.1e." % (
+              plan.LONG_CASE, cpl.run.meta["dx"], cpl.prm_float("SPH/Speed of sound", 0.0),
+              cpl.record.get("wall_seconds") or 0.0, (cpl.record.get("wall_seconds") or 0.0) / 60.0,
+              "{:,}".format(sizes.get("particles", 0)), "{:,}".format(sizes.get("particles_final", 0)),
+              ledger.get("relative_imbalance") or 0.0))
+        w("")
+        w("| gauge | run | arrival (s) | h at 10 s (m) | h at 20 s (m) | h at 30 s (m) | h at 40 s (m) | "
+          "RMS against the SWE with f = 0.02, 10-40 s (% of d0) |")
+        w("|---|---|---|---|---|---|---|---|")
+        ref_key = "swe-t1-f002-40s"
+        ref_data = self.data.get(ref_key)
+        for name in figures.LONG_GAUGES:
+            t_r = figures.reflection_time(pos[name], d0, 0.0, 50.0)
+            w("| %s | Ritter (until the reflection at %s s) | %.3f | %s | %s | %s | %s | – |" % (
+                name, "%.1f" % t_r if t_r else "–", ref.arrival(pos[name], d0, 0.0, plan.THRESHOLD),
+                *["%.3f" % float(ref.stoker_profile(pos[name], np.array([t]), d0, 0.0)[0][0])
+                  if t_r is None or t < t_r else "–" for t in (10.0, 20.0, 30.0, 40.0)]))
+            for key, d in runs:
+                times, series = d.gauges()
+                if times is None or name not in series:
+                    continue
+                h = series[name]
+                at = ["%.3f" % float(np.interp(t, times, h)) if times[-1] >= t - 1e-9 else "–"
+                      for t in (10.0, 20.0, 30.0, 40.0)]
+                rms = "–"
+                if key != ref_key and ref_data is not None and ref_data.ok:
+                    rt, rs = ref_data.gauges()
+                    if rt is not None and name in rs:
+                        tt = np.linspace(10.0, min(plan.LONG_END, times[-1], rt[-1]), 601)
+                        diff = np.interp(tt, times, h) - np.interp(tt, rt, rs[name])
+                        rms = "%.1f %%" % (100.0 * math.sqrt(float(np.mean(diff ** 2))) / d0)
+                arr = d.arrivals().get(name)
+                w("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                    name, figures.LONG_STYLE[key]["label"] + " (`%s`)" % key, fmt(arr, 3), *at, rms))
+        w("")
+        self.fig(figs.get("long"), "Test 1 over 40 s: depth at US1, US4 and US7, coupled and the SWE "
+                                   "alone (f = 0 and 0.02), Ritter until the back wall's reflection "
+                                   "arrives")
 
     def scheme_section(self):
         """Issue 14 item 3: the seed's scheme as printed, tsunamix's default and the log-law wall."""

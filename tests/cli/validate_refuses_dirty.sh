@@ -21,20 +21,43 @@ echo "# local change" >> README.md
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" --report "$w/draft" > else.log 2>&1
 grep -q "refusing" else.log && fail "--report elsewhere was refused" || echo "ok   --report DIR from a dirty tree is allowed"
 git checkout -q -- . && git status --porcelain --untracked-files=no | grep -q . && fail "could not restore the clone"
-# runs made with another version than the tree's: refused
+# runs made with another version than the tree's: refused (the run's record carries the
+# plan's spec of swe-t1, as scripts/validate writes it)
+record=$(/usr/bin/python3 -c "
+import json, sys; sys.path.insert(0, 'scripts')
+from validation import plan
+run = [r for r in plan.build('coarse', {'swe'}) if r.key == 'swe-t1'][0]
+print(json.dumps({'status': 'ok', 'spec': run.spec()}))")
 mkdir -p "$w/runs/swe-t1" && cd "$w/runs/swe-t1" &&
-  echo '{"status": "ok"}' > validate.json && echo '{"version": "0000000", "mode": "swe"}' > summary.json && cd "$w/tree"
+  echo "$record" > validate.json && echo '{"version": "0000000", "mode": "swe"}' > summary.json && cd "$w/tree"
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > old.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "one report stamps one version" old.log && echo "ok   runs of another version are refused (exit 2)" ||
   fail "old runs: exit $rc, $(tail -2 old.log)"
 # runs of an earlier commit: accepted if only the report's drawing code, docs or tests
-# changed since; refused once anything that runs (solver, cases, run plan) changed
+# changed since (or the run plan, where it keeps the runs' specs); refused once anything
+# that runs (solver, cases it reads) changed
 v=$(git describe --always)
 echo "{\"version\": \"$v\", \"mode\": \"swe\"}" > "$w/runs/swe-t1/summary.json"
 echo "# note" >> docs/user_guide.md && git commit -qam "docs only"
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > docs.log 2>&1
-grep -q "one report stamps one version" docs.log && fail "runs of $v refused after a docs-only commit" ||
+grep -q "refusing" docs.log && fail "runs of $v refused after a docs-only commit: $(tail -2 docs.log)" ||
   echo "ok   runs of the parent commit are accepted after a docs-only commit"
+git checkout -q -- .
+# the run plan may gain runs: a commit to plan.py leaves the runs whose spec it keeps valid
+printf '\n# a later run would go here\n' >> scripts/validation/plan.py && git commit -qam "plan grows"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > plan.log 2>&1
+grep -q "refusing" plan.log && fail "runs refused after a plan commit that keeps their spec: $(tail -2 plan.log)" ||
+  echo "ok   ... and after a plan commit that keeps their spec"
+git checkout -q -- .
+# ... but a run made from another spec than the plan's is refused
+cp "$w/runs/swe-t1/validate.json" "$w/record.json"
+/usr/bin/python3 -c "
+import json, sys; r = json.load(open(sys.argv[1])); r['spec']['overrides'].append(['SWE/Cell size', '0.5'])
+json.dump(r, open(sys.argv[1], 'w'))" "$w/runs/swe-t1/validate.json"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > spec.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "another spec" spec.log && echo "ok   a run of another spec than the plan's is refused (exit 2)" ||
+  fail "other spec: exit $rc, $(tail -2 spec.log)"
+cp "$w/record.json" "$w/runs/swe-t1/validate.json"
 git checkout -q -- .
 # a new case no run reads is not a change to the runs; a change to a case they read is
 mkdir -p cases/elsewhere && echo "set Mode = sph" > cases/elsewhere/new_case.prm &&
