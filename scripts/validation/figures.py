@@ -364,16 +364,18 @@ def convergence(runs, out_dir, conv_rows):
     """RMS distance to Ritter (test 1 profile) against resolution, SPH and SWE."""
     fig, ax = plt.subplots(figsize=(6.0, 4.5))
     drew = False
-    for mode in ("sph", "swe"):
+    looks = {"sph": ("D-", STYLE["sph"]["color"], STYLE["sph"]["label"] + ", no-slip bed"),
+             "swe": ("o-", STYLE["swe"]["color"], STYLE["swe"]["label"]),
+             "sph-loglaw": ("s-", "tab:green", STYLE["sph"]["label"] + ", log-law wall")}
+    for mode, (marker, color, label) in looks.items():
         pts = sorted((r["dx"], r["rms"]) for r in conv_rows if r["mode"] == mode and r["rms"] is not None)
         if len(pts) < 1:
             continue
         drew = True
         dx, rms = zip(*pts)
-        label = STYLE[mode]["label"]
         if len(pts) >= 2:  # the order in the legend, not on the data
             label += " (observed order %.2f, least squares)" % gci.error_order(dx, rms)
-        ax.loglog(dx, rms, "D-" if mode == "sph" else "o-", color=STYLE[mode]["color"], label=label)
+        ax.loglog(dx, rms, marker, color=color, label=label)
     free = _ok(runs, "sph-t1-freeslip")
     if free is not None:
         err = measure.profile_error(free)
@@ -519,7 +521,8 @@ def coupled_headline(runs, headline, out_dir):
     ax.set_ylabel("h (m)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=6.5)
-    ax.set_title("Profile: SWE left of x_i, SPH right", fontsize=9)
+    ax.set_title("Profile: SWE left of x_i, SPH right (coupled run: tsunamix %s)"
+                 % headline.summary.get("version", "?"), fontsize=9)
     times, series = headline.gauges()
     sph, swe = _ok(runs, "sph-t1"), _ok(runs, "swe-t1")
     for ax, name in zip([axes[0, 1], axes[1, 0], axes[1, 1]], ["US1", "US4", "US7"]):
@@ -614,7 +617,7 @@ def front_shapes(runs, out_dir):
 def reflection_time(x, d0, h0, reservoir, t_max=60.0):
     """First time the back wall's reflection (reference.reflected_wave_position) reaches x."""
     lo, hi = reservoir / ref.c0_of(d0), t_max
-    if ref.reflected_wave_position(hi, d0, h0, reservoir) < x:
+    if ref.reflected_wave_position(hi, d0, h0, reservoir, dt=5e-3) < x:
         return None
     for _ in range(40):
         mid = 0.5 * (lo + hi)
@@ -648,10 +651,11 @@ def long_run(runs, out_dir):
             if times is not None and name in series:
                 ax.plot(times, series[name], **style)
         t_r = reflection_time(pos[name], d0, 0.0, 50.0)
-        te = np.linspace(0.0, t_r or plan.LONG_END, 800)
+        te = np.linspace(0.0, min(t_r or plan.LONG_END, plan.LONG_END), 800)
         ax.plot(te, ref.stoker_profile(pos[name], te, d0, 0.0)[0], "k--", lw=0.8,
-                label="Ritter (1892), until the reflection")
-        if t_r:
+                label="Ritter (1892)" + (", until the back wall's reflection"
+                                         if t_r and t_r < plan.LONG_END else ""))
+        if t_r and t_r < plan.LONG_END:
             ax.axvline(t_r, color="0.5", lw=0.7, ls=":")
             ax.text(t_r + 0.3, 0.9 * ax.get_ylim()[1], "back-wall reflection\narrives", fontsize=6.5,
                     va="top", color="0.35")
@@ -662,3 +666,57 @@ def long_run(runs, out_dir):
     axes[-1].set_xlabel("t (s)")
     axes[-1].set_xlim(0.0, plan.LONG_END)
     return _save(fig, out_dir, "long_test1_40s.png")
+
+
+def moving_average(t, v, window):
+    """Centred moving average over `window` s (as the solver's filtered peaks)."""
+    t = np.asarray(t, float)
+    v = np.asarray(v, float)
+    csum = np.concatenate([[0.0], np.cumsum(v)])
+    lo = np.searchsorted(t, t - 0.5 * window - 1e-12, side="left")
+    hi = np.searchsorted(t, t + 0.5 * window + 1e-12, side="right")
+    return (csum[hi] - csum[lo]) / np.maximum(hi - lo, 1)
+
+
+LOAD_STYLE = {"coupled-block-n10": dict(color="tab:olive", lw=0.9),
+              "coupled-block-n20": dict(color="tab:green", lw=1.0),
+              "coupled-block-n30": dict(color="darkgreen", lw=1.3),
+              "sph-block-n10": dict(color="tab:blue", lw=0.9, ls="--")}
+
+
+def loads(runs, out_dir, window=0.05):
+    """The block hit by test 1's surge: Fx and the upstream face's low pressure, filtered,
+    per run, with the design-practice forces of the finest run."""
+    rows = [(k, _ok(runs, k)) for k in LOAD_STYLE]
+    rows = [(k, d) for k, d in rows if d is not None]
+    if not rows:
+        return None
+    fig, axes = plt.subplots(2, 1, figsize=(9.0, 6.0), sharex=True)
+    finest = None
+    for key, data in rows:
+        forces = measure.read_table(os.path.join(data.dir, "forces.csv"))
+        label = "%s (dx = %.3g m)" % (key, data.run.meta["dx"])
+        if forces is not None:
+            t, fx = forces[1][:, 0], forces[1][:, 1]
+            axes[0].plot(t, moving_average(t, fx, window), label=label, **LOAD_STYLE[key])
+        press = measure.read_table(os.path.join(data.dir, "pressures.csv"))
+        if press is not None and "face_low" in press[0]:
+            t, p = press[1][:, 0], press[1][:, press[0].index("face_low")]
+            axes[1].plot(t, moving_average(t, p, window) / 1000.0, label=label, **LOAD_STYLE[key])
+        if key.startswith("coupled") and (finest is None or data.run.meta["dx"] < finest.run.meta["dx"]):
+            finest = data
+    if finest is not None:
+        dc = ((finest.summary.get("structures") or {}).get("block") or {}).get("design_checks") or {}
+        for name, ls, text in (("hydrostatic_Fx", ":", "hydrostatic ½ρg h²"),
+                               ("hydrodynamic_Fx", "--", "hydrodynamic ½ρ C_d (h u²)max"),
+                               ("surge_Fx", "-.", "surge 4.5 ρ g h²")):
+            if dc.get(name):
+                axes[0].axhline(dc[name], color="0.3", lw=0.8, ls=ls,
+                                label="FEMA P-646 %s, finest run's station" % text)
+    axes[0].set_ylabel("Fx on the block (N/m), %.2g s average" % window)
+    axes[1].set_ylabel("face_low pressure (kPa)")
+    axes[1].set_xlabel("t (s)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6.5, loc="upper left")
+    return _save(fig, out_dir, "loads_block.png")

@@ -383,26 +383,42 @@ def front_fallback(data):
     return dict(jump=float(-dx[k]) if dx[k] < 0 else 0.0, t=float(t[k + 1]))
 
 
-def column_depth(x, z, dx, x_lo, x_hi):
-    """Depth on columns of width dx from particles (x, z): the highest particle's z + dx/2
-    (a particle stands for a dx square), 0 where a column holds none."""
+def column_depth(x, z, dx, x_lo, x_hi, smooth=3):
+    """Depth on columns of width dx from particles (x, z): the particles in a column times dx
+    (each stands for a dx square), so that a lone particle in the air adds dx, not its height;
+    then a running mean over `smooth` columns (the count of a disordered lattice varies by one)."""
     edges = np.arange(x_lo, x_hi + dx, dx)
     centres = 0.5 * (edges[:-1] + edges[1:])
-    top = np.full(centres.size, -np.inf)
     k = np.floor((x - x_lo) / dx).astype(int)
     keep = (k >= 0) & (k < centres.size)
-    np.maximum.at(top, k[keep], z[keep])
-    return centres, np.where(np.isfinite(top), top + 0.5 * dx, 0.0)
+    depth = np.bincount(k[keep], minlength=centres.size)[:centres.size] * dx
+    if smooth > 1:
+        depth = np.convolve(depth, np.ones(smooth) / smooth, mode="same")
+    return centres, depth
+
+
+def _crossing(xc, h, level, i_from, step):
+    """x where h crosses `level`, walking from column i_from by step (+1/-1), interpolated."""
+    i = i_from
+    while 0 <= i + step < h.size:
+        a, b = h[i], h[i + step]
+        if (a - level) * (b - level) <= 0.0 and a != b:
+            return float(xc[i] + (level - a) / (b - a) * (xc[i + step] - xc[i]))
+        i += step
+    return None
 
 
 def front_shape(data, t, behind=(0.25, 0.5, 1.0)):
     """The shape of the front at t (seed Figs. 3 and 7) from the SPH field nearest to t.
 
+    Depths are column depths (`column_depth`: particle counts, robust to spray).
     Dry bed: the front x_f (front.csv at t) and the depth `behind` metres behind it.
-    Wet bed: the bore x_f (the first column ahead of the last one at h0 + 90 % of h2 - h0
-    that is back below h0 + 10 %), the depth behind it, and its face width, the distance
-    over which the depth falls from h0 + 90 % to h0 + 10 % of (h2 - h0) (Stoker's bore is a
-    jump: 0). None without fields.
+    Wet bed: the bore x_f, where the depth first rises through h0 + (h2 - h0)/2 walking
+    upstream from the still water at the channel's end (Stoker's h2 only sets that
+    mid-level); the run's own plateau h_p, the mean depth 0.5-1.5 m behind x_f; and the face
+    width, the distance between the crossings of h0 + 10 % and h0 + 90 % of (h_p - h0)
+    (Stoker's bore is a jump; here at least a few dx, the columns' smoothing included).
+    None without fields.
     """
     cloud = data.sph_particles(t)
     dx = data.prm_float("SPH/Particle spacing")
@@ -412,25 +428,36 @@ def front_shape(data, t, behind=(0.25, 0.5, 1.0)):
     h0, d0 = data.h0, data.d0
     out = dict(t=tk, dx=dx)
     if h0 > 0.0:
-        xc, h = column_depth(x, z, dx, 0.0, float(x.max()) + dx)
+        end = data.channel or float(np.max(x))
+        xc, h = column_depth(x, z, dx, 0.0, end)
         h2 = ref.stoker_states(d0, h0)[0]
-        lo, hi = h0 + 0.1 * (h2 - h0), h0 + 0.9 * (h2 - h0)
-        above = np.nonzero(h >= hi)[0]
-        if not above.size:
+        mid = h0 + 0.5 * (h2 - h0)
+        # walk upstream from 1 m before the channel's end (past any drain at the end)
+        start = int(np.searchsorted(xc, end - 1.0))
+        above = [i for i in range(min(start, h.size - 1), -1, -1) if h[i] >= mid]
+        if not above:
             return None
-        i_hi = above[-1]
-        below = np.nonzero(h[i_hi:] <= lo)[0]
-        if not below.size:
+        i_mid = above[0]
+        xf = _crossing(xc, h, mid, i_mid, +1)
+        if xf is None:
             return None
-        xf = float(xc[i_hi + below[0]])
-        out["face_width"] = float(xc[i_hi + below[0]] - xc[i_hi])
+        sel = (xc > xf - 1.5) & (xc < xf - 0.5)
+        if not sel.any():
+            return None
+        hp = float(np.mean(h[sel]))
+        lo, hi = h0 + 0.1 * (hp - h0), h0 + 0.9 * (hp - h0)
+        x_lo = _crossing(xc, h, lo, i_mid, +1)
+        x_hi = _crossing(xc, h, hi, i_mid, -1) if h[i_mid] < hi else _crossing(xc, h, hi, i_mid, +1)
+        out["plateau"] = hp
+        if x_lo is not None and x_hi is not None:
+            out["face_width"] = abs(x_lo - x_hi)
     else:
         table = read_table(os.path.join(data.dir, "front.csv"))
         if table is None:
             return None
         ft = table[1]
         xf = float(ft[int(np.argmin(np.abs(ft[:, 0] - tk))), 1])
-    xc, h = column_depth(x, z, dx, xf - 6.0, xf + 1.0)
+        xc, h = column_depth(x, z, dx, xf - 6.0, xf + 1.0)
     out["x_front"] = xf
     out["depth_behind"] = {b: float(np.interp(xf - b, xc, h)) for b in behind}
     return out

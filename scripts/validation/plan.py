@@ -59,7 +59,11 @@ MM_A = 0.05715  # Martin & Moyce column width a (2.25 in), m
 
 # SPH/Wall condition = log-law runs of test 1: (tag, k_s in m); the first is the flume's
 # smooth PVC bed (a few micrometres), the others rough beds.
-WALL_LAW_RUNS = [("-loglaw", 2e-6), ("-ks1mm", 1e-3), ("-ks5mm", 5e-3)]
+WALL_LAW_RUNS = [("-loglaw", 2e-6), ("-ks01mm", 1e-4), ("-ks1mm", 1e-3), ("-ks5mm", 5e-3)]
+# Test 1 with the log-law wall (smooth bed) at these particles over d0 besides the
+# suite's 20: the resolution series of the wall-model issue (the no-slip one is
+# conv_sph_layers)
+LOGLAW_CONV_LAYERS = (10, 15, 30)
 # The log-law wall (smooth) with the mixing-length outer layer (SPH/Outer layer model,
 # docs/theory.md W6): test 1, and tests 3 and 6 for the velocity profiles of Figs. 6 and 10.
 OUTER_LAYER_TESTS = (1, 3, 6)
@@ -76,6 +80,19 @@ SHAPE_TIMES = (2.0, 4.0, 6.0)
 SHAPE_RUNS = [("-shape", 1, []), ("-loglaw-shape", 1, [("SPH/Wall condition", "log-law"),
                                                        ("SPH/Equivalent sand roughness", "2e-06")]),
               ("-shape", 4, [])]
+
+# A wet-bed convergence series: the bore of d0 = 0.40 m on h0 = 0.10 m (a point of the
+# seed's Fig. 9; celerity-only runs, 4 m reservoir) at these particles over d0. The spacing
+# must divide d0 and h0 into whole layers, at least two of still water; 16 (dx = 0.025 m)
+# is the Fig. 9 run itself. Cheap: the coarse end of what the bore needs.
+WET_CONV = dict(test=4, h0=0.10, layers=[8, 12, 16, 20])
+
+# Loads on a structure (the structures issue): the block of cases/structures/ hit by test
+# 1's surge, in coupled mode at three spacings (the 50 m reservoir in the SWE keeps them
+# cheap), and SPH-only at the case's own spacing beside the coarsest.
+LOAD_CASES = dict(coupled="cases/structures/block_test1_coupled.prm",
+                  sph="cases/structures/block_test1_dry_d040.prm")
+LOAD_SPACINGS = (0.04, 0.02, 0.04 / 3.0)
 
 # The seed's 40 s of flow (its runs' length; its figures stop at 10 s): test 1 in coupled
 # mode, the 50 m reservoir in the SWE, the SPH over the channel, against the SWE alone
@@ -297,6 +314,16 @@ def build(resolution, modes):
             runs.append(run)
         for d0, h0, dx in res["fig9_sph"]:
             runs.append(wet_celerity_run("sph", d0, h0, res, dx=dx))
+        if not res["paper"]:
+            d0, h0 = TESTS[WET_CONV["test"]]["d0"], WET_CONV["h0"]
+            have = {round(d0 / dx) for dd, hh, dx in res["fig9_sph"] if dd == d0 and hh == h0}
+            for n in WET_CONV["layers"]:
+                if n in have:
+                    continue
+                run = wet_celerity_run("sph", d0, h0, res, dx=d0 / n)
+                run.key += "-n%d" % n
+                run.meta["group"] = "convergence_wet"
+                runs.append(run)
         # Test 6 on the case's own 14 m open channel: the still water drains over the end
         # (see WET_CHANNEL); kept to show the effect.
         run = table2_sph(6, res, tag="-ch14")
@@ -318,6 +345,13 @@ def build(resolution, modes):
             run.meta["group"] = "wall"
             run.meta["ks"] = ks
             runs.append(run)
+        if not res["paper"]:
+            for n in LOGLAW_CONV_LAYERS:
+                run = table2_sph(1, res, dx=TESTS[1]["d0"] / n, tag="-loglaw-n%d" % n)
+                run.overrides += [("SPH/Wall condition", "log-law"),
+                                  ("SPH/Equivalent sand roughness", "%g" % WALL_LAW_RUNS[0][1])]
+                run.meta["group"] = "convergence_loglaw"
+                runs.append(run)
         for test in (3, 4, 6):  # 3 and 6: the velocity profiles of Figs. 6 and 10
             run = table2_sph(test, res, tag="-loglaw")
             run.overrides += [("SPH/Wall condition", "log-law"),
@@ -350,10 +384,28 @@ def build(resolution, modes):
             runs.append(run)
         runs.append(martin_moyce("sph", res))
         runs.append(janosi("sph", res))
+    if "sph" in modes and not res["paper"]:
+        runs += load_runs()
     if not res["paper"]:
         # the SWE's 40 s runs with the SWE runs, the coupled one with the SPH runs
         runs += [r for r in long_runs(res) if ("swe" if r.mode == "swe" else "sph") in modes]
     return runs
+
+
+def load_runs():
+    """The block of cases/structures/: coupled at LOAD_SPACINGS, SPH-only at 0.04 m."""
+    out = []
+    common = [("End time", "8"), ("Output/Field interval", "0"), ("Output/Checkpoint interval", "0")]
+    for dx in LOAD_SPACINGS:
+        n = round(TESTS[1]["d0"] / dx)
+        out.append(Run("coupled-block-n%d" % n, "coupled", LOAD_CASES["coupled"],
+                       [("SPH/Particle spacing", "%.10g" % dx)] + common,
+                       dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=dx, group="loads",
+                            cost=(TESTS[1]["d0"] / dx) * (16.0 / dx) * 8.0 / (0.2 * 2.1 * dx / 44.0))))
+    out.append(Run("sph-block-n10", "sph", LOAD_CASES["sph"], common,
+                   dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=0.04, group="loads", reservoir=50.0,
+                        cost=10 * 1250 * 8.0 / (0.2 * 2.1 * 0.04 / 44.0))))
+    return out
 
 
 def long_runs(res):

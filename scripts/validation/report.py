@@ -17,7 +17,10 @@ from validation import plan
 from validation import reference as ref
 
 MODES = ("sph", "swe")
-MODE_NAME = {"sph": "SPH (2D)", "swe": "SWE (1D)"}
+MODE_NAME = {"sph": "SPH (2D)", "swe": "SWE (1D)", "coupled": "coupled (2D SPH + 1D SWE)",
+             "sph-loglaw": "SPH (2D), log-law wall"}
+# the series of the convergence section: SPH (no-slip), SWE, SPH with the log-law wall
+CONV_MODES = ("sph", "swe", "sph-loglaw")
 
 # What the seed paper says about its own SPH, per figure (qualitative: it gives no numbers).
 SEED_PROFILE_DRY = {
@@ -254,6 +257,7 @@ class Report:
         self.velocity_section(figs)
         self.shapes_section(figs)
         self.long_section(figs)
+        self.loads_section(figs)
         self.scheme_section()
         self.convergence_section(figs)
         self.sweeps_section()
@@ -288,6 +292,7 @@ class Report:
         f["headline"] = figures.coupled_headline(self.data, self.headline["data"], self.fig_dir)
         f["shapes"] = figures.front_shapes(self.data, self.fig_dir)
         f["long"] = figures.long_run(self.data, self.fig_dir)
+        f["loads"] = figures.loads(self.data, self.fig_dir)
         return f
 
     def header(self):
@@ -406,13 +411,24 @@ class Report:
             if vals:
                 w("| profile RMS vs Ritter (dry) / Stoker (wet), in %% of d0 | %s | 1-6 | %s | reported |" % (
                     MODE_NAME[mode], "; ".join(vals)))
-        for mode in MODES:
+        for mode in CONV_MODES:
             rows = sorted((r["dx"], r["rms"]) for r in self.conv_rows if r["mode"] == mode and r["rms"] is not None)
             if len(rows) >= 2:
                 falling = all(rows[i][1] < rows[i + 1][1] for i in range(len(rows) - 1))
                 w("| Ritter profile RMS falls as resolution rises (test 1) | %s | 1 | %s | %s |" % (
                     MODE_NAME[mode], ", ".join("dx %.3g: %.4f m" % (dx, e) for dx, e in reversed(rows)),
                     "**met**" if falling else "**not met**"))
+        for r in self.wet_gci_rows():
+            g = r["g"]
+            result = ("no observable order (%s)" % g["status"] if g["p"] is None else
+                      "%.4g ± %.2g (p = %.2f, %s) against %.4g" % (g["phi1"], r["band"], g["p"],
+                                                                 g["status"], r["exact"]))
+            verdict = ("uncertainty not estimable" if g["p"] is None else
+                       "**within**" if r["inside"] else "**outside**")
+            w("| wet bed, d0 = %.2f m on h0 = %.2f m, %s: Stoker within the finest run ± GCI | SPH (2D) | "
+              "%d (h0 = %.2f) | %s | %s |" % (plan.TESTS[plan.WET_CONV["test"]]["d0"], plan.WET_CONV["h0"],
+                                            r["name"], plan.WET_CONV["test"], plan.WET_CONV["h0"],
+                                            result, verdict))
         for g in self.gci:
             if g["status"] == "error norm":
                 continue
@@ -581,12 +597,15 @@ class Report:
         tm = cpl.get("time") or {}
         if hl.get("older"):
             page = sorted({x.summary.get("version", "?") for x in self.data.values() if x.ok}) or [self.head]
+            inlet = d.prm.get("Coupling/Inlet condition")
             w("**This run is of an older solver (tsunamix %s) than the rest of this page (%s).** It "
               "takes 2 h on this machine and was not redone for the changes since (`git log %s..%s "
-              "-- sph swe coupling common`), among them the coupled inlet's default, now `Coupling/"
-              "Inlet condition = state` (docs/validation/interface_artefact.md). Its numbers are "
-              "that version's; `/usr/bin/python3 bench/coupled_headline.py` redoes it." % (
-                  hl["older"], ", ".join(page), hl["older"], page[-1]))
+              "-- sph swe coupling common`)%s. Its numbers are that version's; `/usr/bin/python3 "
+              "bench/coupled_headline.py` redoes it." % (
+                  hl["older"], ", ".join(page), hl["older"], page[-1],
+                  ", among them the coupled inlet: this run has `Coupling/Inlet condition = %s`, the "
+                  "default is now `state` (docs/validation/interface_artefact.md)" % inlet
+                  if inlet and inlet != "state" else ""))
             w("")
         w("`Mode = coupled` (`cases/multiscale/test1_dry_d040.prm`): the seed's 50 m reservoir in "
           "the 1D SWE (%g m cells), the 2D SPH from the interface x_i = -1.20 m (3 d0 upstream of "
@@ -754,43 +773,52 @@ class Report:
                                           plan.SHAPE_TIMES[-1], "`, `".join(keys)))
         w("")
         w("| run | t (s) | front x (m) | theory's front x (m) | depth 0.25 / 0.5 / 1.0 m behind (m) | "
-          "theory's, behind its front (m) | bore face width |")
+          "theory's, behind its front (m) | bore: plateau (m) / face width |")
         w("|---|---|---|---|---|---|---|")
+        notes = []
         for key, d, sh in rows:
             d0, h0, t = d.d0, d.h0, sh["t"]
             behind = sh["depth_behind"]
+            bs = sorted(behind)
             if h0 > 0.0:
-                x_ref = ref.stoker_states(d0, h0)[2] * t
-                theory = "Stoker: h2 = %.3f" % ref.stoker_states(d0, h0)[0]
-                face = "%.2f m (%.0f dx)" % (sh["face_width"], sh["face_width"] / sh["dx"]) \
-                    if "face_width" in sh else "–"
-                ref_x = "%.2f (Stoker)" % x_ref
+                h2, _u2, U = ref.stoker_states(d0, h0)
+                theory = "Stoker: h2 = %.3f" % h2
+                face = "%s / %s" % (fmt(sh.get("plateau"), 3),
+                                    "%.2f m (%.1f dx)" % (sh["face_width"], sh["face_width"] / sh["dx"])
+                                    if "face_width" in sh else "–")
+                ref_x = "%.2f (Stoker)" % (U * t)
+                if "face_width" in sh and t == plan.SHAPE_TIMES[-1]:
+                    notes.append("the bore of `%s` at %.0f s has a face %.2f m wide (%.1f dx) and a "
+                                 "plateau of %.3f m against Stoker's h2 = %.3f m (%s); its front is at "
+                                 "%.2f m against Stoker's %.2f m" % (
+                                     key, t, sh["face_width"], sh["face_width"] / sh["dx"],
+                                     sh.get("plateau") or float("nan"), h2,
+                                     fmt_err(sh.get("plateau"), h2), sh["x_front"], U * t))
             else:
-                c2 = 2.0 * math.sqrt(ref.G * d0)
-                x_ritter = c2 * t
+                x_ritter = 2.0 * math.sqrt(ref.G * d0) * t
                 xs = np.linspace(0.0, x_ritter, 20001)
                 hf = ref.chanson_profile(xs, t, d0, figures.FRICTION)
                 wet_x = xs[hf > 1e-6]
                 x_fric = float(wet_x.max()) if wet_x.size else None
                 fr = [float(ref.chanson_profile(np.array([x_fric - b]), t, d0, figures.FRICTION)[0])
-                      if x_fric else None for b in sorted(behind)]
-                ri = [(b / (3.0 * t)) ** 2 / ref.G for b in sorted(behind)]
+                      if x_fric else None for b in bs]
+                ri = [(b / (3.0 * t)) ** 2 / ref.G for b in bs]
                 theory = "Ritter %s; friction front %s" % (
                     " / ".join("%.3f" % v for v in ri),
                     " / ".join("%.3f" % v if v is not None else "–" for v in fr))
                 face = "–"
-                ref_x = "%.2f (Ritter), %s (friction front)" % (
-                    x_ritter, "%.2f" % x_fric if x_fric else "–")
+                ref_x = "%.2f (Ritter), %s (friction front)" % (x_ritter, "%.2f" % x_fric if x_fric else "–")
+                if t == plan.SHAPE_TIMES[-1] and fr[1] is not None:
+                    notes.append("`%s` at %.0f s: %.3f m of water 0.5 m behind its front, against "
+                                 "%.3f m behind Ritter's and %.3f m behind the friction front's; "
+                                 "its front at %.2f m against %.2f and %.2f m" % (
+                                     key, t, behind[bs[1]], ri[1], fr[1], sh["x_front"], x_ritter,
+                                     x_fric))
             w("| %s | %.1f | %.2f | %s | %s | %s | %s |" % (
-                key, t, sh["x_front"], ref_x,
-                " / ".join("%.3f" % behind[b] for b in sorted(behind)), theory, face))
+                key, t, sh["x_front"], ref_x, " / ".join("%.3f" % behind[b] for b in bs), theory, face))
         w("")
-        w("Read with the figure: the coarse SPH's dry front is a blunt tongue, its depth 0.25–1 m "
-          "behind the tip far above Ritter's (a tip that thins to zero) and nearer the friction "
-          "front's, which is what a rough or viscous bed does to the tip (the seed: \"a little "
-          "higher, and the wave front shape was steeper\" for d0 = 0.40 m). The bore's face spans "
-          "a few particle spacings: the SPH resolves a steep front where Stoker's theory has a "
-          "discontinuity, and the head above h2 (see *Where tsunamix disagrees*) rides on it.")
+        w("Depths are particle counts per column of width dx times dx, averaged over three columns "
+          "(a drop in the air adds dx, not its height). At the last time: " + "; ".join(notes) + ".")
         w("")
         self.fig(figs.get("shapes"), "Figs. 3 and 7 analogue: particles near the front (colour: speed), "
                                      "with the theory's surface (dashed) and, dry, the friction front "
@@ -811,30 +839,43 @@ class Report:
         sizes = s.get("sizes") or {}
         w("## The seed's 40 s (test 1, coupled)")
         w("")
+        t_refl = {n: figures.reflection_time(pos[n], d0, 0.0, 50.0) for n in figures.LONG_GAUGES}
+        first_refl = min((v for v in t_refl.values() if v), default=None)
         w("The seed ran 40 s of flow with the 50 m reservoir and a 64 m channel (12 h on 96 nodes "
           "of the K computer); its figures stop at 10 s. Here test 1 runs 40 s in `Mode = coupled` "
           "(`%s`: the 50 m reservoir in the 1D SWE, the 2D SPH from x_i = -1.20 m over the dam and "
           "the 14 m channel, SPH dx = %g m, c0 = %g m/s), against the 1D SWE alone on the same "
-          "geometry, frictionless and with the flume's f = 0.02. Ritter's solution holds at a gauge "
-          "until the negative wave reflected from the reservoir's back wall reaches it (dotted "
-          "line); after that the reference is the SWE. Wall time %.0f s (%.1f min) on one thread, "
-          "%s to %s fluid particles, counted-once mass imbalance of the ledger %.1e." % (
+          "geometry, frictionless and with the flume's f = 0.02. %s Wall time %.0f s (%.1f min) on "
+          "%d thread%s, %s to %s fluid particles, counted-once mass imbalance of the ledger %.1e." % (
               plan.LONG_CASE, cpl.run.meta["dx"], cpl.prm_float("SPH/Speed of sound", 0.0),
+              ("Ritter's solution holds at these gauges for the whole run: the negative wave "
+               "reflected from the reservoir's back wall reaches US1 only at %.1f s." % first_refl
+               if first_refl and first_refl > plan.LONG_END else
+               "Ritter's solution holds at a gauge until the negative wave reflected from the "
+               "reservoir's back wall reaches it (dotted line in the figure)."),
               cpl.record.get("wall_seconds") or 0.0, (cpl.record.get("wall_seconds") or 0.0) / 60.0,
+              cpl.record.get("threads") or 1, "" if (cpl.record.get("threads") or 1) == 1 else "s",
               "{:,}".format(sizes.get("particles", 0)), "{:,}".format(sizes.get("particles_final", 0)),
               ledger.get("relative_imbalance") or 0.0))
         w("")
         w("| gauge | run | arrival (s) | h at 10 s (m) | h at 20 s (m) | h at 30 s (m) | h at 40 s (m) | "
-          "RMS against the SWE with f = 0.02, 10-40 s (% of d0) |")
-        w("|---|---|---|---|---|---|---|---|")
+          "RMS against Ritter, 0-40 s (%% of d0) | RMS against the SWE with f = 0.02, 10-40 s (%% of d0) |")
+        w("|---|---|---|---|---|---|---|---|---|")
         ref_key = "swe-t1-f002-40s"
         ref_data = self.data.get(ref_key)
+
+        def rms_against(times, h, t0, t1, other):
+            tt = np.linspace(t0, t1, 801)
+            diff = np.interp(tt, times, h) - other(tt)
+            return "%.1f %%" % (100.0 * math.sqrt(float(np.mean(diff ** 2))) / d0)
         for name in figures.LONG_GAUGES:
-            t_r = figures.reflection_time(pos[name], d0, 0.0, 50.0)
-            w("| %s | Ritter (until the reflection at %s s) | %.3f | %s | %s | %s | %s | – |" % (
-                name, "%.1f" % t_r if t_r else "–", ref.arrival(pos[name], d0, 0.0, plan.THRESHOLD),
+            t_r = t_refl[name]
+            t_valid = min(plan.LONG_END, t_r) if t_r else plan.LONG_END
+            w("| %s | Ritter (1892)%s | %.3f | %s | %s | %s | %s | – | – |" % (
+                name, " (until the reflection at %.1f s)" % t_r if t_r and t_r < plan.LONG_END else "",
+                ref.arrival(pos[name], d0, 0.0, plan.THRESHOLD),
                 *["%.3f" % float(ref.stoker_profile(pos[name], np.array([t]), d0, 0.0)[0][0])
-                  if t_r is None or t < t_r else "–" for t in (10.0, 20.0, 30.0, 40.0)]))
+                  if t <= t_valid else "–" for t in (10.0, 20.0, 30.0, 40.0)]))
             for key, d in runs:
                 times, series = d.gauges()
                 if times is None or name not in series:
@@ -842,20 +883,116 @@ class Report:
                 h = series[name]
                 at = ["%.3f" % float(np.interp(t, times, h)) if times[-1] >= t - 1e-9 else "–"
                       for t in (10.0, 20.0, 30.0, 40.0)]
+                rit = rms_against(times, h, 0.0, min(t_valid, float(times[-1])),
+                                  lambda tt: ref.stoker_profile(pos[name], tt, d0, 0.0)[0])
                 rms = "–"
                 if key != ref_key and ref_data is not None and ref_data.ok:
                     rt, rs = ref_data.gauges()
                     if rt is not None and name in rs:
-                        tt = np.linspace(10.0, min(plan.LONG_END, times[-1], rt[-1]), 601)
-                        diff = np.interp(tt, times, h) - np.interp(tt, rt, rs[name])
-                        rms = "%.1f %%" % (100.0 * math.sqrt(float(np.mean(diff ** 2))) / d0)
-                arr = d.arrivals().get(name)
-                w("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                    name, figures.LONG_STYLE[key]["label"] + " (`%s`)" % key, fmt(arr, 3), *at, rms))
+                        rms = rms_against(times, h, 10.0, min(plan.LONG_END, float(times[-1]), float(rt[-1])),
+                                          lambda tt: np.interp(tt, rt, rs[name]))
+                w("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                    name, figures.LONG_STYLE[key]["label"] + " (`%s`)" % key,
+                    fmt(d.arrivals().get(name), 3), *at, rit, rms))
         w("")
         self.fig(figs.get("long"), "Test 1 over 40 s: depth at US1, US4 and US7, coupled and the SWE "
                                    "alone (f = 0 and 0.02), Ritter until the back wall's reflection "
                                    "arrives")
+
+    def load_rows(self):
+        rows = []
+        for key in figures.LOAD_STYLE:
+            d = self.data.get(key)
+            if d is None or not d.ok:
+                continue
+            blk = (d.summary.get("structures") or {}).get("block") or {}
+            dc = blk.get("design_checks") or {}
+            forces = measure.read_table(os.path.join(d.dir, "forces.csv"))
+            first = None
+            if forces is not None and blk.get("peak_Fx_filtered"):
+                t, fx = forces[1][:, 0], forces[1][:, 1]
+                hit = np.nonzero(np.abs(fx) > 0.05 * abs(blk["peak_Fx_filtered"]))[0]
+                first = float(t[hit[0]]) if hit.size else None
+            press = measure.read_table(os.path.join(d.dir, "pressures.csv"))
+            p_low = None
+            if press is not None and "face_low" in press[0]:
+                t, p = press[1][:, 0], press[1][:, press[0].index("face_low")]
+                p_low = float(np.max(figures.moving_average(t, p, 0.05)))
+            rows.append(dict(key=key, mode=d.mode, dx=d.run.meta["dx"], first=first,
+                             peak=blk.get("peak_Fx"), t_peak=blk.get("t_peak_Fx"),
+                             fpeak=blk.get("peak_Fx_filtered"), t_fpeak=blk.get("t_peak_Fx_filtered"),
+                             quasi=dc.get("simulated_quasi_steady_Fx"), Fh=dc.get("hydrostatic_Fx"),
+                             Fd=dc.get("hydrodynamic_Fx"), Fs=dc.get("surge_Fx"),
+                             h_max=dc.get("h_max"), hu2=dc.get("hu2_max"), p_low=p_low,
+                             wall=d.record.get("wall_seconds")))
+        return rows
+
+    def loads_section(self, figs):
+        """Loads on a structure: the block of cases/structures/ (the structures issue)."""
+        rows = self.load_rows()
+        if not rows:
+            return
+        w = self.w
+        w("## Loads on a block (test 1's surge)")
+        w("")
+        w("No measurement exists for this set-up (the seed has no structure; SPHERIC Test 2, "
+          "the measured 3D case, is on its own page): this section shows how the simulated load "
+          "converges with the spacing and where it falls against the design-practice formulas "
+          "that the run itself evaluates at its design station 0.5 m upstream of the block "
+          "(docs/theory.md, *Design checks*; FEMA P-646 2019, ASCE 7-22, with the simulated "
+          "water's density). The block is 0.4 m long and 0.2 m high at 11.0 ≤ x ≤ 11.4 m "
+          "(`%s`, `%s`); test 1's surge reaches it dry. Fx is the force on the block per metre "
+          "of width; *filtered* is the centred 0.05 s moving average (the raw series carries the "
+          "weakly compressible model's acoustic spikes); *quasi-steady* the mean over the second "
+          "half of the loading; the upstream face's pressure probe `face_low` is at z = 0.04 m." % (
+              plan.LOAD_CASES["coupled"], plan.LOAD_CASES["sph"]))
+        w("")
+        w("| run | mode | dx (m) | particles over the block's height | first load (s) | Fx peak, raw (N/m, at s) | "
+          "Fx peak, filtered (N/m, at s) | quasi-steady Fx (N/m) | station h_max (m) / (h u²)max (m³/s²) | "
+          "F_h hydrostatic | F_d hydrodynamic | F_s surge | face_low peak, filtered (kPa) | wall (s) |")
+        w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        for r in rows:
+            w("| %s | %s | %.4g | %d | %s | %s (%s) | %s (%s) | %s | %s / %s | %s | %s | %s | %s | %s |" % (
+                r["key"], MODE_NAME.get(r["mode"], r["mode"]), r["dx"], round(0.2 / r["dx"]),
+                fmt(r["first"], 2), fmt(r["peak"], 0), fmt(r["t_peak"], 2), fmt(r["fpeak"], 0),
+                fmt(r["t_fpeak"], 2), fmt(r["quasi"], 0), fmt(r["h_max"], 3), fmt(r["hu2"], 3),
+                fmt(r["Fh"], 0), fmt(r["Fd"], 0), fmt(r["Fs"], 0),
+                fmt(r["p_low"] / 1000.0 if r["p_low"] is not None else None, 2), fmt(r["wall"], 0)))
+        w("")
+        coupled = sorted((r for r in rows if r["mode"] == "coupled"), key=lambda r: r["dx"])
+        if len(coupled) >= 3:
+            w("Convergence over the three coupled spacings (observed order and GCI as for test 1; "
+              "no exact value):")
+            w("")
+            w("| metric | spacings (m) | values | observed order p | φ_ext | GCI (fine) |")
+            w("|---|---|---|---|---|---|")
+            hs = [r["dx"] for r in coupled[:3]]
+            for key, name in (("fpeak", "Fx peak, filtered (N/m)"), ("quasi", "quasi-steady Fx (N/m)"),
+                              ("Fd", "F_d at the station (N/m)"), ("p_low", "face_low peak, filtered (Pa)")):
+                vals = [r[key] for r in coupled[:3]]
+                if any(v is None for v in vals):
+                    continue
+                g = gci.gci(hs, vals)
+                w("| %s | %s | %s | %s | %s | %s |" % (
+                    name, ", ".join("%.4g" % h for h in hs), ", ".join("%.4g" % v for v in vals),
+                    "%.2f (%s)" % (g["p"], g["status"]) if g["p"] is not None else g["status"],
+                    "%.4g" % g["phi_ext"] if g["phi_ext"] is not None else "–",
+                    "%.1f %%" % (100 * g["gci"]) if g["gci"] is not None else "–"))
+            w("")
+        sph = [r for r in rows if r["mode"] == "sph"]
+        same = [r for r in coupled if sph and abs(r["dx"] - sph[0]["dx"]) < 1e-9]
+        if sph and same:
+            a, b = same[0], sph[0]
+            w("Coupled against SPH-only at dx = %.3g m (the SPH-only run carries the 50 m reservoir "
+              "in particles): first load %s against %s s, filtered peak %s (%s), quasi-steady %s (%s), "
+              "at %s of its wall time." % (
+                  a["dx"], fmt(a["first"], 2), fmt(b["first"], 2), fmt(a["fpeak"], 0),
+                  fmt_err(a["fpeak"], b["fpeak"]), fmt(a["quasi"], 0), fmt_err(a["quasi"], b["quasi"]),
+                  "%.0f %%" % (100.0 * a["wall"] / b["wall"]) if a["wall"] and b["wall"] else "–"))
+            w("")
+        self.fig(figs.get("loads"), "The block hit by test 1's surge: Fx (0.05 s average) and the "
+                                    "upstream face's low pressure, per run; the design-practice "
+                                    "forces at the finest run's station")
 
     def scheme_section(self):
         """Issue 14 item 3: the seed's scheme as printed, tsunamix's default and the log-law wall."""
@@ -972,18 +1109,37 @@ class Report:
         rows = []
         for key, d in self.data.items():
             run = self.runs.get(key)
-            if run is None or run.meta.get("test") != 1 or run.meta.get("group") not in ("table2", "convergence"):
+            loglaw = key == "sph-t1-loglaw" or (run is not None and
+                                                run.meta.get("group") == "convergence_loglaw")
+            if run is None or run.meta.get("test") != 1 or (
+                    run.meta.get("group") not in ("table2", "convergence") and not loglaw):
                 continue
             if run.meta.get("friction", 0.0) > 0 or not d.ok:
                 continue
             err = measure.profile_error(d)
-            rows.append(dict(mode=run.mode, dx=run.meta["dx"], rms=err["rms"] if err else None,
+            rows.append(dict(mode="sph-loglaw" if loglaw else run.mode, dx=run.meta["dx"], rms=err["rms"] if err else None,
                              l1=err["l1"] if err else None, t=d.profile_time, key=key,
                              u7=d.sustained_celerities().get("US7"), arr7=d.sustained_arrivals().get("US7"),
                              arr1=d.sustained_arrivals().get("US1"),
                              sample=d.prm_float("Gauges/Output interval", 0.01),
                              wall=d.summary.get("wall_seconds")))
         return sorted(rows, key=lambda r: (r["mode"], -r["dx"]))
+
+    def loglaw_convergence_text(self):
+        """The log-law series' part of the profile-convergence bullet ('' without it)."""
+        law = sorted((r["dx"], r["rms"]) for r in self.conv_rows
+                     if r["mode"] == "sph-loglaw" and r["rms"] is not None)
+        if len(law) < 2:
+            return ""
+        falling = all(law[i][1] < law[i + 1][1] for i in range(len(law) - 1))
+        return (" With the log-law wall (smooth bed, k_s = 2 µm) the same RMS at %s particles over "
+                "d0 is %s m: it %s (observed order %.2f, least squares)%s." % (
+                    ", ".join("%d" % round(0.4 / dx) for dx, _e in reversed(law)),
+                    ", ".join("%.4f" % e for _dx, e in reversed(law)),
+                    "falls as the resolution rises" if falling else "does **not** fall monotonically",
+                    gci.error_order([dx for dx, _e in law], [e for _dx, e in law]) or float("nan"),
+                    ": once the wall shear is the wall law's, not the no-slip ghosts' viscous drag on "
+                    "a tip one or two particles thick, the profile converges" if falling else ""))
 
     def convergence_section(self, figs):
         w = self.w
@@ -997,18 +1153,120 @@ class Report:
         w("|---|---|---|---|---|---|---|---|---|")
         for r in self.conv_rows:
             w("| %s | %.4g | %s | %s | %s | %s | %s | %s | %s |" % (
-                MODE_NAME[r["mode"]], r["dx"], "%d" % round(0.4 / r["dx"]) if r["mode"] == "sph" else "–",
+                MODE_NAME[r["mode"]], r["dx"], "%d" % round(0.4 / r["dx"]) if r["mode"] != "swe" else "–",
                 fmt(r["t"], 2), fmt(r["rms"], 4), fmt(r["l1"], 4), fmt(r["arr7"]), fmt(r["u7"]),
                 fmt(r["wall"], 0)))
         w("")
         self.gci_table()
         self.fig(figs["conv"], "Profile error against resolution, test 1")
+        self.wet_convergence()
+
+    def wet_convergence_rows(self):
+        """The wet-bed series (plan.WET_CONV): the bore of d0 = 0.40 m on h0 = 0.10 m."""
+        test, h0 = plan.WET_CONV["test"], plan.WET_CONV["h0"]
+        d0 = plan.TESTS[test]["d0"]
+        base = "sph-t%d-f9-h%03d" % (test, round(h0 * 1000))
+        rows = []
+        for key, d in self.data.items():
+            if not (key == base or key.startswith(base + "-n")) or d is None or not d.ok:
+                continue
+            dx = self.runs[key].meta["dx"]
+            rows.append(dict(key=key, dx=dx, layers=round(d0 / dx), still=round(h0 / dx),
+                             u7=d.sustained_celerities().get("US7"),
+                             arr7=d.sustained_arrivals().get("US7"),
+                             arr1=d.sustained_arrivals().get("US1"),
+                             sample=d.prm_float("Gauges/Output interval", 0.01),
+                             wall=d.record.get("wall_seconds")))
+        return sorted(rows, key=lambda r: -r["dx"])
+
+    def wet_convergence(self):
+        rows = self.wet_convergence_rows()
+        if len(rows) < 2:
+            return
+        w = self.w
+        test, h0 = plan.WET_CONV["test"], plan.WET_CONV["h0"]
+        d0 = plan.TESTS[test]["d0"]
+        u_exact = ref.stoker_states(d0, h0)[2]
+        arr_exact = ref.arrival(plan.GAUGES[-1][1], d0, h0, plan.THRESHOLD)
+        w("### Wet bed: the bore of d0 = %.2f m on h0 = %.2f m" % (d0, h0))
+        w("")
+        w("A wet-bed series (a point of the seed's Fig. 9; %g m reservoir, celerity-only runs: "
+          "the back wall's reflection can slow a bore, not speed one up): %s particles over d0, "
+          "i.e. %s layers of still water (the spacing must divide d0 and h0 into whole layers). "
+          "Test 4 itself (h0 = 0.05 m) has no series in this report: at its %d layers the next "
+          "finer spacings hold %d and %d layers at %.1f and %.1f times its cost. Stoker: U = %.4g "
+          "m/s, arrival at US7 %.4g s." % (
+              plan.RESERVOIR_CELERITY_ONLY, ", ".join(str(r["layers"]) for r in rows),
+              ", ".join(str(r["still"]) for r in rows), *self.wet_layer_costs(), u_exact, arr_exact))
+        w("")
+        w("| dx (m) | particles over d0 / h0 | U US1→US7 (m/s) | error | arrival US7 (s) | error | wall (s) |")
+        w("|---|---|---|---|---|---|---|")
+        for r in rows:
+            w("| %.4g | %d / %d | %s | %s | %s | %s | %s |" % (
+                r["dx"], r["layers"], r["still"], fmt(r["u7"]), fmt_err(r["u7"], u_exact),
+                fmt(r["arr7"]), fmt_err(r["arr7"], arr_exact), fmt(r["wall"], 0)))
+        w("")
+        gs = self.wet_gci_rows(rows)
+        if not gs:
+            return
+        w("| metric | spacings (m) | values | observed order p | φ_ext | GCI (fine) | exact | verdict |")
+        w("|---|---|---|---|---|---|---|---|")
+        for r in gs:
+            g = r["g"]
+            if g["p"] is None:
+                p, ext, gtxt = g["status"], "–", "–"
+                verdict = "no observable order (%s): uncertainty not estimable" % g["status"]
+            else:
+                p = "%.2f (%s)" % (g["p"], g["status"])
+                ext, gtxt = "%.4g" % g["phi_ext"], "%.1f %%" % (100 * g["gci"])
+                verdict = ("exact value **%s** %.4g ± %.2g (GCI band + gauge reading %.1g)" % (
+                    "within" if r["inside"] else "outside", g["phi1"], r["band"], r["reading"]))
+                if not r["inside"]:
+                    verdict += ": the difference (%+.1f %%) is not discretisation error of this series" % (
+                        rel_err(g["phi1"], r["exact"]))
+                if g["status"] == "oscillatory":
+                    verdict += " (oscillatory convergence: indicative)"
+            w("| %s | %s | %s | %s | %s | %s | %.4g | %s |" % (
+                r["name"], ", ".join("%.4g" % h for h in r["hs"]), ", ".join("%.4g" % v for v in r["vals"]),
+                p, ext, gtxt, r["exact"], verdict))
+        w("")
+
+    def wet_layer_costs(self):
+        """Test 4's still-water layers at this resolution, the next two finer counts and their
+        cost relative to its run (2D: (n'/n)^3, particles times steps)."""
+        n = round(plan.TESTS[4]["h0"] / plan.RESOLUTIONS[self.resolution]["wet_dx"])
+        return n, n + 1, n + 2, ((n + 1) / n) ** 3, ((n + 2) / n) ** 3
+
+    def wet_gci_rows(self, rows=None):
+        """Observed order and GCI of the wet series' celerity and US7 arrival (three finest)."""
+        rows = self.wet_convergence_rows() if rows is None else rows
+        fine = sorted(rows, key=lambda r: r["dx"])[:3]
+        if len(fine) < 3:
+            return []
+        test, h0 = plan.WET_CONV["test"], plan.WET_CONV["h0"]
+        d0 = plan.TESTS[test]["d0"]
+        hs = [r["dx"] for r in fine]
+        half = 0.5 * (fine[0]["sample"] or 0.01)
+        out = []
+        for key, name, exact in (("u7", "U US1→US7 (m/s)", ref.stoker_states(d0, h0)[2]),
+                                 ("arr7", "arrival at US7 (s)",
+                                  ref.arrival(plan.GAUGES[-1][1], d0, h0, plan.THRESHOLD))):
+            vals = [r[key] for r in fine]
+            if any(v is None for v in vals):
+                continue
+            g = gci.gci(hs, vals)
+            span = (fine[0]["arr7"] or 0) - (fine[0]["arr1"] or 0)
+            reading = half if key == "arr7" else (vals[0] * 2 * half / span if span > 0 else 0.0)
+            band = (g["band"] + reading) if g["p"] is not None else None
+            out.append(dict(name=name, hs=hs, vals=vals, exact=exact, reading=reading, g=g, band=band,
+                            inside=band is not None and abs(g["phi1"] - exact) <= band))
+        return out
 
     def gci_rows(self):
         """Observed order and GCI (Celik et al. 2008) of each test-1 metric, per mode, from the
         three finest spacings; the RMS against Ritter by its least-squares order."""
         rows = []
-        for mode in MODES:
+        for mode in CONV_MODES:
             runs = sorted((r for r in self.conv_rows if r["mode"] == mode), key=lambda r: r["dx"])
             if len(runs) < 3:
                 continue
@@ -1324,9 +1582,10 @@ class Report:
                 "own verdict for d0 = 0.40 m, 'a little higher, front steeper'), i.e. the wall "
                 "shear above, which does not fall with dx at 10-20 particles over d0. The SWE, "
                 "frictionless, converges at first order (table). The paper's resolution is 80 "
-                "particles over d0 (`--resolution paper`, a cluster job)." % (
+                "particles over d0 (`--resolution paper`, a cluster job).%s" % (
                     ", ".join("%.4f" % e for _dx, e in reversed(conv)),
-                    "falls as the resolution rises" if falling else "does **not** fall as the resolution rises"))
+                    "falls as the resolution rises" if falling else "does **not** fall as the resolution rises",
+                    self.loglaw_convergence_text()))
         # --- wet bed
         wet = [(t, self.metrics(t)["sph"], references(t)) for t in (4, 5, 6)]
         wet = [(t, m, r) for t, m, r in wet if m and m["u_us7"] is not None]
@@ -1410,9 +1669,7 @@ class Report:
                 "**Fig. 9, SPH: the largest deviation.** Among the %d SPH bores of Fig. 9 the "
                 "largest celerity error against Stoker is d0 = %.2f m, h0 = %.2f m: %+.1f %% "
                 "(SWE at the same point %s; the other SPH points %s). That run has dx = %.3g m "
-                "(%d layers of still water), a %g m reservoir%s and h0/d0 = %.3f%s; no "
-                "convergence series exists for it, so whether the %+.1f %% is discretisation "
-                "error is not established by this report." % (
+                "(%d layers of still water), a %g m reservoir%s and h0/d0 = %.3f%s; %s" % (
                     len(f9), d0, h0, es, "%+.1f %%" % ew if ew is not None else "–",
                     ", ".join("%+.1f %%" % r[2] for r in f9 if r is not worst) or "–",
                     meta.get("dx", float("nan")), round(h0 / meta["dx"]) if meta.get("dx") else 0,
@@ -1420,7 +1677,14 @@ class Report:
                     " (a celerity-only run: the reflection from the back wall can slow a bore, "
                     "not speed one up)" if meta.get("group") == "fig9" else "", h0 / d0,
                     ", close to 0.138 where the flow at the dam turns from critical to subcritical"
-                    if h0 / d0 > 0.09 else "", es))
+                    if h0 / d0 > 0.09 else "",
+                    "its resolution series is under *Convergence* (wet bed)."
+                    if (abs(d0 - plan.TESTS[plan.WET_CONV["test"]]["d0"]) < 1e-9 and
+                        abs(h0 - plan.WET_CONV["h0"]) < 1e-9) else
+                    "no convergence series exists for it (the wet series under *Convergence* is "
+                    "d0 = %.2f m on h0 = %.2f m), so whether the %+.1f %% is discretisation error "
+                    "is not established by this report." % (
+                        plan.TESTS[plan.WET_CONV["test"]]["d0"], plan.WET_CONV["h0"], es)))
         falls = []
         for t in (1, 2, 3):
             for tag in ("", "-loglaw"):
@@ -1544,7 +1808,15 @@ class Report:
             "dx ≤ 0.01 m (one layer) — about 8 times the cost of a coarse test — and h0 = 0.03 m for "
             "d0 = 0.63, 0.82 m dx = 0.015 m; SWE covers all twelve." % ", ".join(
                 "d0 = %.2f/h0 = %.2f m" % p for p in fig9))
-        items.append("The resolution series is for test 1 (dry) only; no wet-bed convergence series.")
+        if len(self.wet_convergence_rows()) >= 3:
+            n, n1, n2, c1, c2 = self.wet_layer_costs()
+            items.append("The wet-bed resolution series is the bore on h0 = %.2f m at %s particles "
+                         "over d0 (celerity only); test 4 itself (h0 = 0.05 m, %d layers) has no "
+                         "series: %d and %d layers of still water cost %.1f and %.1f times its run." % (
+                             plan.WET_CONV["h0"], ", ".join(str(r["layers"]) for r in self.wet_convergence_rows()),
+                             n, n1, n2, c1, c2))
+        else:
+            items.append("The resolution series is for test 1 (dry) only; no wet-bed convergence series.")
         levels = []
         for test in (3, 6):
             v = (self.metrics(test)["sph"] or {}).get("velocity") or {}
@@ -1575,15 +1847,29 @@ class Report:
         sweeps_dir = os.path.join(self.out_dir, "sweeps")
         have_sweeps = os.path.isdir(sweeps_dir) and any(f.endswith(".md") for f in os.listdir(sweeps_dir))
         hd = self.headline["data"]
-        items.append("Not in this report yet: %sthe 2D bore on a block (cases/structures/), %s"
-                     "the seed's 40 s runs and the front shapes of its Figs. 3 and 7." % (
-                         "the coupled SWE–SPH mode beyond test 1 at 5 mm (the other tests coupled, "
-                         "coupled at the coarse spacing: its own tests and docs/performance.md), "
+        long_ok = getattr(self.data.get("coupled-t1-40s"), "ok", False)
+        shapes_ok = any(getattr(self.data.get("sph-t%d%s" % (test, tag)), "ok", False)
+                        for tag, test, _extra in plan.SHAPE_RUNS)
+        missing = [m for m, have in (("the seed's 40 s runs", long_ok),
+                                     ("the front shapes of its Figs. 3 and 7", shapes_ok)) if not have]
+        loads_ok = any(getattr(self.data.get(k), "ok", False) for k in figures.LOAD_STYLE)
+        if loads_ok:
+            missing.append("wet-bed bores on a structure")
+        else:
+            missing.insert(0, "the 2D bore on a block (cases/structures/)")
+        items.append("Not in this report yet: %s%s%s." % (
+                         "the coupled SWE–SPH mode beyond test 1 (at 5 mm%s; the other tests coupled: "
+                         "their own tests and docs/performance.md), " % (" and over 40 s" if long_ok else "")
                          if hd is not None and hd.ok else
                          "the coupled SWE–SPH mode (its own tests and docs/performance.md), ",
                          "sweeps of the full Table 2 tests (those above use the quick-regression "
-                         "cases), " if have_sweeps else
-                         "parameter sweeps (`scripts/validate --sweep`; none committed under sweeps/), "))
+                         "cases)" if have_sweeps else
+                         "parameter sweeps (`scripts/validate --sweep`; none committed under sweeps/)",
+                         "".join(", " + m for m in missing)))
+        if long_ok:
+            items.append("The 40 s run is test 1 only, at the coarse spacing, on the 14 m channel "
+                         "(the seed's was 64 m): beyond the gauges the flow leaves the SPH through "
+                         "its open end.")
         for text in items:
             w("* " + text)
         w("")
@@ -1618,7 +1904,7 @@ class Report:
             rec = d.record if d is not None else {}
             wall = rec.get("wall_seconds")
             total += wall or 0.0
-            size = s.get("particles") if run.mode == "sph" else s.get("cells")
+            size = s.get("particles") if run.mode != "swe" else s.get("cells")
             w("| %s | %s | %s | %.4g | %s | %s | %s | %s | %s | %s |" % (
                 key, run.mode, run.meta.get("group", ""), run.meta.get("dx", float("nan")),
                 "%g" % run.meta["reservoir"] if "reservoir" in run.meta else "–",
@@ -1626,10 +1912,11 @@ class Report:
                 fmt(wall, 0), (d.status if d is not None else "not run") +
                 (" (reused)" if rec.get("reused") else "")))
         w("")
-        w("Total wall time of these runs: %.0f s (%.1f min). The dearest are the two d0 = 0.82 m "
-          "tests (t = 9.1 / 9.6 s for the velocity profiles, hence a 10 m reservoir) and the "
-          "h0 = 0.03 m run (dx = 0.015 m); `--only KEY,...` runs a subset, `--list` names them." % (
-              total, total / 60.0))
+        walls = sorted(((d.record.get("wall_seconds") or 0.0, k) for k, d in self.data.items()
+                        if d is not None and d.ok), reverse=True)[:4]
+        w("Total wall time of these runs: %.0f s (%.1f min). The dearest: %s; `--only KEY,...` "
+          "runs a subset, `--list` names them." % (
+              total, total / 60.0, ", ".join("`%s` (%.0f s)" % (k, t) for t, k in walls)))
         w("")
         w("Commands: each run's `validate.json` (in `out/validation/%s/<run>/`) records the exact "
           "`tsunamix run` command line(s)." % self.resolution)

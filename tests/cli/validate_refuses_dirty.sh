@@ -9,17 +9,19 @@ git clone -q --no-hardlinks "$src" tree 2>/dev/null || { echo "SKIP: $src is not
 cd tree
 git config user.email t@t; git config user.name t
 # a clean clone passes the check (nothing to report from: no runs)
-/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" > clean.log 2>&1
+# accepted: exit 0 and a report written (not merely no refusal: a traceback is no pass)
+accepted() { [ "$1" -eq 0 ] && grep -q "validate: wrote" "$2" && ! grep -q "refusing" "$2"; }
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" > clean.log 2>&1; rc=$?
 git checkout -q -- .   # the report-only run rewrote docs/validation
-grep -q "refusing" clean.log && fail "a clean tree was refused: $(tail -2 clean.log)" || echo "ok   a clean tree is not refused"
+accepted $rc clean.log && echo "ok   a clean tree is not refused" || fail "a clean tree: exit $rc, $(tail -2 clean.log)"
 # a tracked file changed: refused with exit 2
 echo "# local change" >> README.md
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" > dirty.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "uncommitted changes" dirty.log && echo "ok   a dirty tree is refused (exit 2)" ||
   fail "dirty tree: exit $rc, $(tail -2 dirty.log)"
 # ... unless the report goes elsewhere
-/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" --report "$w/draft" > else.log 2>&1
-grep -q "refusing" else.log && fail "--report elsewhere was refused" || echo "ok   --report DIR from a dirty tree is allowed"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/none" --report "$w/draft" > else.log 2>&1; rc=$?
+accepted $rc else.log && echo "ok   --report DIR from a dirty tree is allowed" || fail "--report elsewhere: exit $rc, $(tail -2 else.log)"
 git checkout -q -- . && git status --porcelain --untracked-files=no | grep -q . && fail "could not restore the clone"
 # runs made with another version than the tree's: refused (the run's record carries the
 # plan's spec of swe-t1, as scripts/validate writes it)
@@ -39,15 +41,27 @@ mkdir -p "$w/runs/swe-t1" && cd "$w/runs/swe-t1" &&
 v=$(git describe --always)
 echo "{\"version\": \"$v\", \"mode\": \"swe\"}" > "$w/runs/swe-t1/summary.json"
 echo "# note" >> docs/user_guide.md && git commit -qam "docs only"
-/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > docs.log 2>&1
-grep -q "refusing" docs.log && fail "runs of $v refused after a docs-only commit: $(tail -2 docs.log)" ||
-  echo "ok   runs of the parent commit are accepted after a docs-only commit"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > docs.log 2>&1; rc=$?
+accepted $rc docs.log && echo "ok   runs of the parent commit are accepted after a docs-only commit" ||
+  fail "runs of $v after a docs-only commit: exit $rc, $(tail -2 docs.log)"
 git checkout -q -- .
-# the run plan may gain runs: a commit to plan.py leaves the runs whose spec it keeps valid
-printf '\n# a later run would go here\n' >> scripts/validation/plan.py && git commit -qam "plan grows"
-/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > plan.log 2>&1
-grep -q "refusing" plan.log && fail "runs refused after a plan commit that keeps their spec: $(tail -2 plan.log)" ||
-  echo "ok   ... and after a plan commit that keeps their spec"
+# the run plan may gain runs: a commit that adds one to plan.py leaves the runs whose spec
+# it keeps valid
+cat >> scripts/validation/plan.py <<'PLAN'
+
+
+_build_before = build
+
+
+def build(resolution, modes):
+    return _build_before(resolution, modes) + [Run("swe-added", "swe", TESTS[1]["case"], [], {})]
+PLAN
+git commit -qam "plan grows"
+/usr/bin/python3 scripts/validate --list --mode swe --report "$w/list" | grep -q "^swe-added " ||
+  fail "the added run is not in the plan"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > plan.log 2>&1; rc=$?
+accepted $rc plan.log && echo "ok   ... and after a plan commit that adds a run" ||
+  fail "runs after a plan commit that keeps their spec: exit $rc, $(tail -2 plan.log)"
 git checkout -q -- .
 # ... but a run made from another spec than the plan's is refused
 cp "$w/runs/swe-t1/validate.json" "$w/record.json"
@@ -62,9 +76,9 @@ git checkout -q -- .
 # a new case no run reads is not a change to the runs; a change to a case they read is
 mkdir -p cases/elsewhere && echo "set Mode = sph" > cases/elsewhere/new_case.prm &&
   git add cases/elsewhere && git commit -qm "a case the suite does not run"
-/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > unused.log 2>&1
-grep -q "one report stamps one version" unused.log && fail "runs refused after adding a case no run reads" ||
-  echo "ok   ... accepted after adding a case that no run reads"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > unused.log 2>&1; rc=$?
+accepted $rc unused.log && echo "ok   ... accepted after adding a case that no run reads" ||
+  fail "after adding a case no run reads: exit $rc, $(tail -2 unused.log)"
 echo "# change" >> cases/dam_break/test1_dry_d040.prm && git commit -qam "a case the suite runs"
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > used.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "one report stamps one version" used.log && echo "ok   ... refused after changing a case a run reads (exit 2)" ||
