@@ -826,21 +826,35 @@ class Report:
 
     def long_section(self, figs):
         """Test 1 over the seed's 40 s: coupled against the SWE alone."""
-        cpl = self.data.get("coupled-t1-40s")
-        if cpl is None or not cpl.ok:
+        runs = [(k, self.data.get(k)) for k in figures.LONG_STYLE]
+        runs = [(k, d) for k, d in runs if d is not None and d.ok]
+        if not runs:
             return
+        cpl = self.data.get("coupled-t1-40s")
+        if cpl is not None and not cpl.ok:
+            cpl = None
         w = self.w
         d0 = plan.TESTS[1]["d0"]
         pos = dict(plan.GAUGES)
-        runs = [(k, self.data.get(k)) for k in figures.LONG_STYLE]
-        runs = [(k, d) for k, d in runs if d is not None and d.ok]
-        s = cpl.summary
+        s = cpl.summary if cpl else {}
         ledger = (s.get("coupling") or {}).get("counted_once") or {}
         sizes = s.get("sizes") or {}
         w("## The seed's 40 s (test 1, coupled)")
         w("")
         t_refl = {n: figures.reflection_time(pos[n], d0, 0.0, 50.0) for n in figures.LONG_GAUGES}
         first_refl = min((v for v in t_refl.values() if v), default=None)
+        if cpl is None:
+            w("The coupled run of this section (`coupled-t1-40s`) is not among this report's runs; "
+              "the SWE alone over the seed's 40 s:")
+            w("")
+        else:
+            self.long_intro(cpl, first_refl, ledger, sizes)
+        self.long_table(runs, t_refl, d0, pos)
+        self.fig(figs.get("long"), "Test 1 over 40 s: depth at US1, US4 and US7, coupled and the SWE "
+                                   "alone (f = 0 and 0.02), and Ritter")
+
+    def long_intro(self, cpl, first_refl, ledger, sizes):
+        w = self.w
         w("The seed ran 40 s of flow with the 50 m reservoir and a 64 m channel (12 h on 96 nodes "
           "of the K computer); its figures stop at 10 s. Here test 1 runs 40 s in `Mode = coupled` "
           "(`%s`: the 50 m reservoir in the 1D SWE, the 2D SPH from x_i = -1.20 m over the dam and "
@@ -858,8 +872,11 @@ class Report:
               "{:,}".format(sizes.get("particles", 0)), "{:,}".format(sizes.get("particles_final", 0)),
               ledger.get("relative_imbalance") or 0.0))
         w("")
+
+    def long_table(self, runs, t_refl, d0, pos):
+        w = self.w
         w("| gauge | run | arrival (s) | h at 10 s (m) | h at 20 s (m) | h at 30 s (m) | h at 40 s (m) | "
-          "RMS against Ritter, 0-40 s (%% of d0) | RMS against the SWE with f = 0.02, 10-40 s (%% of d0) |")
+          "RMS against Ritter, 0-40 s (% of d0) | RMS against the SWE with f = 0.02, 10-40 s (% of d0) |")
         w("|---|---|---|---|---|---|---|---|---|")
         ref_key = "swe-t1-f002-40s"
         ref_data = self.data.get(ref_key)
@@ -895,9 +912,6 @@ class Report:
                     name, figures.LONG_STYLE[key]["label"] + " (`%s`)" % key,
                     fmt(d.arrivals().get(name), 3), *at, rit, rms))
         w("")
-        self.fig(figs.get("long"), "Test 1 over 40 s: depth at US1, US4 and US7, coupled and the SWE "
-                                   "alone (f = 0 and 0.02), Ritter until the back wall's reflection "
-                                   "arrives")
 
     def load_rows(self):
         rows = []
