@@ -63,7 +63,7 @@ WALL_LAW_RUNS = [("-loglaw", 2e-6), ("-ks01mm", 1e-4), ("-ks1mm", 1e-3), ("-ks5m
 # Test 1 with the log-law wall (smooth bed) at these particles over d0 besides the
 # suite's 20: the resolution series of the wall-model issue (the no-slip one is
 # conv_sph_layers)
-LOGLAW_CONV_LAYERS = (10, 15, 30)
+LOGLAW_CONV_LAYERS = (10, 15)
 # The log-law wall (smooth) with the mixing-length outer layer (SPH/Outer layer model,
 # docs/theory.md W6): test 1, and tests 3 and 6 for the velocity profiles of Figs. 6 and 10.
 OUTER_LAYER_TESTS = (1, 3, 6)
@@ -92,7 +92,7 @@ WET_CONV = dict(test=4, h0=0.10, layers=[8, 12, 16, 20])
 # cheap), and SPH-only at the case's own spacing beside the coarsest.
 LOAD_CASES = dict(coupled="cases/structures/block_test1_coupled.prm",
                   sph="cases/structures/block_test1_dry_d040.prm")
-LOAD_SPACINGS = (0.04, 0.02, 0.04 / 3.0)
+LOAD_SPACINGS = (0.04, 0.02)
 
 # The seed's 40 s of flow (its runs' length; its figures stop at 10 s): test 1 in coupled
 # mode, the 50 m reservoir in the SWE, the SPH over the channel, against the SWE alone

@@ -951,7 +951,7 @@ class Report:
         w("")
         w("No measurement exists for this set-up (the seed has no structure; SPHERIC Test 2, "
           "the measured 3D case, is on its own page): this section shows how the simulated load "
-          "converges with the spacing and where it falls against the design-practice formulas "
+          "changes with the spacing and where it falls against the design-practice formulas "
           "that the run itself evaluates at its design station 0.5 m upstream of the block "
           "(docs/theory.md, *Design checks*; FEMA P-646 2019, ASCE 7-22, with the simulated "
           "water's density). The block is 0.4 m long and 0.2 m high at 11.0 ≤ x ≤ 11.4 m "
@@ -992,6 +992,15 @@ class Report:
                     "%.2f (%s)" % (g["p"], g["status"]) if g["p"] is not None else g["status"],
                     "%.4g" % g["phi_ext"] if g["phi_ext"] is not None else "–",
                     "%.1f %%" % (100 * g["gci"]) if g["gci"] is not None else "–"))
+            w("")
+        if len(coupled) == 2:
+            a, b = coupled  # fine, coarse
+            w("From dx = %.3g m to %.3g m (coupled) the filtered peak changes by %s, the quasi-steady "
+              "Fx by %s, F_d at the station by %s and the face pressure's filtered peak by %s: two "
+              "spacings give no observed order, so no uncertainty band (a third, dx = 0.0133 m, "
+              "costs about 3.4 times the finer run)." % (
+                  b["dx"], a["dx"], fmt_err(a["fpeak"], b["fpeak"]), fmt_err(a["quasi"], b["quasi"]),
+                  fmt_err(a["Fd"], b["Fd"]), fmt_err(a["p_low"], b["p_low"])))
             w("")
         sph = [r for r in rows if r["mode"] == "sph"]
         same = [r for r in coupled if sph and abs(r["dx"] - sph[0]["dx"]) < 1e-9]
