@@ -591,7 +591,8 @@ def front_shapes(runs, out_dir):
             else:
                 ax.axhline(ref.stoker_states(d0, h0)[0], color="0.5", lw=0.6, ls="-.",
                            label="Stoker plateau h2")
-            top = max(float(z[sel].max()) if sel.any() else 0.0, 0.05)
+            # the body's top, not a drop in the air
+            top = max(float(np.percentile(z[sel], 99.5)) if sel.any() else 0.0, 0.05)
             ax.set_xlim(lo, hi)
             ax.set_ylim(-0.005, 1.25 * top + 0.02)
             title = "%s, t = %.1f s" % (key, tk)
