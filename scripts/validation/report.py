@@ -850,6 +850,8 @@ class Report:
         else:
             self.long_intro(cpl, first_refl, ledger, sizes)
         self.long_table(runs, t_refl, d0, pos)
+        if cpl is not None:
+            self.long_reading(cpl, pos)
         self.fig(figs.get("long"), "Test 1 over 40 s: depth at US1, US4 and US7, coupled and the SWE "
                                    "alone (f = 0 and 0.02), and Ritter")
 
@@ -872,6 +874,35 @@ class Report:
               "{:,}".format(sizes.get("particles", 0)), "{:,}".format(sizes.get("particles_final", 0)),
               ledger.get("relative_imbalance") or 0.0))
         w("")
+
+    def long_reading(self, cpl, pos):
+        """What the 40 s comparison shows, from the numbers: the coupled depth at 40 s against
+        Ritter and the SWE with f = 0.02 at each gauge."""
+        swe = self.data.get("swe-t1-f002-40s")
+        times, series = cpl.gauges()
+        if swe is None or not swe.ok or times is None or times[-1] < plan.LONG_END - 1e-6:
+            return
+        st, ss = swe.gauges()
+        d0 = plan.TESTS[1]["d0"]
+        parts = []
+        for name in figures.LONG_GAUGES:
+            if name not in series or name not in ss:
+                continue
+            h = float(np.interp(plan.LONG_END, times, series[name]))
+            hs = float(np.interp(plan.LONG_END, st, ss[name]))
+            hr = float(ref.stoker_profile(pos[name], np.array([plan.LONG_END]), d0, 0.0)[0][0])
+            parts.append("%s %.3f m (Ritter %.3f, SWE f = 0.02 %.3f)" % (name, h, hr, hs))
+        if not parts:
+            return
+        self.w("At 40 s the coupled depths are %s. Where the coupled run lies above the "
+               "frictionless flow, so does the SWE with bed friction: friction thickens the "
+               "decelerated flow behind the front, and the coarse SPH's no-slip bed acts like a "
+               "larger Darcy f than the flume's 0.02 (the front fits of test 1 under *Where "
+               "tsunamix disagrees*). US7 sits "
+               "0.15 m upstream of the SPH channel's open end, a free overfall whose brink draws "
+               "the depth down to the critical one; the SWE's outflow boundary does not. The "
+               "seed's channel was 64 m long, so its flume had no brink there." % "; ".join(parts))
+        self.w("")
 
     def long_table(self, runs, t_refl, d0, pos):
         w = self.w
