@@ -895,13 +895,17 @@ class Report:
         if not parts:
             return
         self.w("At 40 s the coupled depths are %s. Where the coupled run lies above the "
-               "frictionless flow, so does the SWE with bed friction: friction thickens the "
-               "decelerated flow behind the front, and the coarse SPH's no-slip bed acts like a "
+               "frictionless flow, so does the SWE with bed friction, and the likely reading is "
+               "friction: it thickens the decelerated flow behind the front, and the coarse "
+               "SPH's no-slip bed acts like a "
                "larger Darcy f than the flume's 0.02 (the front fits of test 1 under *Where "
                "tsunamix disagrees*). US7 sits "
                "0.15 m upstream of the SPH channel's open end, a free overfall whose brink draws "
                "the depth down to the critical one; the SWE's outflow boundary does not. The "
-               "seed's channel was 64 m long, so its flume had no brink there." % "; ".join(parts))
+               "seed's channel was 64 m long, so its flume had no brink there. Whether the "
+               "interface adds to the rise at US1, 3.2 m downstream of x_i, is not separated "
+               "here: an SPH-only 40 s run with the 50 m reservoir in particles would (about ten "
+               "times this run's cost)." % "; ".join(parts))
         self.w("")
 
     def long_table(self, runs, t_refl, d0, pos):
