@@ -708,12 +708,19 @@ def loads(runs, out_dir, window=0.05):
             finest = data
     if finest is not None:
         dc = ((finest.summary.get("structures") or {}).get("block") or {}).get("design_checks") or {}
+        top = 1.3 * max([abs(line.get_ydata()).max() for line in axes[0].get_lines()] +
+                        [dc.get("hydrostatic_Fx") or 0.0, dc.get("hydrodynamic_Fx") or 0.0])
         for name, ls, text in (("hydrostatic_Fx", ":", "hydrostatic ½ρg h²"),
                                ("hydrodynamic_Fx", "--", "hydrodynamic ½ρ C_d (h u²)max"),
                                ("surge_Fx", "-.", "surge 4.5 ρ g h²")):
             if dc.get(name):
-                axes[0].axhline(dc[name], color="0.3", lw=0.8, ls=ls,
-                                label="FEMA P-646 %s, finest run's station" % text)
+                if dc[name] > top:  # off the scale: named, not drawn
+                    axes[0].plot([], [], color="0.3", lw=0.8, ls=ls,
+                                 label="FEMA P-646 %s = %.0f N/m (off the scale)" % (text, dc[name]))
+                else:
+                    axes[0].axhline(dc[name], color="0.3", lw=0.8, ls=ls,
+                                    label="FEMA P-646 %s = %.0f N/m, finest run's station" % (text, dc[name]))
+        axes[0].set_ylim(top=top)
     axes[0].set_ylabel("Fx on the block (N/m), %.2g s average" % window)
     axes[1].set_ylabel("face_low pressure (kPa)")
     axes[1].set_xlabel("t (s)")
