@@ -199,24 +199,34 @@ class RunData:
         rows = rows[np.argsort(rows[:, 1])]
         return rows[:, 1], rows[:, 2], float(tk)
 
-    def swe_field(self, t):
-        """(x, h, u) of the SWE HDF5 field nearest to t (1D), or None."""
-        xdmf = os.path.join(self.dir, "fields", "swe.xdmf")
-        if not os.path.isfile(xdmf):
+    def _field_frame(self, index, pattern, t):
+        """(HDF5 path, time) of the field frame nearest to t listed in fields/<index> (an XDMF
+        file; `pattern` finds (time, file) pairs), or None: no index, no h5py, or no frame
+        within 0.051 s of t."""
+        path = os.path.join(self.dir, "fields", index)
+        if not os.path.isfile(path):
             return None
         try:
-            import h5py
+            import h5py  # noqa: F401
         except ImportError:
             return None
-        text = open(xdmf, encoding="utf-8").read()
-        frames = re.findall(r'<Time Value="([^"]+)"/>.*?(swe_\d+\.h5):/xyz?<', text, re.S)
+        with open(path, encoding="utf-8") as stream:
+            frames = re.findall(pattern, stream.read(), re.S)
         if not frames:
             return None
         times = np.array([float(v) for v, _ in frames])
         k = int(np.argmin(np.abs(times - t)))
         if abs(times[k] - t) > 0.051:
             return None
-        with h5py.File(os.path.join(self.dir, "fields", frames[k][1]), "r") as h5:
+        return os.path.join(self.dir, "fields", frames[k][1]), float(times[k])
+
+    def swe_field(self, t):
+        """(x, h, u) of the SWE HDF5 field nearest to t (1D), or None."""
+        frame = self._field_frame("swe.xdmf", r'<Time Value="([^"]+)"/>.*?(swe_\d+\.h5):/xyz?<', t)
+        if frame is None:
+            return None
+        import h5py
+        with h5py.File(frame[0], "r") as h5:
             # 1D runs are written as a strip of quadrilaterals (two nodes per x, "xyz"; older
             # files "xy" points): one value per x, the mean over the nodes at that x
             coords = np.array(h5["xyz"] if "xyz" in h5 else h5["xy"])
@@ -226,32 +236,21 @@ class RunData:
             x, inverse = np.unique(np.round(coords[:, 0], 12), return_inverse=True)
             count = np.bincount(inverse)
             return (x, np.bincount(inverse, depth) / count, np.bincount(inverse, u) / count,
-                    float(times[k]))
+                    frame[1])
 
     def sph_particles(self, t):
         """(x, z, speed, time) of the fluid particles in the SPH field nearest to t (2D), or None."""
-        xmf = os.path.join(self.dir, "fields", "particles.xmf")
-        if not os.path.isfile(xmf):
+        frame = self._field_frame("particles.xmf", r'<Time Value="([^"]+)"/>.*?(particles_\d+\.h5):', t)
+        if frame is None:
             return None
-        try:
-            import h5py
-        except ImportError:
-            return None
-        text = open(xmf, encoding="utf-8").read()
-        frames = re.findall(r'<Time Value="([^"]+)"/>.*?(particles_\d+\.h5):', text, re.S)
-        if not frames:
-            return None
-        times = np.array([float(v) for v, _ in frames])
-        k = int(np.argmin(np.abs(times - t)))
-        if abs(times[k] - t) > 0.051:
-            return None
-        with h5py.File(os.path.join(self.dir, "fields", frames[k][1]), "r") as h5:
+        import h5py
+        with h5py.File(frame[0], "r") as h5:
             pos = np.array(h5["position"])
             vel = np.array(h5["velocity"])
             fluid = np.array(h5["kind"]).ravel() == 0
         up = 1 if pos.shape[1] == 2 or np.allclose(pos[:, 2], pos[0, 2]) else 2
         speed = np.sqrt((vel[fluid] ** 2).sum(axis=1))
-        return pos[fluid, 0], pos[fluid, up], speed, float(times[k])
+        return pos[fluid, 0], pos[fluid, up], speed, frame[1]
 
     def mass_imbalance(self):
         mass = self.summary.get("mass") or {}
