@@ -398,8 +398,12 @@ def load_runs():
     common = [("End time", "8"), ("Output/Field interval", "0"), ("Output/Checkpoint interval", "0")]
     for dx in LOAD_SPACINGS:
         n = round(TESTS[1]["d0"] / dx)
+        # the overlap must hold the kernel support and the inlet buffer, 2 l + 5 dx (the
+        # case's 0.3 m is enough down to dx = 0.024 m)
+        need = (2 * 2.1 + 5) * dx
+        wider = [("Coupling/Overlap width", "%g" % (math.ceil(need / 0.1 - 1e-9) * 0.1))] if need > 0.3 else []
         out.append(Run("coupled-block-n%d" % n, "coupled", LOAD_CASES["coupled"],
-                       [("SPH/Particle spacing", "%.10g" % dx)] + common,
+                       [("SPH/Particle spacing", "%.10g" % dx)] + wider + common,
                        dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=dx, group="loads",
                             cost=(TESTS[1]["d0"] / dx) * (16.0 / dx) * 8.0 / (0.2 * 2.1 * dx / 44.0))))
     out.append(Run("sph-block-n10", "sph", LOAD_CASES["sph"], common,

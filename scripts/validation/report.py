@@ -968,6 +968,7 @@ class Report:
                 t, p = press[1][:, 0], press[1][:, press[0].index("face_low")]
                 p_low = float(np.max(figures.moving_average(t, p, 0.05)))
             rows.append(dict(key=key, mode=d.mode, dx=d.run.meta["dx"], first=first,
+                             overlap=d.prm_float("Coupling/Overlap width") if d.mode == "coupled" else None,
                              peak=blk.get("peak_Fx"), t_peak=blk.get("t_peak_Fx"),
                              fpeak=blk.get("peak_Fx_filtered"), t_fpeak=blk.get("t_peak_Fx_filtered"),
                              quasi=dc.get("simulated_quasi_steady_Fx"), Fh=dc.get("hydrostatic_Fx"),
@@ -993,16 +994,19 @@ class Report:
           "(`%s`, `%s`); test 1's surge reaches it dry. Fx is the force on the block per metre "
           "of width; *filtered* is the centred 0.05 s moving average (the raw series carries the "
           "weakly compressible model's acoustic spikes); *quasi-steady* the mean over the second "
-          "half of the loading; the upstream face's pressure probe `face_low` is at z = 0.04 m." % (
+          "half of the loading; the upstream face's pressure probe `face_low` is at z = 0.04 m. "
+          "A coupled run's overlap must hold the kernel support and the inlet buffer, 2 l + 5 dx: "
+          "the case's 0.3 m, widened where the spacing needs it." % (
               plan.LOAD_CASES["coupled"], plan.LOAD_CASES["sph"]))
         w("")
-        w("| run | mode | dx (m) | particles over the block's height | first load (s) | Fx peak, raw (N/m, at s) | "
+        w("| run | mode (overlap, m) | dx (m) | particles over the block's height | first load (s) | Fx peak, raw (N/m, at s) | "
           "Fx peak, filtered (N/m, at s) | quasi-steady Fx (N/m) | station h_max (m) / (h u²)max (m³/s²) | "
           "F_h hydrostatic | F_d hydrodynamic | F_s surge | face_low peak, filtered (kPa) | wall (s) |")
         w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
             w("| %s | %s | %.4g | %d | %s | %s (%s) | %s (%s) | %s | %s / %s | %s | %s | %s | %s | %s |" % (
-                r["key"], MODE_NAME.get(r["mode"], r["mode"]), r["dx"], round(0.2 / r["dx"]),
+                r["key"], MODE_NAME.get(r["mode"], r["mode"]) + (" (%g)" % r["overlap"] if r["overlap"] else ""),
+                r["dx"], round(0.2 / r["dx"]),
                 fmt(r["first"], 2), fmt(r["peak"], 0), fmt(r["t_peak"], 2), fmt(r["fpeak"], 0),
                 fmt(r["t_fpeak"], 2), fmt(r["quasi"], 0), fmt(r["h_max"], 3), fmt(r["hu2"], 3),
                 fmt(r["Fh"], 0), fmt(r["Fd"], 0), fmt(r["Fs"], 0),
