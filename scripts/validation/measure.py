@@ -382,17 +382,28 @@ def front_fallback(data):
     return dict(jump=float(-dx[k]) if dx[k] < 0 else 0.0, t=float(t[k + 1]))
 
 
-def column_depth(x, z, dx, x_lo, x_hi, smooth=3):
-    """Depth on columns of width dx from particles (x, z): the particles in a column times dx
-    (each stands for a dx square), so that a lone particle in the air adds dx, not its height;
-    then a running mean over `smooth` columns (the count of a disordered lattice varies by one)."""
+def column_depth(x, z, dx, x_lo, x_hi):
+    """Depth on columns of width dx from particles (x, z): the top of the highest particle
+    (+ dx/2) that has another one less than 1.5 dx below it in its column, so that a drop in
+    the air does not lift the surface; 0 where a column holds none. The gauges' depth is
+    likewise the top of the water body (docs/theory.md, Probes)."""
     edges = np.arange(x_lo, x_hi + dx, dx)
     centres = 0.5 * (edges[:-1] + edges[1:])
     k = np.floor((x - x_lo) / dx).astype(int)
     keep = (k >= 0) & (k < centres.size)
-    depth = np.bincount(k[keep], minlength=centres.size)[:centres.size] * dx
-    if smooth > 1:
-        depth = np.convolve(depth, np.ones(smooth) / smooth, mode="same")
+    k, zz = k[keep], z[keep]
+    order = np.lexsort((-zz, k))  # by column, highest first
+    k, zz = k[order], zz[order]
+    depth = np.zeros(centres.size)
+    starts = np.searchsorted(k, np.arange(centres.size))
+    ends = np.searchsorted(k, np.arange(centres.size), side="right")
+    for c in range(centres.size):
+        col = zz[starts[c]:ends[c]]
+        if col.size == 0:
+            continue
+        gaps = col[:-1] - col[1:]
+        close = np.nonzero(gaps < 1.5 * dx)[0]
+        depth[c] = (col[close[0]] if close.size else col[-1]) + 0.5 * dx
     return centres, depth
 
 
@@ -410,7 +421,7 @@ def _crossing(xc, h, level, i_from, step):
 def front_shape(data, t, behind=(0.25, 0.5, 1.0)):
     """The shape of the front at t (seed Figs. 3 and 7) from the SPH field nearest to t.
 
-    Depths are column depths (`column_depth`: particle counts, robust to spray).
+    Depths are column depths (`column_depth`: the top of the water body, not of a drop).
     Dry bed: the front x_f (front.csv at t) and the depth `behind` metres behind it.
     Wet bed: the bore x_f, where the depth first rises through h0 + (h2 - h0)/2 walking
     upstream from the still water at the channel's end (Stoker's h2 only sets that

@@ -773,7 +773,7 @@ class Report:
                                           plan.SHAPE_TIMES[-1], "`, `".join(keys)))
         w("")
         w("| run | t (s) | front x (m) | theory's front x (m) | depth 0.25 / 0.5 / 1.0 m behind (m) | "
-          "theory's, behind its front (m) | bore: plateau (m) / face width |")
+          "theory's, behind its front (m) | bore: mean depth 0.5-1.5 m behind (m) / face width |")
         w("|---|---|---|---|---|---|---|")
         notes = []
         for key, d, sh in rows:
@@ -789,8 +789,9 @@ class Report:
                 ref_x = "%.2f (Stoker)" % (U * t)
                 if "face_width" in sh and t == plan.SHAPE_TIMES[-1]:
                     notes.append("the bore of `%s` at %.0f s has a face %.2f m wide (%.1f dx) and a "
-                                 "plateau of %.3f m against Stoker's h2 = %.3f m (%s); its front is at "
-                                 "%.2f m against Stoker's %.2f m" % (
+                                 "mean depth 0.5-1.5 m behind it of %.3f m against Stoker's h2 = %.3f m "
+                                 "(%s: the dip behind the SPH bore's head, docs/validation/wet_plateau/); "
+                                 "its front is at %.2f m against Stoker's %.2f m" % (
                                      key, t, sh["face_width"], sh["face_width"] / sh["dx"],
                                      sh.get("plateau") or float("nan"), h2,
                                      fmt_err(sh.get("plateau"), h2), sh["x_front"], U * t))
@@ -817,8 +818,9 @@ class Report:
             w("| %s | %.1f | %.2f | %s | %s | %s | %s |" % (
                 key, t, sh["x_front"], ref_x, " / ".join("%.3f" % behind[b] for b in bs), theory, face))
         w("")
-        w("Depths are particle counts per column of width dx times dx, averaged over three columns "
-          "(a drop in the air adds dx, not its height). At the last time: " + "; ".join(notes) + ".")
+        w("Depths are per column of width dx: the top of its highest particle that has another "
+          "less than 1.5 dx below it, plus dx/2 (a drop in the air does not count). At the last "
+          "time: " + "; ".join(notes) + ".")
         w("")
         self.fig(figs.get("shapes"), "Figs. 3 and 7 analogue: particles near the front (colour: speed), "
                                      "with the theory's surface (dashed) and, dry, the friction front "
