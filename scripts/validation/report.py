@@ -1043,6 +1043,14 @@ class Report:
                   b["dx"], a["dx"], fmt_err(a["fpeak"], b["fpeak"]), fmt_err(a["quasi"], b["quasi"]),
                   fmt_err(a["Fd"], b["Fd"]), fmt_err(a["p_low"], b["p_low"])))
             w("")
+        if coupled and all(coupled[0].get(k) for k in ("quasi", "fpeak", "Fh", "Fd", "Fs")):
+            f = coupled[0]
+            w("Against the design forces at its own station, the finest run's quasi-steady Fx is "
+              "%.2f × the hydrostatic F_h and %.2f × the hydrodynamic F_d, and its filtered peak "
+              "%.2f × F_h; FEMA's surge force F_s = 4.5 ρ g h² is %.1f × that peak, a bound this "
+              "surge is far from." % (f["quasi"] / f["Fh"], f["quasi"] / f["Fd"], f["fpeak"] / f["Fh"],
+                                      f["Fs"] / f["fpeak"]))
+            w("")
         sph = [r for r in rows if r["mode"] == "sph"]
         same = [r for r in coupled if sph and abs(r["dx"] - sph[0]["dx"]) < 1e-9]
         if sph and same:
