@@ -1165,15 +1165,22 @@ class Report:
             rms = better("rms")
             ratios = [d["cost"]["wall"] / s_["cost"]["wall"] for s_, d, _t in pairs
                       if s_["cost"].get("wall") and d["cost"].get("wall")]
+            # force evaluations: two per step for the seed's symplectic Euler, one for the
+            # leapfrog (machine-independent, unlike the wall times of a shared machine)
+            evals = [d["cost"]["steps"] / (2.0 * s_["cost"]["steps"]) for s_, d, _t in pairs
+                     if s_["cost"].get("steps") and d["cost"].get("steps")]
             out.append(
                 "**What the departures buy, together.** Against the seed's scheme, tsunamix's default "
                 "has the smaller celerity error in %d of %d tests and the smaller profile RMS in %d "
-                "of %d, at %s of its wall time: the seed's symplectic Euler needs two force "
-                "evaluations per step (its density update uses the updated velocity; with the old "
-                "one the scheme is unstable, docs/theory.md), the leapfrog one. The integrator and "
-                "δ-SPH were changed together here, so their separate shares are not measured; "
-                "the wall model's share is the third column." % (
+                "of %d, with %s of its force evaluations (%s of its wall time here, on a machine "
+                "shared with other runs): the seed's symplectic Euler needs two force evaluations "
+                "per step (its density update uses the updated velocity; with the old one the "
+                "scheme is unstable, docs/theory.md), the leapfrog one. The integrator and δ-SPH "
+                "were changed together here, so their separate shares are not measured; the wall "
+                "model's share is the third column." % (
                     cel, len(pairs), rms, len(pairs),
+                    ("%.0f %%" % (100 * min(evals)) if round(100 * min(evals)) == round(100 * max(evals))
+                     else "%.0f–%.0f %%" % (100 * min(evals), 100 * max(evals))) if evals else "–",
                     "%.0f–%.0f %%" % (100 * min(ratios), 100 * max(ratios)) if ratios else "–"))
         return out
 
