@@ -199,24 +199,34 @@ class RunData:
         rows = rows[np.argsort(rows[:, 1])]
         return rows[:, 1], rows[:, 2], float(tk)
 
-    def swe_field(self, t):
-        """(x, h, u) of the SWE HDF5 field nearest to t (1D), or None."""
-        xdmf = os.path.join(self.dir, "fields", "swe.xdmf")
-        if not os.path.isfile(xdmf):
+    def _field_frame(self, index, pattern, t):
+        """(HDF5 path, time) of the field frame nearest to t listed in fields/<index> (an XDMF
+        file; `pattern` finds (time, file) pairs), or None: no index, no h5py, or no frame
+        within 0.051 s of t."""
+        path = os.path.join(self.dir, "fields", index)
+        if not os.path.isfile(path):
             return None
         try:
-            import h5py
+            import h5py  # noqa: F401
         except ImportError:
             return None
-        text = open(xdmf, encoding="utf-8").read()
-        frames = re.findall(r'<Time Value="([^"]+)"/>.*?(swe_\d+\.h5):/xyz?<', text, re.S)
+        with open(path, encoding="utf-8") as stream:
+            frames = re.findall(pattern, stream.read(), re.S)
         if not frames:
             return None
         times = np.array([float(v) for v, _ in frames])
         k = int(np.argmin(np.abs(times - t)))
         if abs(times[k] - t) > 0.051:
             return None
-        with h5py.File(os.path.join(self.dir, "fields", frames[k][1]), "r") as h5:
+        return os.path.join(self.dir, "fields", frames[k][1]), float(times[k])
+
+    def swe_field(self, t):
+        """(x, h, u) of the SWE HDF5 field nearest to t (1D), or None."""
+        frame = self._field_frame("swe.xdmf", r'<Time Value="([^"]+)"/>.*?(swe_\d+\.h5):/xyz?<', t)
+        if frame is None:
+            return None
+        import h5py
+        with h5py.File(frame[0], "r") as h5:
             # 1D runs are written as a strip of quadrilaterals (two nodes per x, "xyz"; older
             # files "xy" points): one value per x, the mean over the nodes at that x
             coords = np.array(h5["xyz"] if "xyz" in h5 else h5["xy"])
@@ -226,7 +236,21 @@ class RunData:
             x, inverse = np.unique(np.round(coords[:, 0], 12), return_inverse=True)
             count = np.bincount(inverse)
             return (x, np.bincount(inverse, depth) / count, np.bincount(inverse, u) / count,
-                    float(times[k]))
+                    frame[1])
+
+    def sph_particles(self, t):
+        """(x, z, speed, time) of the fluid particles in the SPH field nearest to t (2D), or None."""
+        frame = self._field_frame("particles.xmf", r'<Time Value="([^"]+)"/>.*?(particles_\d+\.h5):', t)
+        if frame is None:
+            return None
+        import h5py
+        with h5py.File(frame[0], "r") as h5:
+            pos = np.array(h5["position"])
+            vel = np.array(h5["velocity"])
+            fluid = np.array(h5["kind"]).ravel() == 0
+        up = 1 if pos.shape[1] == 2 or np.allclose(pos[:, 2], pos[0, 2]) else 2
+        speed = np.sqrt((vel[fluid] ** 2).sum(axis=1))
+        return pos[fluid, 0], pos[fluid, up], speed, frame[1]
 
     def mass_imbalance(self):
         mass = self.summary.get("mass") or {}
@@ -356,3 +380,94 @@ def front_fallback(data):
     dx = np.diff(x)
     k = int(np.argmin(dx))
     return dict(jump=float(-dx[k]) if dx[k] < 0 else 0.0, t=float(t[k + 1]))
+
+
+def column_depth(x, z, dx, x_lo, x_hi):
+    """Depth on columns of width dx from particles (x, z): the top of the highest particle
+    (+ dx/2) that has another one less than 1.5 dx below it in its column, so that a drop in
+    the air does not lift the surface; 0 where a column holds none. The gauges' depth is
+    likewise the top of the water body (docs/theory.md, Probes)."""
+    edges = np.arange(x_lo, x_hi + dx, dx)
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    k = np.floor((x - x_lo) / dx).astype(int)
+    keep = (k >= 0) & (k < centres.size)
+    k, zz = k[keep], z[keep]
+    order = np.lexsort((-zz, k))  # by column, highest first
+    k, zz = k[order], zz[order]
+    depth = np.zeros(centres.size)
+    starts = np.searchsorted(k, np.arange(centres.size))
+    ends = np.searchsorted(k, np.arange(centres.size), side="right")
+    for c in range(centres.size):
+        col = zz[starts[c]:ends[c]]
+        if col.size == 0:
+            continue
+        gaps = col[:-1] - col[1:]
+        close = np.nonzero(gaps < 1.5 * dx)[0]
+        depth[c] = (col[close[0]] if close.size else col[-1]) + 0.5 * dx
+    return centres, depth
+
+
+def _crossing(xc, h, level, i_from, step):
+    """x where h crosses `level`, walking from column i_from by step (+1/-1), interpolated."""
+    i = i_from
+    while 0 <= i + step < h.size:
+        a, b = h[i], h[i + step]
+        if (a - level) * (b - level) <= 0.0 and a != b:
+            return float(xc[i] + (level - a) / (b - a) * (xc[i + step] - xc[i]))
+        i += step
+    return None
+
+
+def front_shape(data, t, behind=(0.25, 0.5, 1.0)):
+    """The shape of the front at t (seed Figs. 3 and 7) from the SPH field nearest to t.
+
+    Depths are column depths (`column_depth`: the top of the water body, not of a drop).
+    Dry bed: the front x_f (front.csv at t) and the depth `behind` metres behind it.
+    Wet bed: the bore x_f, where the depth first rises through h0 + (h2 - h0)/2 walking
+    upstream from the still water at the channel's end (Stoker's h2 only sets that
+    mid-level); the run's own plateau h_p, the mean depth 0.5-1.5 m behind x_f; and the face
+    width, the distance between the crossings of h0 + 10 % and h0 + 90 % of (h_p - h0)
+    (Stoker's bore is a jump; here at least a few dx, the columns' smoothing included).
+    None without fields.
+    """
+    cloud = data.sph_particles(t)
+    dx = data.prm_float("SPH/Particle spacing")
+    if cloud is None or dx is None:
+        return None
+    x, z, _speed, tk = cloud
+    h0, d0 = data.h0, data.d0
+    out = dict(t=tk, dx=dx)
+    if h0 > 0.0:
+        end = data.channel or float(np.max(x))
+        xc, h = column_depth(x, z, dx, 0.0, end)
+        h2 = ref.stoker_states(d0, h0)[0]
+        mid = h0 + 0.5 * (h2 - h0)
+        # walk upstream from 1 m before the channel's end (past any drain at the end)
+        start = int(np.searchsorted(xc, end - 1.0))
+        above = [i for i in range(min(start, h.size - 1), -1, -1) if h[i] >= mid]
+        if not above:
+            return None
+        i_mid = above[0]
+        xf = _crossing(xc, h, mid, i_mid, +1)
+        if xf is None:
+            return None
+        sel = (xc > xf - 1.5) & (xc < xf - 0.5)
+        if not sel.any():
+            return None
+        hp = float(np.mean(h[sel]))
+        lo, hi = h0 + 0.1 * (hp - h0), h0 + 0.9 * (hp - h0)
+        x_lo = _crossing(xc, h, lo, i_mid, +1)
+        x_hi = _crossing(xc, h, hi, i_mid, -1) if h[i_mid] < hi else _crossing(xc, h, hi, i_mid, +1)
+        out["plateau"] = hp
+        if x_lo is not None and x_hi is not None:
+            out["face_width"] = abs(x_lo - x_hi)
+    else:
+        table = read_table(os.path.join(data.dir, "front.csv"))
+        if table is None:
+            return None
+        ft = table[1]
+        xf = float(ft[int(np.argmin(np.abs(ft[:, 0] - tk))), 1])
+        xc, h = column_depth(x, z, dx, xf - 6.0, xf + 1.0)
+    out["x_front"] = xf
+    out["depth_behind"] = {b: float(np.interp(xf - b, xc, h)) for b in behind}
+    return out

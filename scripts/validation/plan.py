@@ -59,7 +59,11 @@ MM_A = 0.05715  # Martin & Moyce column width a (2.25 in), m
 
 # SPH/Wall condition = log-law runs of test 1: (tag, k_s in m); the first is the flume's
 # smooth PVC bed (a few micrometres), the others rough beds.
-WALL_LAW_RUNS = [("-loglaw", 2e-6), ("-ks1mm", 1e-3), ("-ks5mm", 5e-3)]
+WALL_LAW_RUNS = [("-loglaw", 2e-6), ("-ks01mm", 1e-4), ("-ks1mm", 1e-3), ("-ks5mm", 5e-3)]
+# Test 1 with the log-law wall (smooth bed) at these particles over d0 besides the
+# suite's 20: the resolution series of the wall-model issue (the no-slip one is
+# conv_sph_layers)
+LOGLAW_CONV_LAYERS = (10, 15)
 # The log-law wall (smooth) with the mixing-length outer layer (SPH/Outer layer model,
 # docs/theory.md W6): test 1, and tests 3 and 6 for the velocity profiles of Figs. 6 and 10.
 OUTER_LAYER_TESTS = (1, 3, 6)
@@ -68,7 +72,33 @@ OUTER_LAYER_TESTS = (1, 3, 6)
 # no density diffusion term, no-slip smooth floor), for the "seed scheme" column.
 SEED_SCHEME = [("SPH/Time integrator", "symplectic euler"), ("SPH/Density diffusion", "false"),
                ("SPH/Wall condition", "no-slip")]
-SEED_SCHEME_TESTS = (1, 3, 4, 6)
+SEED_SCHEME_TESTS = (1, 3, 4)  # 6 (36 min of one core, symplectic Euler) not on this machine this time
+# The front shapes of the seed's Figs. 3 (dry bed) and 7 (wet bed, h0 = 0.05 m): the
+# particles near the front at these times, from field output (the suite's other runs
+# write none). (tag, test, extra overrides); each is its Table 2 run with fields, to 6 s.
+SHAPE_TIMES = (2.0, 4.0, 6.0)
+SHAPE_RUNS = [("-shape", 1, []), ("-loglaw-shape", 1, [("SPH/Wall condition", "log-law"),
+                                                       ("SPH/Equivalent sand roughness", "2e-06")]),
+              ("-shape", 4, [])]
+
+# A wet-bed convergence series: the bore of d0 = 0.40 m on h0 = 0.10 m (a point of the
+# seed's Fig. 9; celerity-only runs, 4 m reservoir) at these particles over d0. The spacing
+# must divide d0 and h0 into whole layers, at least two of still water; 16 (dx = 0.025 m)
+# is the Fig. 9 run itself. Cheap: the coarse end of what the bore needs.
+WET_CONV = dict(test=4, h0=0.10, layers=[8, 12, 16, 20])
+
+# Loads on a structure (the structures issue): the block of cases/structures/ hit by test
+# 1's surge, in coupled mode at three spacings (the 50 m reservoir in the SWE keeps them
+# cheap), and SPH-only at the case's own spacing beside the coarsest.
+LOAD_CASES = dict(coupled="cases/structures/block_test1_coupled.prm",
+                  sph="cases/structures/block_test1_dry_d040.prm")
+LOAD_SPACINGS = (0.04, 0.02)
+
+# The seed's 40 s of flow (its runs' length; its figures stop at 10 s): test 1 in coupled
+# mode, the 50 m reservoir in the SWE, the SPH over the channel, against the SWE alone
+# (frictionless and with the flume's f = 0.02) over the same 40 s.
+LONG_END = 40.0
+LONG_CASE = "cases/multiscale/test1_dry_d040.prm"
 
 RESOLUTIONS = {
     "coarse": dict(dry_layers=20, wet_dx=0.025, swe_cell=0.02,
@@ -284,6 +314,16 @@ def build(resolution, modes):
             runs.append(run)
         for d0, h0, dx in res["fig9_sph"]:
             runs.append(wet_celerity_run("sph", d0, h0, res, dx=dx))
+        if not res["paper"]:
+            d0, h0 = TESTS[WET_CONV["test"]]["d0"], WET_CONV["h0"]
+            have = {round(d0 / dx) for dd, hh, dx in res["fig9_sph"] if dd == d0 and hh == h0}
+            for n in WET_CONV["layers"]:
+                if n in have:
+                    continue
+                run = wet_celerity_run("sph", d0, h0, res, dx=d0 / n)
+                run.key += "-n%d" % n
+                run.meta["group"] = "convergence_wet"
+                runs.append(run)
         # Test 6 on the case's own 14 m open channel: the still water drains over the end
         # (see WET_CHANNEL); kept to show the effect.
         run = table2_sph(6, res, tag="-ch14")
@@ -305,6 +345,13 @@ def build(resolution, modes):
             run.meta["group"] = "wall"
             run.meta["ks"] = ks
             runs.append(run)
+        if not res["paper"]:
+            for n in LOGLAW_CONV_LAYERS:
+                run = table2_sph(1, res, dx=TESTS[1]["d0"] / n, tag="-loglaw-n%d" % n)
+                run.overrides += [("SPH/Wall condition", "log-law"),
+                                  ("SPH/Equivalent sand roughness", "%g" % WALL_LAW_RUNS[0][1])]
+                run.meta["group"] = "convergence_loglaw"
+                runs.append(run)
         for test in (3, 4, 6):  # 3 and 6: the velocity profiles of Figs. 6 and 10
             run = table2_sph(test, res, tag="-loglaw")
             run.overrides += [("SPH/Wall condition", "log-law"),
@@ -327,9 +374,62 @@ def build(resolution, modes):
             run.overrides += SEED_SCHEME
             run.meta["group"] = "seed_scheme"
             runs.append(run)
+        for tag, test, extra in SHAPE_RUNS:
+            run = table2_sph(test, res, tag=tag)
+            run.meta["cost"] *= SHAPE_TIMES[-1] / run.end_time
+            run.overrides += extra + [("End time", "%g" % SHAPE_TIMES[-1]),
+                                      ("Output/Field interval", "0.5")]
+            run.extend = False
+            run.meta["group"] = "shape"
+            runs.append(run)
         runs.append(martin_moyce("sph", res))
         runs.append(janosi("sph", res))
+    if "sph" in modes and not res["paper"]:
+        runs += load_runs()
+    if not res["paper"]:
+        # the SWE's 40 s runs with the SWE runs, the coupled one with the SPH runs
+        runs += [r for r in long_runs(res) if ("swe" if r.mode == "swe" else "sph") in modes]
     return runs
+
+
+def load_runs():
+    """The block of cases/structures/: coupled at LOAD_SPACINGS, SPH-only at 0.04 m."""
+    out = []
+    common = [("End time", "8"), ("Output/Field interval", "0"), ("Output/Checkpoint interval", "0")]
+    for dx in LOAD_SPACINGS:
+        n = round(TESTS[1]["d0"] / dx)
+        # the overlap must hold the kernel support and the inlet buffer, 2 l + 5 dx (the
+        # case's 0.3 m is enough down to dx = 0.024 m)
+        need = (2 * 2.1 + 5) * dx
+        wider = [("Coupling/Overlap width", "%g" % (math.ceil(need / 0.1 - 1e-9) * 0.1))] if need > 0.3 else []
+        out.append(Run("coupled-block-n%d" % n, "coupled", LOAD_CASES["coupled"],
+                       [("SPH/Particle spacing", "%.10g" % dx)] + wider + common,
+                       dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=dx, group="loads",
+                            cost=(TESTS[1]["d0"] / dx) * (16.0 / dx) * 8.0 / (0.2 * 2.1 * dx / 44.0))))
+    out.append(Run("sph-block-n10", "sph", LOAD_CASES["sph"], common,
+                   dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=0.04, group="loads", reservoir=50.0,
+                        cost=10 * 1250 * 8.0 / (0.2 * 2.1 * 0.04 / 44.0))))
+    return out
+
+
+def long_runs(res):
+    """Test 1 to the seed's 40 s: coupled, and the SWE alone (f = 0 and 0.02)."""
+    d0 = TESTS[1]["d0"]
+    dx = d0 / res["dry_layers"]
+    over = [("SPH/Particle spacing", "%.10g" % dx), ("SPH/Speed of sound", "%g" % sound_speed(d0, False)),
+            ("End time", "%g" % LONG_END), ("Output/Field interval", "0"),
+            ("Output/Checkpoint interval", "0")]
+    steps = LONG_END / (0.2 * 2.1 * dx / (sound_speed(d0, False) + 2.0 * c0_of(d0)))
+    out = [Run("coupled-t1-40s", "coupled", LONG_CASE, over,
+               dict(test=1, d0=d0, h0=0.0, dx=dx, reservoir=50.0, group="long",
+                    cost=round(d0 / dx) * round(4.0 / dx) * steps))]
+    for friction, tag in ((0.0, "-40s"), (0.02, "-f002-40s")):
+        run = table2_swe(1, res, friction=friction, tag=tag)
+        run.overrides += [("End time", "%g" % LONG_END), ("Output/Field interval", "0")]
+        run.extend = False
+        run.meta["group"] = "long"
+        out.append(run)
+    return out
 
 
 def martin_moyce(mode, res):
