@@ -912,7 +912,9 @@ class Report:
 
     def long_table(self, runs, t_refl, d0, pos):
         w = self.w
-        w("| gauge | run | arrival (s) | h at 10 s (m) | h at 20 s (m) | h at 30 s (m) | h at 40 s (m) | "
+        # the run first: a row is named by its first cell (scripts/validation/compare_reports.py),
+        # and a report drawn without the coupled run must name the SWE rows alike
+        w("| run | gauge | arrival (s) | h at 10 s (m) | h at 20 s (m) | h at 30 s (m) | h at 40 s (m) | "
           "RMS against Ritter, 0-40 s (% of d0) | RMS against the SWE with f = 0.02, 10-40 s (% of d0) |")
         w("|---|---|---|---|---|---|---|---|---|")
         ref_key = "swe-t1-f002-40s"
@@ -925,8 +927,8 @@ class Report:
         for name in figures.LONG_GAUGES:
             t_r = t_refl[name]
             t_valid = min(plan.LONG_END, t_r) if t_r else plan.LONG_END
-            w("| %s | Ritter (1892)%s | %.3f | %s | %s | %s | %s | – | – |" % (
-                name, " (until the reflection at %.1f s)" % t_r if t_r and t_r < plan.LONG_END else "",
+            w("| Ritter (1892)%s | %s | %.3f | %s | %s | %s | %s | – | – |" % (
+                " (until the reflection at %.1f s)" % t_r if t_r and t_r < plan.LONG_END else "", name,
                 ref.arrival(pos[name], d0, 0.0, plan.THRESHOLD),
                 *["%.3f" % float(ref.stoker_profile(pos[name], np.array([t]), d0, 0.0)[0][0])
                   if t <= t_valid else "–" for t in (10.0, 20.0, 30.0, 40.0)]))
@@ -946,7 +948,7 @@ class Report:
                         rms = rms_against(times, h, 10.0, min(plan.LONG_END, float(times[-1]), float(rt[-1])),
                                           lambda tt: np.interp(tt, rt, rs[name]))
                 w("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                    name, figures.LONG_STYLE[key]["label"] + " (`%s`)" % key,
+                    figures.LONG_STYLE[key]["label"] + " (`%s`)" % key, name,
                     fmt(d.arrivals().get(name), 3), *at, rit, rms))
         w("")
 
