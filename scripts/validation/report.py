@@ -1902,6 +1902,13 @@ class Report:
         for test in (3, 6):
             v = (self.metrics(test)["sph"] or {}).get("velocity") or {}
             levels.append("%d (test %d)" % (len(v["z"]) if v.get("z") is not None else 0, test))
+        left_out = [t for t in (1, 3, 4, 6) if t not in plan.SEED_SCHEME_TESTS]
+        if left_out:
+            items.append("The seed's scheme as printed is run for tests %s only: test %s in "
+                         "symplectic Euler (two force evaluations per step, about 36 min of one "
+                         "core for test 6) was left out of this report's plan." % (
+                             ", ".join(str(t) for t in plan.SEED_SCHEME_TESTS),
+                             ", ".join(str(t) for t in left_out)))
         items.append("The SPH velocity profiles have %s levels over the depth at this resolution." %
                      " and ".join(levels))
         items.append("SPH runs use a shortened reservoir (8-10 m); its effect is quantified with the "
