@@ -1076,7 +1076,9 @@ class Report:
         if any(getattr(self.data.get("sph-t%d-loglaw-ml" % t), "ok", False)
                for t in plan.OUTER_LAYER_TESTS):
             cols.append(("-loglaw-ml", "log-law + mixing-length outer layer"))
-        tests = [t for t in plan.SEED_SCHEME_TESTS
+        # the seed's tests and the outer layer's (test 6 keeps its default, log-law and
+        # outer-layer columns when its seed-scheme run is left out)
+        tests = [t for t in sorted(set(plan.SEED_SCHEME_TESTS) | set(plan.OUTER_LAYER_TESTS))
                  if any(self.data.get("sph-t%d%s" % (t, tag)) is not None for tag, _ in cols)]
         if not tests:
             return
@@ -1122,7 +1124,8 @@ class Report:
             cells = []
             for m in ms:
                 c = (m or {}).get("cost") or {}
-                cells += ["%s s" % fmt(c.get("wall"), 0), "%.3g p-steps/s" % c["throughput"]
+                cells += ["%s s" % fmt(c.get("wall"), 0) if c.get("wall") else "–",
+                          "%.3g p-steps/s" % c["throughput"]
                           if c.get("throughput") else ""]
             w("| %d | wall time, throughput | – | %s |" % (test, " | ".join(cells)))
         w("")
