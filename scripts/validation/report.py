@@ -65,6 +65,26 @@ def fmt_err(value, reference, absolute=False, digits=3):
     return "–" if e is None else "%+.1f %%" % e
 
 
+def gci_cells(g, exact, reading):
+    """Cells of a GCI table row from gci.gci's result `g`: (observed order, phi_ext, GCI,
+    verdict, inside) -- inside is None without an observable order. The verdict asks whether
+    `exact` lies within the finest run +- (its GCI band + the gauges' reading resolution)."""
+    if g["p"] is None:
+        return (g["status"], "–", "–",
+                "no observable order (%s): uncertainty not estimable" % g["status"], None)
+    band = g["band"] + reading
+    inside = abs(g["phi1"] - exact) <= band
+    verdict = "exact value **%s** %.4g ± %.2g (GCI band + gauge reading %.1g)" % (
+        "within" if inside else "outside", g["phi1"], band, reading)
+    if not inside:
+        verdict += ": the difference (%+.1f %%) is not discretisation error of this series" % (
+            rel_err(g["phi1"], exact))
+    if g["status"] == "oscillatory":
+        verdict += " (oscillatory convergence: indicative)"
+    return ("%.2f (%s)" % (g["p"], g["status"]), "%.4g" % g["phi_ext"], "%.1f %%" % (100 * g["gci"]),
+            verdict, inside)
+
+
 def git_describe(src):
     try:
         return subprocess.run(["git", "describe", "--always", "--dirty"], cwd=src, capture_output=True,
@@ -1296,20 +1316,7 @@ class Report:
         w("| metric | spacings (m) | values | observed order p | φ_ext | GCI (fine) | exact | verdict |")
         w("|---|---|---|---|---|---|---|---|")
         for r in gs:
-            g = r["g"]
-            if g["p"] is None:
-                p, ext, gtxt = g["status"], "–", "–"
-                verdict = "no observable order (%s): uncertainty not estimable" % g["status"]
-            else:
-                p = "%.2f (%s)" % (g["p"], g["status"])
-                ext, gtxt = "%.4g" % g["phi_ext"], "%.1f %%" % (100 * g["gci"])
-                verdict = ("exact value **%s** %.4g ± %.2g (GCI band + gauge reading %.1g)" % (
-                    "within" if r["inside"] else "outside", g["phi1"], r["band"], r["reading"]))
-                if not r["inside"]:
-                    verdict += ": the difference (%+.1f %%) is not discretisation error of this series" % (
-                        rel_err(g["phi1"], r["exact"]))
-                if g["status"] == "oscillatory":
-                    verdict += " (oscillatory convergence: indicative)"
+            p, ext, gtxt, verdict, _inside = gci_cells(r["g"], r["exact"], r["reading"])
             w("| %s | %s | %s | %s | %s | %s | %.4g | %s |" % (
                 r["name"], ", ".join("%.4g" % h for h in r["hs"]), ", ".join("%.4g" % v for v in r["vals"]),
                 p, ext, gtxt, r["exact"], verdict))
@@ -1397,22 +1404,10 @@ class Report:
                 verdict = "order of the error norm (least squares over %d spacings)" % len(g["hs"])
                 p = "%.2f" % g["p"] if g["p"] is not None else "–"
                 gtxt, ext = "–", "–"
-            elif g["p"] is None:
-                verdict = "no observable order (%s): uncertainty not estimable" % g["status"]
-                p, gtxt, ext = g["status"], "–", "–"
             else:
-                band = g["band"] + g["reading"]
-                inside = abs(g["phi1"] - g["exact"]) <= band
-                verdict = ("exact value **within** %.4g ± %.2g (GCI band + gauge reading %.1g)" % (
-                    g["phi1"], band, g["reading"]) if inside else
-                    "exact value **outside** %.4g ± %.2g (GCI band + gauge reading %.1g): the "
-                    "difference (%+.1f %%) is not discretisation error of this series" % (
-                        g["phi1"], band, g["reading"], rel_err(g["phi1"], g["exact"])))
-                if g["status"] == "oscillatory":
-                    verdict += " (oscillatory convergence: indicative)"
-                p = "%.2f (%s)" % (g["p"], g["status"])
-                gtxt, ext = "%.1f %%" % (100 * g["gci"]), "%.4g" % g["phi_ext"]
-                self.gci_verdicts.append((g["mode"], g["name"], inside))
+                p, ext, gtxt, verdict, inside = gci_cells(g, g["exact"], g["reading"])
+                if inside is not None:
+                    self.gci_verdicts.append((g["mode"], g["name"], inside))
             w("| %s | %s | %s | %s | %s | %s | %s | %.4g | %s |" % (
                 MODE_NAME[g["mode"]], g["name"], ", ".join("%.4g" % h for h in g["hs"]),
                 ", ".join("%.4g" % v for v in g["vals"]), p, ext, gtxt, g["exact"], verdict))
