@@ -92,7 +92,21 @@ WET_CONV = dict(test=4, h0=0.10, layers=[8, 12, 16, 20])
 # cheap), and SPH-only at the case's own spacing beside the coarsest.
 LOAD_CASES = dict(coupled="cases/structures/block_test1_coupled.prm",
                   sph="cases/structures/block_test1_dry_d040.prm")
-LOAD_SPACINGS = (0.04, 0.02)
+LOAD_SPACINGS = (0.04, 0.02, 0.04 / 3)
+# The same block under the other two surges of the cases/structures/ README: test 3's dry
+# surge (d0 = 0.82 m) and test 6's bore (d0 = 0.82 m on h0 = 0.05 m), coupled, each at two
+# spacings: (test, case, spacings, key of a spacing).
+LOAD_MORE = [(3, "cases/structures/block_test3_coupled.prm", (0.041, 0.0205),
+              lambda dx: "n%d" % round(0.82 / dx)),
+             (6, "cases/structures/block_test6_coupled.prm", (0.025, 0.01),
+              lambda dx: "h%d" % round(0.05 / dx))]
+
+# SPHERIC Test 2 (Kleefsman et al. 2005; cases/structures/spheric_test2.prm), 3D: the
+# case's 0.04 m over the record's 6 s, and 0.04 / 1.5 m (the box 6 lattice sites high, as
+# 0.16 m is 4 at 0.04) over its first 2.5 s, which hold the first impact, the
+# quasi-steady push and the return of the wave from the far wall. (spacing, end time).
+SPHERIC_CASE = "cases/structures/spheric_test2.prm"
+SPHERIC_RUNS = [(0.04, 6.0), (0.04 / 1.5, 2.5)]
 
 # The seed's 40 s of flow (its runs' length; its figures stop at 10 s): test 1 in coupled
 # mode, the 50 m reservoir in the SWE, the SPH over the channel, against the SWE alone
@@ -409,6 +423,19 @@ def load_runs():
     out.append(Run("sph-block-n10", "sph", LOAD_CASES["sph"], common,
                    dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=0.04, group="loads", reservoir=50.0,
                         cost=10 * 1250 * 8.0 / (0.2 * 2.1 * 0.04 / 44.0))))
+    for test, case, spacings, tag in LOAD_MORE:
+        d0, h0 = TESTS[test]["d0"], TESTS[test]["h0"]
+        for dx in spacings:
+            out.append(Run("coupled-block-t%d-%s" % (test, tag(dx)), "coupled", case,
+                           [("SPH/Particle spacing", "%.10g" % dx)] + common,
+                           dict(test=test, d0=d0, h0=h0, dx=dx, group="loads-more",
+                                cost=(d0 / dx) * (16.0 / dx) * 8.0 / (0.2 * 2.1 * dx / 66.0))))
+    for dx, end in SPHERIC_RUNS:
+        out.append(Run("sph-spheric-dx%03d" % round(1000 * dx), "sph", SPHERIC_CASE,
+                       [("SPH/Particle spacing", "%.10g" % dx), ("End time", "%g" % end),
+                        ("Output/Field interval", "0"), ("Output/Checkpoint interval", "0")],
+                       dict(dx=dx, group="spheric",
+                            cost=1.3 * 0.55 / dx ** 3 * end / (0.2 * 2.1 * dx / 50.0))))
     return out
 
 
