@@ -406,18 +406,28 @@ def build(resolution, modes):
     return runs
 
 
+def _overlap_fit(dx, interface=None):
+    """Overrides that fit a coupled case's overlap to the spacing dx: the overlap must hold
+    the kernel support and the inlet buffer, 2 l + 5 dx (the cases' 0.3 m is enough down to
+    dx = 0.024 m), and the interface x_i (the case's, when given) must be a whole number of
+    spacings from the dam (the nearest such point is taken)."""
+    need = (2 * 2.1 + 5) * dx
+    out = [("Coupling/Overlap width", "%g" % (math.ceil(need / 0.1 - 1e-9) * 0.1))] if need > 0.3 else []
+    if interface is not None:
+        fitted = round(interface / dx) * dx
+        if abs(fitted - interface) > 1e-9:
+            out.append(("Coupling/Interface position", "%.10g" % fitted))
+    return out
+
+
 def load_runs():
     """The block of cases/structures/: coupled at LOAD_SPACINGS, SPH-only at 0.04 m."""
     out = []
     common = [("End time", "8"), ("Output/Field interval", "0"), ("Output/Checkpoint interval", "0")]
     for dx in LOAD_SPACINGS:
         n = round(TESTS[1]["d0"] / dx)
-        # the overlap must hold the kernel support and the inlet buffer, 2 l + 5 dx (the
-        # case's 0.3 m is enough down to dx = 0.024 m)
-        need = (2 * 2.1 + 5) * dx
-        wider = [("Coupling/Overlap width", "%g" % (math.ceil(need / 0.1 - 1e-9) * 0.1))] if need > 0.3 else []
         out.append(Run("coupled-block-n%d" % n, "coupled", LOAD_CASES["coupled"],
-                       [("SPH/Particle spacing", "%.10g" % dx)] + wider + common,
+                       [("SPH/Particle spacing", "%.10g" % dx)] + _overlap_fit(dx) + common,
                        dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=dx, group="loads",
                             cost=(TESTS[1]["d0"] / dx) * (16.0 / dx) * 8.0 / (0.2 * 2.1 * dx / 44.0))))
     out.append(Run("sph-block-n10", "sph", LOAD_CASES["sph"], common,
@@ -427,7 +437,7 @@ def load_runs():
         d0, h0 = TESTS[test]["d0"], TESTS[test]["h0"]
         for dx in spacings:
             out.append(Run("coupled-block-t%d-%s" % (test, tag(dx)), "coupled", case,
-                           [("SPH/Particle spacing", "%.10g" % dx)] + common,
+                           [("SPH/Particle spacing", "%.10g" % dx)] + _overlap_fit(dx, -2.46) + common,
                            dict(test=test, d0=d0, h0=h0, dx=dx, group="loads-more",
                                 cost=(d0 / dx) * (16.0 / dx) * 8.0 / (0.2 * 2.1 * dx / 66.0))))
     for dx, end in SPHERIC_RUNS:
