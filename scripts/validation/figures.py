@@ -685,25 +685,31 @@ LOAD_STYLE = {"coupled-block-n10": dict(color="tab:olive", lw=0.9),
               "sph-block-n10": dict(color="tab:blue", lw=0.9, ls="--")}
 
 
-def loads(runs, out_dir, window=0.05):
-    """The block hit by test 1's surge: Fx and the upstream face's low pressure, filtered,
-    per run, with the design-practice forces of the finest run."""
-    rows = [(k, _ok(runs, k)) for k in LOAD_STYLE]
+# the block under test 3's surge and test 6's bore: {test: {key: style}}
+LOAD_MORE_STYLE = {3: {"coupled-block-t3-n20": dict(color="tab:orange", lw=0.9),
+                       "coupled-block-t3-n40": dict(color="tab:red", lw=1.2)},
+                   6: {"coupled-block-t6-h2": dict(color="tab:cyan", lw=0.9),
+                       "coupled-block-t6-h5": dict(color="tab:blue", lw=1.2)}}
+
+
+def _load_column(axes, runs, style, window):
+    """Fx (axes[0]) and face_low's pressure (axes[1]), filtered, of the runs in `style`,
+    with the design-practice forces of the finest coupled run; False when none ran."""
+    rows = [(k, _ok(runs, k)) for k in style]
     rows = [(k, d) for k, d in rows if d is not None]
     if not rows:
-        return None
-    fig, axes = plt.subplots(2, 1, figsize=(9.0, 6.0), sharex=True)
+        return False
     finest = None
     for key, data in rows:
         forces = measure.read_table(os.path.join(data.dir, "forces.csv"))
         label = "%s (dx = %.3g m)" % (key, data.run.meta["dx"])
         if forces is not None:
             t, fx = forces[1][:, 0], forces[1][:, 1]
-            axes[0].plot(t, moving_average(t, fx, window), label=label, **LOAD_STYLE[key])
+            axes[0].plot(t, moving_average(t, fx, window), label=label, **style[key])
         press = measure.read_table(os.path.join(data.dir, "pressures.csv"))
         if press is not None and "face_low" in press[0]:
             t, p = press[1][:, 0], press[1][:, press[0].index("face_low")]
-            axes[1].plot(t, moving_average(t, p, window) / 1000.0, label=label, **LOAD_STYLE[key])
+            axes[1].plot(t, moving_average(t, p, window) / 1000.0, label=label, **style[key])
         if key.startswith("coupled") and (finest is None or data.run.meta["dx"] < finest.run.meta["dx"]):
             finest = data
     if finest is not None:
@@ -727,4 +733,68 @@ def loads(runs, out_dir, window=0.05):
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6.5, loc="upper left")
+    return True
+
+
+def loads(runs, out_dir, window=0.05):
+    """The block hit by test 1's surge: Fx and the upstream face's low pressure, filtered,
+    per run, with the design-practice forces of the finest run."""
+    fig, axes = plt.subplots(2, 1, figsize=(9.0, 6.0), sharex=True)
+    if not _load_column(axes, runs, LOAD_STYLE, window):
+        plt.close(fig)
+        return None
     return _save(fig, out_dir, "loads_block.png")
+
+
+def loads_more(runs, out_dir, window=0.05):
+    """The block under test 3's surge (left) and test 6's bore (right), as loads()."""
+    fig, axes = plt.subplots(2, len(LOAD_MORE_STYLE), figsize=(13.0, 6.0), sharex=True)
+    drawn = [_load_column(axes[:, i], runs, style, window)
+             for i, style in enumerate(LOAD_MORE_STYLE.values())]
+    if not any(drawn):
+        plt.close(fig)
+        return None
+    for i, test in enumerate(LOAD_MORE_STYLE):
+        t = plan.TESTS[test]
+        axes[0][i].set_title("test %d: d0 = %.2f m, h0 = %.2f m" % (test, t["d0"], t["h0"]), fontsize=9)
+    return _save(fig, out_dir, "loads_block_t3_t6.png")
+
+
+def spheric(out_dir, results, window):
+    """SPHERIC Test 2: P1-P8 and H1-H4 of each spacing (pressures filtered by `window` s, as
+    the record drawn beside them) against the MARIN record. `results`: [(key, dx, end, res,
+    series)] of spheric_test2.compare."""
+    if not results:
+        return None
+    from validation import spheric_test2 as st2
+    colors = ["tab:blue", "tab:red", "tab:green"]
+    fig, axes = plt.subplots(3, 4, figsize=(16, 10), sharex=True)
+    t_max = max(end for _k, _dx, end, _r, _s in results)
+    for j, (key, dx, end, res, series) in enumerate(results):
+        tp, P, tg, H, te_p, EP, te_h, EH = series
+        for i, n in enumerate(st2.PROBES):
+            ax = axes[i // 4][i % 4]
+            if j == 0:
+                ax.plot(te_p, moving_average(te_p, EP[n], window) / 1e3, color="0.55", lw=0.7,
+                        label="MARIN record, %g s mean" % window)
+            ax.plot(tp, moving_average(tp, P[n], window) / 1e3, color=colors[j], lw=0.7,
+                    label="dx = %.3g m, %g s mean" % (dx, window))
+            ax.set_title(n, fontsize=9)
+            ax.set_ylabel("p (kPa)")
+        for i, n in enumerate(st2.GAUGES):
+            ax = axes[2][i]
+            if j == 0:
+                ax.plot(te_h, EH[n], color="0.55", lw=0.8, label="MARIN record")
+            ax.plot(tg, H[n], color=colors[j], lw=0.8, label="dx = %.3g m" % dx)
+            ax.set_title(n, fontsize=9)
+            ax.set_ylabel("h (m)")
+            ax.set_xlabel("t (s)")
+    for row in axes:
+        for ax in row:
+            ax.grid(alpha=0.3)
+            ax.set_xlim(0, t_max)
+    axes[0][0].legend(fontsize=7, loc="upper right")
+    axes[2][0].legend(fontsize=7, loc="upper left")
+    fig.suptitle("SPHERIC Test 2 (Kleefsman et al. 2005): pressures on the box (P1-P4 front face, "
+                 "P5-P8 top) and water heights, per spacing, against the record")
+    return _save(fig, out_dir, "spheric_test2.png")

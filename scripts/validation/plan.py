@@ -406,6 +406,10 @@ def build(resolution, modes):
     return runs
 
 
+def spheric_key(dx):
+    return "sph-spheric-dx%03d" % round(1000 * dx)
+
+
 def _overlap_fit(dx, interface=None):
     """Overrides that fit a coupled case's overlap to the spacing dx: the overlap must hold
     the kernel support and the inlet buffer, 2 l + 5 dx (the cases' 0.3 m is enough down to
@@ -441,7 +445,7 @@ def load_runs():
                            dict(test=test, d0=d0, h0=h0, dx=dx, group="loads-more",
                                 cost=(d0 / dx) * (16.0 / dx) * 8.0 / (0.2 * 2.1 * dx / 66.0))))
     for dx, end in SPHERIC_RUNS:
-        out.append(Run("sph-spheric-dx%03d" % round(1000 * dx), "sph", SPHERIC_CASE,
+        out.append(Run(spheric_key(dx), "sph", SPHERIC_CASE,
                        [("SPH/Particle spacing", "%.10g" % dx), ("End time", "%g" % end),
                         ("Output/Field interval", "0"), ("Output/Checkpoint interval", "0")],
                        dict(dx=dx, group="spheric",

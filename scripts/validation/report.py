@@ -19,6 +19,8 @@ from validation import reference as ref
 MODES = ("sph", "swe")
 MODE_NAME = {"sph": "SPH (2D)", "swe": "SWE (1D)", "coupled": "coupled (2D SPH + 1D SWE)",
              "sph-loglaw": "SPH (2D), log-law wall"}
+# SPHERIC Test 2: the centred moving average applied to run and record alike (s)
+SPHERIC_FILTER = 0.01
 # the series of the convergence section: SPH (no-slip), SWE, SPH with the log-law wall
 CONV_MODES = ("sph", "swe", "sph-loglaw")
 
@@ -229,7 +231,7 @@ def references(test):
 # --------------------------------------------------------------------------- the report
 
 class Report:
-    def __init__(self, runs, data, resolution, modes, out_dir, src, records, jan, mm, elapsed):
+    def __init__(self, runs, data, resolution, modes, out_dir, src, records, jan, mm, elapsed, shared=None):
         self.runs = runs          # {key: plan.Run}
         self.data = data          # {key: measure.RunData}
         self.resolution = resolution
@@ -241,6 +243,7 @@ class Report:
         self.jan = jan
         self.mm = mm
         self.elapsed = elapsed
+        self.shared = shared      # the shared/ folder with data/ (SPHERIC Test 2's record)
         self.lines = []
         self.findings = []
         self.head = git_describe(src)  # before this report rewrites its own files
@@ -278,6 +281,8 @@ class Report:
         self.shapes_section(figs)
         self.long_section(figs)
         self.loads_section(figs)
+        self.loads_more_section(figs)
+        self.spheric_section(figs)
         self.scheme_section()
         self.convergence_section(figs)
         self.sweeps_section()
@@ -313,6 +318,8 @@ class Report:
         f["shapes"] = figures.front_shapes(self.data, self.fig_dir)
         f["long"] = figures.long_run(self.data, self.fig_dir)
         f["loads"] = figures.loads(self.data, self.fig_dir)
+        f["loads_more"] = figures.loads_more(self.data, self.fig_dir)
+        f["spheric"] = figures.spheric(self.fig_dir, self.spheric_results(), SPHERIC_FILTER)
         return f
 
     def header(self):
@@ -972,9 +979,9 @@ class Report:
                     fmt(d.arrivals().get(name), 3), *at, rit, rms))
         w("")
 
-    def load_rows(self):
+    def load_rows(self, keys=None):
         rows = []
-        for key in figures.LOAD_STYLE:
+        for key in (figures.LOAD_STYLE if keys is None else keys):
             d = self.data.get(key)
             if d is None or not d.ok:
                 continue
@@ -992,6 +999,7 @@ class Report:
                 t, p = press[1][:, 0], press[1][:, press[0].index("face_low")]
                 p_low = float(np.max(figures.moving_average(t, p, 0.05)))
             rows.append(dict(key=key, mode=d.mode, dx=d.run.meta["dx"], first=first,
+                             test=d.run.meta.get("test"),
                              overlap=d.prm_float("Coupling/Overlap width") if d.mode == "coupled" else None,
                              peak=blk.get("peak_Fx"), t_peak=blk.get("t_peak_Fx"),
                              fpeak=blk.get("peak_Fx_filtered"), t_fpeak=blk.get("t_peak_Fx_filtered"),
@@ -1001,28 +1009,8 @@ class Report:
                              wall=d.record.get("wall_seconds")))
         return rows
 
-    def loads_section(self, figs):
-        """Loads on a structure: the block of cases/structures/ (the structures issue)."""
-        rows = self.load_rows()
-        if not rows:
-            return
+    def load_table(self, rows):
         w = self.w
-        w("## Loads on a block (test 1's surge)")
-        w("")
-        w("No measurement exists for this set-up (the seed has no structure; SPHERIC Test 2, "
-          "the measured 3D case, is on its own page): this section shows how the simulated load "
-          "changes with the spacing and where it falls against the design-practice formulas "
-          "that the run itself evaluates at its design station 0.5 m upstream of the block "
-          "(docs/theory.md, *Design checks*; FEMA P-646 2019, ASCE 7-22, with the simulated "
-          "water's density). The block is 0.4 m long and 0.2 m high at 11.0 ≤ x ≤ 11.4 m "
-          "(`%s`, `%s`); test 1's surge reaches it dry. Fx is the force on the block per metre "
-          "of width; *filtered* is the centred 0.05 s moving average (the raw series carries the "
-          "weakly compressible model's acoustic spikes); *quasi-steady* the mean over the second "
-          "half of the loading; the upstream face's pressure probe `face_low` is at z = 0.04 m. "
-          "A coupled run's overlap must hold the kernel support and the inlet buffer, 2 l + 5 dx: "
-          "the case's 0.3 m, widened where the spacing needs it." % (
-              plan.LOAD_CASES["coupled"], plan.LOAD_CASES["sph"]))
-        w("")
         w("| run | mode (overlap, m) | dx (m) | particles over the block's height | first load (s) | Fx peak, raw (N/m, at s) | "
           "Fx peak, filtered (N/m, at s) | quasi-steady Fx (N/m) | station h_max (m) / (h u²)max (m³/s²) | "
           "F_h hydrostatic | F_d hydrodynamic | F_s surge | face_low peak, filtered (kPa) | wall (s) |")
@@ -1036,6 +1024,30 @@ class Report:
                 fmt(r["Fh"], 0), fmt(r["Fd"], 0), fmt(r["Fs"], 0),
                 fmt(r["p_low"] / 1000.0 if r["p_low"] is not None else None, 2), fmt(r["wall"], 0)))
         w("")
+
+    def loads_section(self, figs):
+        """Loads on a structure: the block of cases/structures/ (the structures issue)."""
+        rows = self.load_rows()
+        if not rows:
+            return
+        w = self.w
+        w("## Loads on a block (test 1's surge)")
+        w("")
+        w("No measurement exists for this set-up (the seed has no structure; SPHERIC Test 2, "
+          "the measured 3D case, has its own section below): this section shows how the simulated load "
+          "changes with the spacing and where it falls against the design-practice formulas "
+          "that the run itself evaluates at its design station 0.5 m upstream of the block "
+          "(docs/theory.md, *Design checks*; FEMA P-646 2019, ASCE 7-22, with the simulated "
+          "water's density). The block is 0.4 m long and 0.2 m high at 11.0 ≤ x ≤ 11.4 m "
+          "(`%s`, `%s`); test 1's surge reaches it dry. Fx is the force on the block per metre "
+          "of width; *filtered* is the centred 0.05 s moving average (the raw series carries the "
+          "weakly compressible model's acoustic spikes); *quasi-steady* the mean over the second "
+          "half of the loading; the upstream face's pressure probe `face_low` is at z = 0.04 m. "
+          "A coupled run's overlap must hold the kernel support and the inlet buffer, 2 l + 5 dx: "
+          "the case's 0.3 m, widened where the spacing needs it." % (
+              plan.LOAD_CASES["coupled"], plan.LOAD_CASES["sph"]))
+        w("")
+        self.load_table(rows)
         coupled = sorted((r for r in rows if r["mode"] == "coupled"), key=lambda r: r["dx"])
         if len(coupled) >= 3:
             w("Convergence over the three coupled spacings (observed order and GCI as for test 1; "
@@ -1087,6 +1099,147 @@ class Report:
         self.fig(figs.get("loads"), "The block hit by test 1's surge: Fx (0.05 s average) and the "
                                     "upstream face's low pressure, per run; the design-practice "
                                     "forces at the finest run's station")
+
+    def loads_more_section(self, figs):
+        """The same block under test 3's surge and test 6's bore (cases/structures/)."""
+        rows = self.load_rows([k for style in figures.LOAD_MORE_STYLE.values() for k in style])
+        if not rows:
+            return
+        w = self.w
+        w("## Loads on the block under test 3's surge and test 6's bore")
+        w("")
+        w("The block of the section above, hit by the deepest dry surge (test 3, d0 = 0.82 m) "
+          "and by the bore of the same reservoir on 0.05 m of still water (test 6), each in "
+          "coupled mode at two spacings (`%s`; the reservoir in the SWE, the SPH from x_i = "
+          "−2.46 m, fitted to the lattice). Columns as above; the *theory* arrival is the first "
+          "time Ritter's (test 3) or Stoker's (test 6) depth at the block's face, x = 11.0 m, "
+          "exceeds h0 + 0.01 m. Loads have no measurement here either: the comparisons are "
+          "between spacings, between the two surges, and with the design formulas." %
+          "`, `".join(case for _t, case, _dx, _tag in plan.LOAD_MORE))
+        w("")
+        self.load_table(rows)
+        for test in figures.LOAD_MORE_STYLE:
+            mine = sorted((r for r in rows if r["test"] == test), key=lambda r: r["dx"])
+            if not mine:
+                continue
+            d0, h0 = plan.TESTS[test]["d0"], plan.TESTS[test]["h0"]
+            t_theory = ref.arrival(11.0, d0, h0, 0.01)
+            f = mine[0]
+            text = ["**Test %d** (%s): first load at %s s on the finest spacing against the theory's "
+                    "%.2f s at the face" % (test, "dry surge" if h0 == 0 else "bore on h0 = %.2f m" % h0,
+                                             fmt(f["first"], 2), t_theory)]
+            if len(mine) >= 2:
+                c = mine[1]
+                text.append("from dx = %.3g to %.3g m the filtered peak changes by %s, the quasi-steady "
+                            "Fx by %s and the face pressure's filtered peak by %s" % (
+                                c["dx"], f["dx"], fmt_err(f["fpeak"], c["fpeak"]),
+                                fmt_err(f["quasi"], c["quasi"]), fmt_err(f["p_low"], c["p_low"])))
+            if all(f.get(k) for k in ("quasi", "fpeak", "Fh", "Fd", "Fs")):
+                text.append("on the finest spacing the quasi-steady Fx is %.2f × F_h and %.2f × F_d, the "
+                            "filtered peak %.2f × F_h, and F_s is %.1f × that peak" % (
+                                f["quasi"] / f["Fh"], f["quasi"] / f["Fd"], f["fpeak"] / f["Fh"],
+                                f["Fs"] / f["fpeak"]))
+            w("; ".join(text) + ".")
+            w("")
+        self.fig(figs.get("loads_more"), "The block under test 3's surge (left) and test 6's bore "
+                                         "(right): Fx (0.05 s average) and face_low's pressure per "
+                                         "run; the design forces at each test's finest run's station")
+
+    def spheric_results(self):
+        """SPHERIC Test 2's runs of the plan against the MARIN record: [(key, dx, end, res, series)]."""
+        if getattr(self, "_spheric", None) is None:
+            from validation import spheric_test2 as st2
+            self._spheric = []
+            for dx, end in plan.SPHERIC_RUNS:
+                d = self.data.get(plan.spheric_key(dx))
+                if d is None or not d.ok or not self.shared:
+                    continue
+                res, series = st2.compare(d.dir, self.shared, end, SPHERIC_FILTER, 500.0, 0.01)
+                self._spheric.append((plan.spheric_key(dx), dx, end, res, series))
+        return self._spheric
+
+    def spheric_section(self, figs):
+        """SPHERIC Test 2 (the structures issue): pressures and heights against the record."""
+        results = self.spheric_results()
+        if not results:
+            return
+        from validation import spheric_test2 as st2
+        w = self.w
+        w("## SPHERIC Test 2: the 3D dam break on a box (Kleefsman et al. 2005)")
+        w("")
+        w("The measured 3D structure case: 0.55 m of water behind a door in a 3.22 × 1.0 × 1.0 m tank "
+          "run over the dry floor into a box 0.161 × 0.403 × 0.161 m (`%s`, whose header gives every "
+          "coordinate and what the lattice rounds; the case runs the experiment mirrored in x; walls "
+          "2 m high so the run-up on the far wall stays in). Measured at 1 kHz by MARIN "
+          "(`../../../shared/data/spheric_test2_kleefsman2005/`, provenance in its README): "
+          "pressures P1–P4 on the box's face towards the water, P5–P8 on its top, water heights H1–H3 "
+          "in the tank and H4 in the reservoir. Both series are compared with the same %g s centred "
+          "moving average (the acoustic noise of a weakly compressible impact is above it); first "
+          "impact: the filtered pressure's first rise above 500 Pa; heights: the first rise above "
+          "0.01 m (H4: the first fall by 0.01 m), and the RMS of the difference, the record "
+          "interpolated to the run's samples. Spacings: %s." % (
+              plan.SPHERIC_CASE, SPHERIC_FILTER,
+              "; ".join("dx = %.3g m over the record's first %g s (%d fluid particles, %s s of wall time)" % (
+                  dx, end, self.data[key].summary.get("particles", 0),
+                  fmt(self.data[key].record.get("wall_seconds"), 0))
+                  for key, dx, end, _r, _s in results)))
+        w("")
+        head = " | ".join("dx = %.3g m" % dx for _k, dx, _e, _r, _s in results)
+        t_rec = results[0][3]["t_range"][1]
+        w("| sensor | record (0–%g s): filtered peak (kPa, at s) | %s | record: first impact (s) | %s |" % (t_rec,
+            head.replace("dx = ", "filtered peak, ratio to the record: dx = "),
+            head.replace("dx = ", "first impact: dx = ")))
+        w("|---|---|" + "---|" * len(results) + "---|" + "---|" * len(results))
+        ref_res = results[0][3]
+        for n in st2.PROBES:
+            e = ref_res["pressures"][n]
+            cells = ["%s (%s)" % (fmt(e["peak_filtered_exp"] / 1e3, 2), fmt(e["t_peak_filtered_exp"], 3))]
+            for _k, _dx, _e, res, _s in results:
+                r = res["pressures"][n]
+                cells.append("%s (%s), %s" % (fmt(r["peak_filtered_run"] / 1e3, 2), fmt(r["t_peak_filtered_run"], 3),
+                                              fmt(r.get("peak_filtered_ratio"), 2)))
+            cells.append(fmt(e["t_impact_exp"], 3))
+            cells += [fmt(res["pressures"][n]["t_impact_run"], 3) for _k, _dx, _e, res, _s in results]
+            w("| %s | %s |" % (n, " | ".join(cells)))
+        w("")
+        w("| gauge | record (0–%g s): max (m, at s) | %s | record: arrival (s) | %s |" % (t_rec,
+            head.replace("dx = ", "RMS difference (m), max (m, at s): dx = "),
+            head.replace("dx = ", "arrival (s): dx = ")))
+        w("|---|---|" + "---|" * len(results) + "---|" + "---|" * len(results))
+        for n in st2.GAUGES:
+            e = ref_res["heights"][n]
+            cells = ["%s (%s)" % (fmt(e["max_exp"], 3), fmt(e["t_max_exp"], 3))]
+            for _k, _dx, _e, res, _s in results:
+                r = res["heights"][n]
+                cells.append("%s over %g s; %s (%s)" % (fmt(r["rms_difference"], 3), res["t_range"][1],
+                                                        fmt(r["max_run"], 3),
+                                                        fmt(r["t_max_run"], 3)))
+            cells.append(fmt(e["t_arrival_exp"], 3))
+            cells += [fmt(res["heights"][n]["t_arrival_run"], 3) for _k, _dx, _e, res, _s in results]
+            w("| %s | %s |" % (n, " | ".join(cells)))
+        w("")
+        # the findings, from the numbers above and the series
+        lines = []
+        front = ("P1", "P2", "P3")
+        for _k, dx, end, res, series in results:
+            tp, P, _tg, _H, te_p, EP, _te_h, _EH = series
+            ratios = [res["pressures"][n].get("peak_filtered_ratio") for n in front]
+            win = (tp >= 0.8) & (tp <= 1.2)
+            wine = (te_p >= 0.8) & (te_p <= 1.2)
+            quasi = ", ".join("%.1f/%.1f" % (np.mean(P[n][win]) / 1e3, np.mean(EP[n][wine]) / 1e3) for n in front)
+            top = (tp <= end + 1e-9)
+            low = min(float(np.min(figures.moving_average(tp[top], P[n][top], SPHERIC_FILTER)))
+                      for n in ("P5", "P6", "P7"))
+            lines.append("dx = %.3g m: the filtered first-impact peaks of P1–P3 are %s × the record's; "
+                         "their means over 0.8–1.2 s (the quasi-steady push) %s kPa (run/record); the "
+                         "lowest filtered pressure on the top (P5–P7) %.1f kPa, where the record stays "
+                         "near zero" % (dx, "–".join(fmt(r, 2) for r in (min(ratios), max(ratios))),
+                                        quasi, low / 1e3))
+        for text in lines:
+            w("* " + text + ".")
+        w("")
+        self.fig(figs.get("spheric"), "SPHERIC Test 2: P1–P8 (%g s averages) and H1–H4 of each spacing "
+                                      "against the MARIN record" % SPHERIC_FILTER)
 
     def scheme_section(self):
         """Issue 14 item 3: the seed's scheme as printed, tsunamix's default and the log-law wall."""
@@ -1925,11 +2078,16 @@ class Report:
                          "the dam break on its own page, [vertical_release.md](vertical_release.md), "
                          "made by `scripts/validation/vertical_release.py` at tsunamix %s, not at "
                          "this report's version." % vr_version)
-        if os.path.isfile(os.path.join(self.out_dir, "spheric_test2.md")):
-            items.append("Structures: SPHERIC Test 2 (the 3D dam break on a box of Kleefsman et al. "
-                         "2005, `cases/structures/spheric_test2.prm`) is compared with the MARIN record "
-                         "on its own page, [spheric_test2.md](spheric_test2.md): one coarse run (dx = "
-                         "0.04 m) of the first 2.5 s only.")
+        for _k, dx, _e, res, _s in self.spheric_results():
+            t_run = res["t_range"][1]
+            if t_run < 6.0 - 1e-9:
+                wall = self.data[_k].record.get("wall_seconds")
+                items.append("SPHERIC Test 2 at dx = %.3g m covers the record's first %g s of 6 s (the "
+                             "first impact, the quasi-steady push and the water's return from the far "
+                             "wall%s); two spacings give no observed order, so its loads carry no "
+                             "uncertainty band." % (
+                                 dx, t_run, "; the 6 s would take about %.1f h of one core here" %
+                                 (wall / t_run * 6.0 / 3600.0) if wall else ""))
         sweeps_dir = os.path.join(self.out_dir, "sweeps")
         have_sweeps = os.path.isdir(sweeps_dir) and any(f.endswith(".md") for f in os.listdir(sweeps_dir))
         hd = self.headline["data"]
