@@ -689,7 +689,7 @@ LOAD_STYLE = {"coupled-block-n10": dict(color="tab:olive", lw=0.9),
 LOAD_MORE_STYLE = {3: {"coupled-block-t3-n20": dict(color="tab:orange", lw=0.9),
                        "coupled-block-t3-n40": dict(color="tab:red", lw=1.2)},
                    6: {"coupled-block-t6-h2": dict(color="tab:cyan", lw=0.9),
-                       "coupled-block-t6-h5": dict(color="tab:blue", lw=1.2)}}
+                       "coupled-block-t6-h3": dict(color="tab:blue", lw=1.2)}}
 
 
 def _load_column(axes, runs, style, window):

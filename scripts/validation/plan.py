@@ -95,10 +95,11 @@ LOAD_CASES = dict(coupled="cases/structures/block_test1_coupled.prm",
 LOAD_SPACINGS = (0.04, 0.02, 0.04 / 3)
 # The same block under the other two surges of the cases/structures/ README: test 3's dry
 # surge (d0 = 0.82 m) and test 6's bore (d0 = 0.82 m on h0 = 0.05 m), coupled, each at two
-# spacings: (test, case, spacings, key of a spacing).
+# spacings: (test, case, spacings, key of a spacing). Test 6 at 2 and 3 layers of still
+# water: its case's 5 (dx = 0.01 m) costs about an hour of one core.
 LOAD_MORE = [(3, "cases/structures/block_test3_coupled.prm", (0.041, 0.0205),
               lambda dx: "n%d" % round(0.82 / dx)),
-             (6, "cases/structures/block_test6_coupled.prm", (0.025, 0.01),
+             (6, "cases/structures/block_test6_coupled.prm", (0.025, 0.05 / 3),
               lambda dx: "h%d" % round(0.05 / dx))]
 
 # SPHERIC Test 2 (Kleefsman et al. 2005; cases/structures/spheric_test2.prm), 3D: the
