@@ -43,6 +43,10 @@ namespace tsunamix
 {
   namespace
   {
+    /// A plan-view run (Mode = swe, Dimension = 2): structures are holes with 3D
+    /// surfaces, their loads whole (N, N m) with the 3D columns
+    bool plan_view(const RunParameters &prm) { return prm.mode == "swe" && prm.dimension == 2; }
+
     volatile std::sig_atomic_t stop_requested = 0;
     void on_signal(int) { stop_requested = 1; }
 
@@ -353,7 +357,7 @@ namespace tsunamix
       if (prm.mode == "swe")
         {
 #ifdef TSUNAMIX_SWE_AVAILABLE
-          return swe::make_solver(prm, MPI_COMM_WORLD);
+          return swe::make_solver(prm, MPI_COMM_WORLD, make_structure_footprint(prm));
 #else
           throw InputError("Mode = swe: this build has no shallow-water solver yet");
 #endif
@@ -580,7 +584,7 @@ namespace tsunamix
           {
             std::string h = "t";
             for (const auto &n : S.names)
-              for (const char *c : prm.dimension == 3 ?
+              for (const char *c : prm.dimension == 3 || plan_view(prm) ?
                                      std::vector<const char *>{"Fx", "Fy", "Fz", "Mx", "My", "Mz"} :
                                      std::vector<const char *>{"Fx", "Fz"})
                 h += "," + n + "." + c;
@@ -638,7 +642,7 @@ namespace tsunamix
                 std::vector<double> v;
                 for (const auto &L : loads)
                   for (int c = 0; c < 6; ++c)
-                    if (prm.dimension == 3 || c == 0 || c == 2)
+                    if (prm.dimension == 3 || plan_view(prm) || c == 0 || c == 2)
                       v.push_back(L[c]);
                 row(forces_csv, t, v);
               }
@@ -958,7 +962,8 @@ namespace tsunamix
           const auto *const  fs_ = F.find(n + ".Fx"), *const ts = F.find("t");
           if (!hs || !qs || !fs_ || !ts)
             continue;
-          const double B = prm.dimension == 3 ? boxes[k][4] - boxes[k][1] : 1.0;
+          const bool   whole = prm.dimension == 3 || plan_view(prm); // a width B, forces in N
+          const double B     = whole ? boxes[k][4] - boxes[k][1] : 1.0;
           double       h_max = 0, hu2_max = 0;
           for (std::size_t i = 0; i < hs->size(); ++i)
             {
@@ -994,7 +999,7 @@ namespace tsunamix
           const double Fh = 0.5 * rho * g * h_max * h_max * B;
           const double Fd = 0.5 * rho * Cd * B * hu2_max;
           const double Fs = 4.5 * rho * g * h_max * h_max * B;
-          const char  *unit = prm.dimension == 3 ? " N" : " N/m";
+          const char  *unit = whole ? " N" : " N/m";
           json         j = {{"station_x", boxes[k][0] - S.design_station_distance},
                             {"h_max", h_max},
                             {"hu2_max", hu2_max},

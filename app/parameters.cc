@@ -301,15 +301,19 @@ namespace tsunamix
       prm.declare_entry("Files", "", Anything(),
                         "Comma-separated structure geometries, relative to the case file. "
                         "2D: closed polygons, 'x z' per line (m; the last vertex repeats the "
-                        "first; '#' comments). Every lattice site inside becomes a wall "
-                        "particle of that structure (within the wall thickness of its "
-                        "surface) or stays empty; docs/user_guide.md, Structures.");
+                        "first; '#' comments). 3D: closed triangulated surfaces (OFF, STL, "
+                        "OBJ). Every lattice site inside becomes a wall particle of that "
+                        "structure (within the wall thickness of its surface) or stays empty. "
+                        "Mode = swe, Dimension = 2: 3D surfaces, each a hole in the plan-view "
+                        "mesh (the cells whose centres lie in its base), with wall faces; "
+                        "docs/user_guide.md, Structures.");
       prm.declare_entry("Names", "", Anything(),
                         "One name per file (forces.csv columns <name>.Fx, ...); empty = the "
                         "file stems.");
       prm.declare_entry("Offsets", "", Anything(),
                         "Per structure the shift added to the file's coordinates, 'x z' in "
-                        "2D ('x y z' in 3D), m, ';' between structures; empty = none.");
+                        "2D ('x y z' in 3D and in the 2D SWE), m, ';' between structures; "
+                        "empty = none.");
       prm.declare_entry("Pressure probes", "", Anything(),
                         "'name: x z; name: x z' (3D: x y z), m: the Shepard-interpolated "
                         "fluid pressure there, Pa, in pressures.csv at the gauge interval.");
@@ -566,8 +570,10 @@ namespace tsunamix
       S.design_station_distance = prm.get_double("Design station distance");
       S.drag_coefficient        = prm.get_double("Drag coefficient");
       prm.leave_subsection();
-      const std::size_t n_coord = p.dimension == 3 ? 3 : 2;
-      const std::string coords  = p.dimension == 3 ? "'x y z'" : "'x z'";
+      // 3D surfaces in 3D, and in the 2D (plan-view) SWE, where each is a hole in the mesh
+      const bool        surfaces = p.dimension == 3 || (p.mode == "swe" && p.dimension == 2);
+      const std::size_t n_coord  = surfaces ? 3 : 2;
+      const std::string coords   = surfaces ? "'x y z'" : "'x z'";
       for (const auto &f : files)
         {
           std::filesystem::path path(f);
@@ -633,10 +639,13 @@ namespace tsunamix
           S.probe_names.push_back(name);
           S.probe_points.push_back(v);
         }
-      check((S.files.empty() && S.probe_names.empty()) || p.mode != "swe", where,
-            "Structures/Files",
-            "and Pressure probes: structures are supported in Mode = sph and coupled (in the "
-            "SPH), not in Mode = swe (this run: " + p.mode + ")");
+      check(S.probe_names.empty() || p.mode != "swe", where, "Structures/Pressure probes",
+            "pressure probes are SPH outputs (Mode = sph or coupled); in Mode = swe a "
+            "structure is a hole in the 2D mesh and has no probes");
+      check(S.files.empty() || p.mode != "swe" || p.dimension == 2, where, "Structures/Files",
+            "structures in Mode = swe need Dimension = 2 (a plan-view mesh, in which each "
+            "structure is a hole with wall faces; 3D surface files, offsets x y z); this run "
+            "has Dimension = " + std::to_string(p.dimension));
     }
   } // namespace
 

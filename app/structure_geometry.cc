@@ -21,6 +21,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "common/errors.h"
@@ -162,20 +163,15 @@ namespace tsunamix
 
   namespace
   {
-    sph::StructureSites make_structure_sites_3d(const RunParameters &prm)
+    /// Every 3D structure read, placed (Structures/Offsets), oriented outward and
+    /// checked against the channel [-L, Lc] x [0, W] x [0, inf) and the others;
+    /// @p tol: the length below which an overlap is ignored.
+    std::vector<Mesh> placed_meshes_3d(const RunParameters &prm, const double tol)
     {
       const auto         &S  = prm.structures;
       const auto         &db = prm.dam_break;
-      const auto         &sph = prm.sph;
-      const double        dx = sph.particle_spacing;
       const double        L = db.reservoir_length, Lc = db.channel_length, Wc = db.channel_width;
-      const double        l  = sph.smoothing_length_ratio * dx;
-      const int           nl = sph.wall_layers > 0 ? sph.wall_layers :
-                                                     static_cast<int>(std::ceil(2.0 * l / dx));
-      const double        thick = nl * dx, tol = 1e-9 * dx;
       const bool          closed_end = db.channel_end == "wall";
-      const long          nW = std::max(1L, std::lround(Wc / dx));
-      sph::StructureSites out;
       std::vector<Mesh>   meshes;
       for (std::size_t k = 0; k < S.files.size(); ++k)
         {
@@ -220,6 +216,30 @@ namespace tsunamix
               throw InputError(w + "overlaps (or touches) structure '" + S.names[o] +
                                "' (file '" + S.files[o] + "'); structures must be apart");
           meshes.push_back(m);
+        }
+      return meshes;
+    }
+
+
+    sph::StructureSites make_structure_sites_3d(const RunParameters &prm)
+    {
+      const auto         &S  = prm.structures;
+      const auto         &db = prm.dam_break;
+      const auto         &sph = prm.sph;
+      const double        dx = sph.particle_spacing;
+      const double        L = db.reservoir_length, Wc = db.channel_width;
+      const double        l  = sph.smoothing_length_ratio * dx;
+      const int           nl = sph.wall_layers > 0 ? sph.wall_layers :
+                                                     static_cast<int>(std::ceil(2.0 * l / dx));
+      const double        thick = nl * dx;
+      const long          nW = std::max(1L, std::lround(Wc / dx));
+      sph::StructureSites out;
+      const std::vector<Mesh> meshes = placed_meshes_3d(prm, 1e-9 * dx);
+      for (std::size_t k = 0; k < meshes.size(); ++k)
+        {
+          const std::string w  = where(S, k);
+          const Mesh       &m  = meshes[k];
+          const auto        bb = PMP::bbox(m);
 
           // the lattice sites inside, their distance and nearest face
           using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
@@ -449,6 +469,39 @@ namespace tsunamix
       }
     std::sort(out.sites.begin(), out.sites.end(),
               [](const auto &a, const auto &b) { return a.index < b.index; });
+    return out;
+  }
+
+
+  swe::SolidFootprint make_structure_footprint(const RunParameters &prm)
+  {
+    swe::SolidFootprint out;
+    if (prm.structures.files.empty())
+      return out;
+    // the same reading, placing and checks as the 3D SPH's (the SWE's plan view is the
+    // 3D channel's); overlaps below a micrometre of the SWE cell size are ignored
+    struct Body
+    {
+      Mesh                                                       mesh;
+      double                                                     z;
+      std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, Kernel>> side;
+    };
+    auto bodies = std::make_shared<std::vector<Body>>();
+    for (auto &m : placed_meshes_3d(prm, 1e-9 * prm.swe.cell_size))
+      {
+        const auto bb = PMP::bbox(m);
+        out.boxes.push_back({bb.xmin(), bb.ymin(), bb.zmin(), bb.xmax(), bb.ymax(), bb.zmax()});
+        bodies->push_back(Body{std::move(m), bb.zmin() + 1e-3 * (bb.zmax() - bb.zmin()), nullptr});
+      }
+    for (auto &b : *bodies) // after the vector stops moving: the test keeps a pointer to its mesh
+      b.side = std::make_unique<CGAL::Side_of_triangle_mesh<Mesh, Kernel>>(b.mesh);
+    out.names = prm.structures.names;
+    out.body  = [bodies](const double x, const double y) {
+      for (std::size_t k = 0; k < bodies->size(); ++k)
+        if ((*(*bodies)[k].side)(Point3(x, y, (*bodies)[k].z)) != CGAL::ON_UNBOUNDED_SIDE)
+          return static_cast<int>(k);
+      return -1;
+    };
     return out;
   }
 } // namespace tsunamix

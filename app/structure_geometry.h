@@ -6,8 +6,11 @@
  * predicates: inside test, simplicity; squared distances to the edges)
  * lives in structure_geometry.cc only; the SPH library sees plain arrays.
  */
+#include <functional>
+
 #include "common/run_parameters.h"
 #include "sph/structures.h"
+#include "swe/swe_solver.h"
 
 namespace tsunamix
 {
@@ -25,4 +28,14 @@ namespace tsunamix
    * wall or a closed channel end), two structures overlapping or touching.
    */
   sph::StructureSites make_structure_sites(const RunParameters &prm);
+
+  /**
+   * Mode = swe, Dimension = 2: the plan-view footprint of the structures
+   * (read, placed and checked as for the 3D SPH, with the same errors): its
+   * body(x, y) is the structure whose base holds (x, y), by its CGAL inside
+   * test at 10⁻³ of the structure's height above its lowest point, or -1.
+   * The SWE leaves out the cells whose centres it holds (docs/swe.md §4).
+   * Empty without structures.
+   */
+  swe::SolidFootprint make_structure_footprint(const RunParameters &prm);
 } // namespace tsunamix

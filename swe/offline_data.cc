@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "common/errors.h"
 
@@ -33,10 +34,11 @@ namespace tsunamix::swe
 
 
   template <int dim>
-  OfflineData<dim>::OfflineData(MPI_Comm comm, const RunParameters &prm)
+  OfflineData<dim>::OfflineData(MPI_Comm comm, const RunParameters &prm, SolidFootprint solid)
     : comm(comm)
     , prm(prm)
     , fe(1)
+    , solid(std::move(solid))
   {}
 
 
@@ -104,8 +106,9 @@ namespace tsunamix::swe
             const unsigned n_y  = std::max<unsigned>(1, std::lround(W / h));
             // p4est handles many trees, but keep the coarse mesh moderate:
             // merge cells into trees of 2^r x 2^r and refine r times.
+            // (with structures, r = 0: the holes are cut at the cell size)
             unsigned r = 0;
-            while (sx.size() * n_y / std::pow(4.0, r) > 4.0e4 && n_left % (2u << r) == 0 &&
+            while (!solid && sx.size() * n_y / std::pow(4.0, r) > 4.0e4 && n_left % (2u << r) == 0 &&
                    (sx.size() - n_left) % (2u << r) == 0 && n_y % (2u << r) == 0)
               ++r;
             const unsigned m = 1u << r;
@@ -121,13 +124,63 @@ namespace tsunamix::swe
                   const auto id = face->boundary_id();
                   face->set_boundary_id(id == 0 ? left_id : id == 1 ? right_id : 0);
                 }
-            tria->copy_triangulation(coarse);
+            if (solid)
+              {
+                // the structures are holes: leave out every cell whose centre lies in a
+                // footprint; the faces this opens are walls (id 0), the ends keep theirs
+                std::set<typename Triangulation<dim>::active_cell_iterator> out;
+                std::vector<unsigned> per_body(solid.names.size(), 0);
+                for (const auto &cell : coarse.active_cell_iterators())
+                  if (const int k = solid.body(cell->center()[0], cell->center()[1]); k >= 0)
+                    {
+                      out.insert(cell);
+                      removed_area += cell->measure();
+                      ++per_body.at(k);
+                    }
+                removed_cells = out.size();
+                for (std::size_t k = 0; k < per_body.size(); ++k)
+                  if (per_body[k] == 0)
+                    throw InputError(prm.case_file + ": Structures/Files: structure '" +
+                                     solid.names[k] + "': no SWE cell centre lies inside its "
+                                     "base (SWE/Cell size = " + std::to_string(h) +
+                                     " m is too coarse for it)");
+                if (out.size() == coarse.n_active_cells())
+                  throw InputError(prm.case_file + ": Structures/Files: the structures cover "
+                                   "the whole SWE domain");
+                Triangulation<dim> holed;
+                GridGenerator::create_triangulation_with_removed_cells(coarse, out, holed);
+                // the ends keep their ids; a face that looks into a structure (its centre
+                // half a cell beyond it, along the outward normal) is that structure's wall
+                const double eps = 1e-9 * (x_max - x_min);
+                for (const auto &cell : holed.active_cell_iterators())
+                  for (const auto f : cell->face_indices())
+                    if (cell->face(f)->at_boundary())
+                      {
+                        const auto c = cell->face(f)->center();
+                        Point<dim> p = c;
+                        p[f / 2] += (f % 2 == 0 ? -0.5 : 0.5) * h; // faces 0,1: -x,+x; 2,3: -y,+y
+                        const int k = solid.body(p[0], p[1]);
+                        cell->face(f)->set_boundary_id(
+                          std::abs(c[0] - x_min) < eps ? left_id :
+                          std::abs(c[0] - x_max) < eps ? right_id :
+                          k >= 0                       ? structure_boundary_id(k) :
+                                                         0);
+                      }
+                tria->copy_triangulation(holed);
+              }
+            else
+              tria->copy_triangulation(coarse);
             tria->refine_global(r);
             y_centre = 0.5 * W;
           }
         else
           {
             const std::string &file = prm.swe.mesh_file;
+            if (solid)
+              throw InputError(prm.case_file + ": Structures/Files with SWE/Mesh file = '" + file +
+                               "': cut the structures out of the Gmsh mesh itself (their "
+                               "curves in a physical group other than 1 and 2 are walls), "
+                               "and give no Structures in Mode = swe");
             if (!std::filesystem::exists(file))
               throw InputError("parameter SWE/Mesh file = '" + file +
                                "': file not found (give a Gmsh .msh file; physical curve 1 = "

@@ -14,10 +14,12 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/tria.h>
 
+#include <functional>
 #include <memory>
 
 #include "common/run_parameters.h"
 #include "swe/graph.h"
+#include "swe/swe_solver.h"
 
 namespace tsunamix::swe
 {
@@ -28,7 +30,9 @@ namespace tsunamix::swe
   class OfflineData
   {
   public:
-    OfflineData(MPI_Comm comm, const RunParameters &prm);
+    /// @p solid: the structures' footprint, cells whose centre it holds are
+    /// left out of the generated 2D mesh (swe_solver.h, SolidFootprint)
+    OfflineData(MPI_Comm comm, const RunParameters &prm, SolidFootprint solid = {});
 
     /// Build mesh, DoFs, partitioner and graph (collective).
     void setup();
@@ -43,6 +47,11 @@ namespace tsunamix::swe
     Graph<dim>                               graph;
     double y_centre = 0.0; ///< centre line of the channel (2D), m
     double x_min = 0.0, x_max = 0.0;
+    /// the structures (2D), the cells left out of the generated mesh for them,
+    /// and their area, m²
+    SolidFootprint solid;
+    unsigned long  removed_cells = 0;
+    double         removed_area  = 0.0;
 
   private:
     void make_mesh();

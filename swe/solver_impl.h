@@ -33,7 +33,13 @@ namespace tsunamix::swe
   class SweSolver final : public Solver, public PrescribedStateBoundary
   {
   public:
-    SweSolver(const RunParameters &prm, MPI_Comm comm);
+    SweSolver(const RunParameters &prm, MPI_Comm comm, SolidFootprint solid = {});
+
+    /// The depth-integrated pressure on each structure's hole (2D), {Fx, Fy, 0, Mx, My, Mz}
+    /// (N, N m about its base centre): the sum over its wall nodes of rho0 (q (q.N)/h +
+    /// g h^2 / 2 N_i), N_i = int phi_i n ds, acting at h_i / 3 (docs/swe.md §4).
+    std::vector<std::array<double, 6>> structure_loads() const override;
+    std::vector<std::array<double, 6>> structure_boxes() const override { return offline.solid.boxes; }
     ~SweSolver() override;
 
     void   prepare() override;

@@ -9,6 +9,7 @@
 #include "common/binary_io.h"
 #include "common/errors.h"
 #include "sph/exact_sum.h"
+#include "swe/hyperbolic_system.h"
 
 namespace tsunamix::swe
 {
@@ -122,10 +123,10 @@ namespace tsunamix::swe
 
   // ------------------------------------------------------------ solver
   template <int dim>
-  SweSolver<dim>::SweSolver(const RunParameters &prm_in, MPI_Comm comm)
+  SweSolver<dim>::SweSolver(const RunParameters &prm_in, MPI_Comm comm, SolidFootprint solid)
     : prm(prm_in)
     , comm(comm)
-    , offline(comm, prm)
+    , offline(comm, prm, std::move(solid))
   {
     check_parameters(prm);
     MPI_Comm_rank(comm, &rank);
@@ -412,6 +413,48 @@ namespace tsunamix::swe
 
 
   template <int dim>
+  std::vector<std::array<double, 6>> SweSolver<dim>::structure_loads() const
+  {
+    // what the wall boundary term of each hole's nodes takes out of the water's momentum
+    // (hyperbolic_module.cc, the lumped natural flux q (q.N)/h + g h^2/2 N), times rho0:
+    // exact sums, so the same on any partition
+    // the moment about the base centre (x_c, y_c, z_b): node i's force acts at (x_i, y_i,
+    // z_b + h_i / 3), the centre of the hydrostatic pressure
+    const auto       &g = offline.graph;
+    const std::size_t n = offline.solid.names.size();
+    std::vector<sph::ExactSum> sum(n * 6);
+    const double rho = prm.sph.reference_density;
+    if constexpr (dim == 2)
+      for (const auto &b : g.boundary)
+        {
+          const int k = b.boundary_id - structure_boundary_id(0);
+          if (k < 0 || k >= static_cast<int>(n) || b.index >= g.n_owned)
+            continue;
+          const unsigned i  = b.index;
+          const double   h  = U.h[i];
+          const double   qN = U.q[0][i] * b.N[0] + U.q[1][i] * b.N[1];
+          const double   vN = h > prm.swe.dry_depth ? qN / h : 0.0;
+          const auto    &box = offline.solid.boxes[k];
+          const double   fx = rho * (U.q[0][i] * vN + 0.5 * gravity * h * h * b.N[0]);
+          const double   fy = rho * (U.q[1][i] * vN + 0.5 * gravity * h * h * b.N[1]);
+          const double   rx = g.x[0][i] - 0.5 * (box[0] + box[3]);
+          const double   ry = g.x[1][i] - 0.5 * (box[1] + box[4]);
+          const double   rz = h / 3.0;
+          sum[6 * k + 0].add(fx);
+          sum[6 * k + 1].add(fy);
+          sum[6 * k + 3].add(-rz * fy);
+          sum[6 * k + 4].add(rz * fx);
+          sum[6 * k + 5].add(rx * fy - ry * fx);
+        }
+    std::vector<std::array<double, 6>> out(n, std::array<double, 6>{});
+    for (std::size_t k = 0; k < n; ++k)
+      for (int c = 0; c < 6; ++c)
+        out[k][c] = sum[6 * k + c].global(comm).value();
+    return out;
+  }
+
+
+  template <int dim>
   double SweSolver<dim>::front_position() const
   {
     const auto  &g   = offline.graph;
@@ -538,9 +581,15 @@ namespace tsunamix::swe
   template <int dim>
   nlohmann::json SweSolver<dim>::sizes() const
   {
-    return {{"particles", 0},
-            {"cells", offline.graph.n_global_cells},
-            {"dofs", offline.graph.n_global_dofs}};
+    nlohmann::json j = {{"particles", 0},
+                        {"cells", offline.graph.n_global_cells},
+                        {"dofs", offline.graph.n_global_dofs}};
+    if (offline.removed_cells > 0) // the structures' holes (2D)
+      {
+        j["structure_cells_removed"] = offline.removed_cells;
+        j["structure_area_removed"]  = offline.removed_area;
+      }
+    return j;
   }
 
 
@@ -751,12 +800,17 @@ namespace tsunamix::swe
   }
 
 
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm)
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm,
+                                      SolidFootprint solid)
   {
     check_parameters(prm);
+    if (solid && prm.dimension != 2)
+      throw InputError(prm.case_file + ": Structures/Files in Mode = swe need Dimension = 2 "
+                       "(a plan-view mesh, in which a structure is a hole); this run has "
+                       "Dimension = " + std::to_string(prm.dimension));
     if (prm.dimension == 1)
       return std::make_unique<SweSolver<1>>(prm, comm);
-    return std::make_unique<SweSolver<2>>(prm, comm);
+    return std::make_unique<SweSolver<2>>(prm, comm, std::move(solid));
   }
 
   template class SweSolver<1>;

@@ -10,6 +10,8 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "common/run_parameters.h"
 #include "common/solver.h"
@@ -17,13 +19,35 @@
 namespace tsunamix::swe
 {
   /**
+   * Plan-view footprint of the structures (Structures, Mode = swe, 2D). The
+   * generated 2D mesh leaves out every cell whose centre lies in a
+   * structure's base: the structure is a hole whose faces are walls (no
+   * flux) with boundary id structure_boundary_id(k), and its load is the
+   * depth-integrated pressure on them (docs/swe.md §4). The driver builds it
+   * from the CGAL geometry (app/structure_geometry.h), so this library needs
+   * no CGAL.
+   */
+  struct SolidFootprint
+  {
+    /// the structure (0-based, in the order of Structures/Files) whose base holds (x, y), or -1
+    std::function<int(double x, double y)> body;
+    std::vector<std::string>               names;
+    std::vector<std::array<double, 6>>     boxes; ///< (x, y, z) lowest, then highest, m
+    explicit operator bool() const { return static_cast<bool>(body); }
+  };
+
+  /// Boundary id of the wall faces of structure @p k's hole (2D SWE).
+  constexpr int structure_boundary_id(const int k) { return 10 + k; }
+
+  /**
    * The SWE solver for @p prm (Mode = swe, Dimension = 1 or 2) on @p comm.
    * Checks the SWE parameters and throws InputError naming the parameter
    * (unknown boundary type, bad cell size, negative depth, ...). Every
    * member of the returned Solver is collective over @p comm, including
    * save_checkpoint (rank 0's stream receives the whole state).
    */
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm);
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm,
+                                      SolidFootprint solid = {});
 
   /// Boundary ids of the generated meshes (and physical curves of a Gmsh
   /// mesh): 1 = upstream end x = -L, 2 = downstream end, 0 = side walls.

@@ -72,6 +72,9 @@ expect2 d3_below_bed  "cube.off.*below the bed"            "${d3[@]}" -s "$(S Fi
 expect2 d3_outside    "cube.off.*outside the domain"       "${d3[@]}" -s "$(S Files)=$w/cube.off" -s "$(S Offsets)=3 0.05 0"
 expect2 d3_overlap    "'b'.*overlaps.*'a'"                 "${d3[@]}" -s "$(S Files)=$w/cube.off,$w/cube.off" -s "$(S Names)=a,b" -s "$(S Offsets)=0.2 0.05 0; 0.25 0.08 0.02"
 expect2 d3_offset_2d  "Structures/Offsets"                 "${d3[@]}" -s "$(S Files)=$w/cube.off" -s "$(S Offsets)=0.2 0"
-expect2 swe_mode      "not in Mode = swe"                   -s "$(S Files)=$w/box.xz" -s Mode=swe -s Dimension=1
+expect2 swe_1d        "need Dimension = 2"                  -s "$(S Files)=$w/box.xz" -s Mode=swe -s Dimension=1
+# the 2D (plan-view) SWE takes 3D surfaces (tests/cli/swe_structure_hole.sh); the 3D checks apply
+expect2 swe_2d_poly   "box.xz.*unknown format"              -s "$(S Files)=$w/box.xz" -s Mode=swe -s Dimension=2 -s "$(S Offsets)=0.2 0.1 0"
+expect2 swe_2d_wall   "cube.off.*side wall"                 -s "$(S Files)=$w/cube.off" -s Mode=swe -s Dimension=2 -s "Dam break/Channel width=0.3" -s "$(S Offsets)=0.2 0.25 0"
 echo "$fails failures"
 [ $fails -eq 0 ]
