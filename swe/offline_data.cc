@@ -147,25 +147,79 @@ namespace tsunamix::swe
                 if (out.size() == coarse.n_active_cells())
                   throw InputError(prm.case_file + ": Structures/Files: the structures cover "
                                    "the whole SWE domain");
+                // the faces between a removed and a kept cell become structure k's walls;
+                // keyed by their centre on a grid far below the cell size (the holed mesh
+                // keeps the vertices, so the centres are the same numbers)
+                const double q = 1e-6 * h;
+                auto key = [q](const Point<dim> &c) {
+                  return std::make_pair(std::llround(c[0] / q), std::llround(c[1] / q));
+                };
+                std::map<std::pair<long long, long long>, int> wall_of;
+                std::map<unsigned, std::set<int>>              bodies_at_vertex;
+                for (const auto &cell : out)
+                  {
+                    const int k = solid.body(cell->center()[0], cell->center()[1]);
+                    for (const auto f : cell->face_indices())
+                      if (!cell->face(f)->at_boundary() && out.count(cell->neighbor(f)) == 0)
+                        wall_of[key(cell->face(f)->center())] = k;
+                    for (const auto v : cell->vertex_indices())
+                      bodies_at_vertex[cell->vertex_index(v)].insert(k);
+                  }
+                // a vertex where removed and kept cells alternate (two removed cells that
+                // touch only at a corner) has wall normals that cancel; a vertex of two
+                // structures would need two wall entries in one slot: both refused
+                std::map<unsigned, unsigned> removed_around;
+                for (const auto &cell : out)
+                  for (const auto v : cell->vertex_indices())
+                    ++removed_around[cell->vertex_index(v)];
+                for (const auto &cell : coarse.active_cell_iterators())
+                  if (out.count(cell) == 0)
+                    for (const auto v : cell->vertex_indices())
+                      {
+                        const unsigned vi = cell->vertex_index(v);
+                        const auto     it = removed_around.find(vi);
+                        if (it == removed_around.end())
+                          continue;
+                        const auto &here = bodies_at_vertex[vi];
+                        if (here.size() > 1)
+                          throw InputError(prm.case_file + ": Structures/Files: structures '" +
+                                           solid.names[*here.begin()] + "' and '" +
+                                           solid.names[*here.rbegin()] + "' are less than a cell "
+                                           "apart in the SWE mesh (SWE/Cell size = " +
+                                           std::to_string(h) + " m): move them apart or refine");
+                        if (it->second == 2)
+                          {
+                            // two removed cells at this vertex: refused if they are diagonal
+                            std::vector<Point<dim>> centres;
+                            for (const auto &c2 : out)
+                              for (const auto v2 : c2->vertex_indices())
+                                if (c2->vertex_index(v2) == vi)
+                                  centres.push_back(c2->center());
+                            if (centres.size() == 2 && std::abs(centres[0][0] - centres[1][0]) > 0.5 * h &&
+                                std::abs(centres[0][1] - centres[1][1]) > 0.5 * h)
+                              throw InputError(prm.case_file + ": Structures/Files: structure '" +
+                                               solid.names[*here.begin()] + "': its base, cut to "
+                                               "whole SWE cells, has two cells that touch only at "
+                                               "a corner near (" + std::to_string(cell->vertex(v)[0]) +
+                                               ", " + std::to_string(cell->vertex(v)[1]) +
+                                               ") m (a wall thinner than about 1.4 cells): "
+                                               "refine SWE/Cell size or thicken it");
+                          }
+                      }
                 Triangulation<dim> holed;
                 GridGenerator::create_triangulation_with_removed_cells(coarse, out, holed);
-                // the ends keep their ids; a face that looks into a structure (its centre
-                // half a cell beyond it, along the outward normal) is that structure's wall
+                // the ends keep their ids, the hole's faces their structure's
                 const double eps = 1e-9 * (x_max - x_min);
-                for (const auto &cell : holed.active_cell_iterators())
-                  for (const auto f : cell->face_indices())
-                    if (cell->face(f)->at_boundary())
-                      {
-                        const auto c = cell->face(f)->center();
-                        Point<dim> p = c;
-                        p[f / 2] += (f % 2 == 0 ? -0.5 : 0.5) * h; // faces 0,1: -x,+x; 2,3: -y,+y
-                        const int k = solid.body(p[0], p[1]);
-                        cell->face(f)->set_boundary_id(
-                          std::abs(c[0] - x_min) < eps ? left_id :
-                          std::abs(c[0] - x_max) < eps ? right_id :
-                          k >= 0                       ? structure_boundary_id(k) :
-                                                         0);
-                      }
+                for (auto &face : holed.active_face_iterators())
+                  if (face->at_boundary())
+                    {
+                      const auto c  = face->center();
+                      const auto it = wall_of.find(key(c));
+                      face->set_boundary_id(std::abs(c[0] - x_min) < eps ? left_id :
+                                            std::abs(c[0] - x_max) < eps ? right_id :
+                                            it != wall_of.end()          ? structure_boundary_id(it->second) :
+                                                                           0);
+                    }
                 tria->copy_triangulation(holed);
               }
             else

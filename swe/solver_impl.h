@@ -109,7 +109,13 @@ namespace tsunamix::swe
     // only or on every rank (docs/swe.md §5)
     std::vector<MPI_Win>  windows;
     std::vector<double>   coordinates[dim]; ///< owned support points (the checkpoint's key)
-    std::vector<double>   ledger_dof[3];    ///< owned: the ledger per boundary id, per DoF
+    /// owned: the ledger per boundary id, per DoF: slots 0-2 for ids 0-2, slot 3 for the
+    /// structures' walls (ids structure_boundary_id(k); a node is on one structure at most)
+    std::vector<double>   ledger_dof[4];
+    static int ledger_slot(const int id)
+    {
+      return id >= 0 && id < 3 ? id : (id >= structure_boundary_id(0) ? 3 : -1);
+    }
     void                  scatter_ledger();
     std::vector<unsigned> owned_per_rank;
     void create_windows();

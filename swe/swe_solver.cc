@@ -193,8 +193,8 @@ namespace tsunamix::swe
     for (std::size_t k = 0; k < g.boundary.size(); ++k)
       {
         const auto &b = g.boundary[k];
-        if (b.boundary_id >= 0 && b.boundary_id < 3)
-          ledger_dof[b.boundary_id][b.index] = U.ledger.flux[k];
+        if (const int l = ledger_slot(b.boundary_id); l >= 0)
+          ledger_dof[l][b.index] = U.ledger.flux[k];
       }
   }
 
@@ -439,7 +439,7 @@ namespace tsunamix::swe
           const double   fy = rho * (U.q[1][i] * vN + 0.5 * gravity * h * h * b.N[1]);
           const double   rx = g.x[0][i] - 0.5 * (box[0] + box[3]);
           const double   ry = g.x[1][i] - 0.5 * (box[1] + box[4]);
-          const double   rz = h / 3.0;
+          const double   rz = g.z[i] - box[2] + h / 3.0; // above the base, on the local bed
           sum[6 * k + 0].add(fx);
           sum[6 * k + 1].add(fy);
           sum[6 * k + 3].add(-rz * fy);
@@ -635,7 +635,7 @@ namespace tsunamix::swe
     // any number of ranks can resume it.
     if (rank != 0)
       return;
-    constexpr int n_fields = dim + 1 + dim + 3; // x, h, q, ledger per id
+    constexpr int n_fields = dim + 1 + dim + 4; // x, h, q, ledger per slot
     std::vector<std::vector<double>> all(n_fields);
     const double *own[n_fields];
     for (int c = 0; c < dim; ++c)
@@ -643,7 +643,7 @@ namespace tsunamix::swe
     own[dim] = U.h.data();
     for (int c = 0; c < dim; ++c)
       own[dim + 1 + c] = U.q[c].data();
-    for (int l = 0; l < 3; ++l)
+    for (int l = 0; l < 4; ++l)
       own[2 * dim + 1 + l] = ledger_dof[l].data();
     std::vector<double> buf;
     for (int r = 0; r < n_ranks; ++r)
@@ -714,7 +714,7 @@ namespace tsunamix::swe
     binary::get(in, advance_seconds);
     binary::get(in, n_substeps);
     binary::get(in, n_global);
-    constexpr int n_fields = dim + 1 + dim + 3;
+    constexpr int n_fields = dim + 1 + dim + 4; // as save_checkpoint
     std::vector<std::vector<double>> all(n_fields);
     for (auto &f : all)
       binary::get_vector(in, f);
@@ -752,15 +752,14 @@ namespace tsunamix::swe
         for (int c = 0; c < dim; ++c)
           U.q[c][i] = all[dim + 1 + c][k];
         if (i < g.n_owned)
-          for (int l = 0; l < 3; ++l)
+          for (int l = 0; l < 4; ++l)
             ledger_dof[l][i] = all[2 * dim + 1 + l][k];
       }
     for (std::size_t k = 0; k < g.boundary.size(); ++k)
       {
         const auto &b     = g.boundary[k];
-        U.ledger.flux[k]  = b.boundary_id >= 0 && b.boundary_id < 3 ?
-                              ledger_dof[b.boundary_id][b.index] :
-                              0.0;
+        const int   l     = ledger_slot(b.boundary_id);
+        U.ledger.flux[k]  = l >= 0 ? ledger_dof[l][b.index] : 0.0;
       }
     hyperbolic->invalidate_cache();
   }
@@ -808,6 +807,13 @@ namespace tsunamix::swe
       throw InputError(prm.case_file + ": Structures/Files in Mode = swe need Dimension = 2 "
                        "(a plan-view mesh, in which a structure is a hole); this run has "
                        "Dimension = " + std::to_string(prm.dimension));
+    if (solid)
+      for (std::size_t g = 0; g < prm.gauges.positions.size(); ++g)
+        if (const int k = solid.body(prm.gauges.positions[g], 0.5 * prm.dam_break.channel_width); k >= 0)
+          throw InputError(prm.case_file + ": Gauges/Positions: gauge " + prm.gauges.names[g] +
+                           " (x = " + std::to_string(prm.gauges.positions[g]) + " m, on the centre "
+                           "line) lies inside structure '" + solid.names[k] + "', a hole in the "
+                           "SWE mesh");
     if (prm.dimension == 1)
       return std::make_unique<SweSolver<1>>(prm, comm);
     return std::make_unique<SweSolver<2>>(prm, comm, std::move(solid));

@@ -59,6 +59,14 @@ OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe
   > bore3.log 2>&1 || fail "bore3: exit $? $(tail -2 bore3.log)"
 cmp -s bore/forces.csv bore3/forces.csv || fail "forces.csv differs between 1 and 3 ranks"
 cmp -s bore/gauges.csv bore3/gauges.csv || fail "gauges.csv differs between 1 and 3 ranks"
+# stopped with a checkpoint and resumed: the same forces and mass ledger (the structures'
+# wall ledgers are in the checkpoint)
+"$exe" run basin.prm -o cut -s "Dam break/Still water depth=0.05" -s "End time=1.5" --stop-after 150 \
+  > cut.log 2>&1; [ $? -eq 130 ] || fail "cut: not stopped with a checkpoint: $(tail -1 cut.log)"
+"$exe" run --resume cut/checkpoint > resume.log 2>&1 || fail "resume: exit $? $(tail -2 resume.log)"
+for f in forces.csv mass.csv gauges.csv; do
+  cmp -s bore/$f cut/$f && echo "ok   $f bitwise after --resume" || fail "$f differs after --resume"
+done
 $py - <<'PY' || fails=$((fails+1))
 import csv, json, sys
 bad = []
@@ -133,5 +141,18 @@ expect2 dim1   "need Dimension = 2"       -s "Dimension=1" -s "Structures/Offset
 expect2 probes "pressure probes are SPH"  -s "Structures/Pressure probes=p: 0.5 0.5 0.05"
 expect2 coarse "too coarse"               -s "SWE/Cell size=0.5"
 printf '0 0\n0.1 0\n0.1 0.1\n0 0\n' > tri.xz
+# a slab 0.03 m thick, 0.6 m long, turned 45 degrees in plan: cut to 5 cm cells its base is
+# a staircase of cells that touch only at corners
+$py - <<'PY'
+import math
+c, s = math.cos(math.pi / 4), math.sin(math.pi / 4)
+base = [(0, 0), (0.6, 0), (0.6, 0.03), (0, 0.03)]
+v = [(x * c - y * s, x * s + y * c, z) for z in (0, 0.3) for x, y in base]
+f = [(0, 3, 2, 1), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)]
+open("slab.off", "w").write("OFF\n8 6 0\n" + "".join("%.9f %.9f %.9f\n" % p for p in v) +
+                            "".join("4 %d %d %d %d\n" % q for q in f))
+PY
+expect2 pinch  "touch only at"            -s "Structures/Files=$w/slab.off" -s "Structures/Offsets=0.5 0.2 0"
+expect2 gauge  "lies inside structure"    -s "Gauges/Positions=-1.0, 0.55"
 expect2 poly   "unknown format"           -s "Structures/Files=$w/tri.xz" -s "Structures/Offsets=0.5 0.3 0"
 exit $((fails > 0))
