@@ -93,6 +93,7 @@ WET_CONV = dict(test=4, h0=0.10, layers=[8, 12, 16, 20])
 LOAD_CASES = dict(coupled="cases/structures/block_test1_coupled.prm",
                   sph="cases/structures/block_test1_dry_d040.prm")
 LOAD_SPACINGS = (0.04, 0.02, 0.04 / 3)
+LOAD_FIELDS_END = 5.8
 # The same block under the other two surges of the cases/structures/ README: test 3's dry
 # surge (d0 = 0.82 m) and test 6's bore (d0 = 0.82 m on h0 = 0.05 m), coupled, each at two
 # spacings: (test, case, spacings, key of a spacing). Test 6 at 2 and 3 layers of still
@@ -435,6 +436,16 @@ def load_runs():
                        [("SPH/Particle spacing", "%.10g" % dx)] + _overlap_fit(dx) + common,
                        dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=dx, group="loads",
                             cost=(TESTS[1]["d0"] / dx) * (16.0 / dx) * 8.0 / (0.2 * 2.1 * dx / 44.0))))
+    # the finest one again to LOAD_FIELDS_END with particle fields every 0.02 s: what loads the
+    # block before the front's body reaches it (the report reads the particles near the block)
+    dx = LOAD_SPACINGS[-1]
+    n = round(TESTS[1]["d0"] / dx)
+    out.append(Run("coupled-block-n%d-fields" % n, "coupled", LOAD_CASES["coupled"],
+                   [("SPH/Particle spacing", "%.10g" % dx)] + _overlap_fit(dx) +
+                   [("End time", "%g" % LOAD_FIELDS_END), ("Output/Field interval", "0.02"),
+                    ("Output/Checkpoint interval", "0")],
+                   dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=dx, group="loads-fields",
+                        cost=(TESTS[1]["d0"] / dx) * (16.0 / dx) * LOAD_FIELDS_END / (0.2 * 2.1 * dx / 44.0))))
     out.append(Run("sph-block-n10", "sph", LOAD_CASES["sph"], common,
                    dict(test=1, d0=TESTS[1]["d0"], h0=0.0, dx=0.04, group="loads", reservoir=50.0,
                         cost=10 * 1250 * 8.0 / (0.2 * 2.1 * 0.04 / 44.0))))

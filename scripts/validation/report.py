@@ -988,10 +988,17 @@ class Report:
             blk = (d.summary.get("structures") or {}).get("block") or {}
             dc = blk.get("design_checks") or {}
             forces = measure.read_table(os.path.join(d.dir, "forces.csv"))
-            first = None
-            if forces is not None and blk.get("peak_Fx_filtered"):
+            first = peak = t_peak = fpeak = t_fpeak = low = t_low = None
+            if forces is not None and forces[1].shape[0] > 0:
+                # the push downstream (the largest Fx, raw and filtered with the run's own
+                # window) and the largest pull upstream, from the series: the solver's summary
+                # gives the extreme by magnitude, which a pull can be
                 t, fx = forces[1][:, 0], forces[1][:, 1]
-                hit = np.nonzero(np.abs(fx) > 0.05 * abs(blk["peak_Fx_filtered"]))[0]
+                ff = figures.moving_average(t, fx, blk.get("filter_window") or 0.05)
+                i, j, k = int(np.argmax(fx)), int(np.argmax(ff)), int(np.argmin(ff))
+                peak, t_peak, fpeak, t_fpeak = float(fx[i]), float(t[i]), float(ff[j]), float(t[j])
+                low, t_low = float(ff[k]), float(t[k])
+                hit = np.nonzero(np.abs(fx) > 0.05 * abs(fpeak))[0] if fpeak > 0 else np.array([])
                 first = float(t[hit[0]]) if hit.size else None
             press = measure.read_table(os.path.join(d.dir, "pressures.csv"))
             p_low = None
@@ -1001,8 +1008,7 @@ class Report:
             rows.append(dict(key=key, mode=d.mode, dx=d.run.meta["dx"], first=first,
                              test=d.run.meta.get("test"),
                              overlap=d.prm_float("Coupling/Overlap width") if d.mode == "coupled" else None,
-                             peak=blk.get("peak_Fx"), t_peak=blk.get("t_peak_Fx"),
-                             fpeak=blk.get("peak_Fx_filtered"), t_fpeak=blk.get("t_peak_Fx_filtered"),
+                             peak=peak, t_peak=t_peak, fpeak=fpeak, t_fpeak=t_fpeak, low=low, t_low=t_low,
                              quasi=dc.get("simulated_quasi_steady_Fx"), Fh=dc.get("hydrostatic_Fx"),
                              Fd=dc.get("hydrodynamic_Fx"), Fs=dc.get("surge_Fx"),
                              h_max=dc.get("h_max"), hu2=dc.get("hu2_max"), p_low=p_low,
@@ -1012,15 +1018,17 @@ class Report:
     def load_table(self, rows):
         w = self.w
         w("| run | mode (overlap, m) | dx (m) | particles over the block's height | first load (s) | Fx peak, raw (N/m, at s) | "
-          "Fx peak, filtered (N/m, at s) | quasi-steady Fx (N/m) | station h_max (m) / (h u²)max (m³/s²) | "
+          "Fx peak, filtered (N/m, at s) | lowest Fx, filtered (N/m, at s) | quasi-steady Fx (N/m) | "
+          "station h_max (m) / (h u²)max (m³/s²) | "
           "F_h hydrostatic | F_d hydrodynamic | F_s surge | face_low peak, filtered (kPa) | wall (s) |")
-        w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
-            w("| %s | %s | %.4g | %d | %s | %s (%s) | %s (%s) | %s | %s / %s | %s | %s | %s | %s | %s |" % (
+            w("| %s | %s | %.4g | %d | %s | %s (%s) | %s (%s) | %s (%s) | %s | %s / %s | %s | %s | %s | %s | %s |" % (
                 r["key"], MODE_NAME.get(r["mode"], r["mode"]) + (" (%g)" % r["overlap"] if r["overlap"] else ""),
                 r["dx"], round(0.2 / r["dx"]),
                 fmt(r["first"], 2), fmt(r["peak"], 0), fmt(r["t_peak"], 2), fmt(r["fpeak"], 0),
-                fmt(r["t_fpeak"], 2), fmt(r["quasi"], 0), fmt(r["h_max"], 3), fmt(r["hu2"], 3),
+                fmt(r["t_fpeak"], 2), fmt(r["low"], 0), fmt(r["t_low"], 2),
+                fmt(r["quasi"], 0), fmt(r["h_max"], 3), fmt(r["hu2"], 3),
                 fmt(r["Fh"], 0), fmt(r["Fd"], 0), fmt(r["Fs"], 0),
                 fmt(r["p_low"] / 1000.0 if r["p_low"] is not None else None, 2), fmt(r["wall"], 0)))
         w("")
