@@ -252,6 +252,32 @@ class RunData:
         speed = np.sqrt((vel[fluid] ** 2).sum(axis=1))
         return pos[fluid, 0], pos[fluid, up], speed, frame[1]
 
+    def fluid_at_box(self, box, reach):
+        """Per SPH field frame (2D): (t, fluid particles within `reach` of the box (x0, x1, z0,
+        z1), those inside it, and the density and pressure range of those inside), or []."""
+        path = os.path.join(self.dir, "fields", "particles.xmf")
+        try:
+            import h5py
+            with open(path, encoding="utf-8") as stream:
+                frames = re.findall(r'<Time Value="([^"]+)"/>.*?(particles_\d+\.h5):', stream.read(), re.S)
+        except (ImportError, OSError):
+            return []
+        x0, x1, z0, z1 = box
+        out = []
+        for value, name in frames:
+            with h5py.File(os.path.join(self.dir, "fields", name), "r") as h5:
+                pos = np.array(h5["position"])
+                fluid = np.array(h5["kind"]).ravel() == 0
+                rho = np.array(h5["density"]).ravel()
+                p = np.array(h5["pressure"]).ravel()
+            up = 1 if pos.shape[1] == 2 or np.allclose(pos[:, 2], pos[0, 2]) else 2
+            x, z = pos[:, 0], pos[:, up]
+            near = fluid & (x > x0 - reach) & (x < x1 + reach) & (z > z0 - reach) & (z < z1 + reach)
+            inside = fluid & (x > x0) & (x < x1) & (z > z0) & (z < z1)
+            rng = lambda v: (float(v.min()), float(v.max())) if v.size else (None, None)
+            out.append((float(value), int(near.sum()), int(inside.sum()), rng(rho[inside]), rng(p[inside])))
+        return out
+
     def mass_imbalance(self):
         mass = self.summary.get("mass") or {}
         try:

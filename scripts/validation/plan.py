@@ -94,6 +94,7 @@ LOAD_CASES = dict(coupled="cases/structures/block_test1_coupled.prm",
                   sph="cases/structures/block_test1_dry_d040.prm")
 LOAD_SPACINGS = (0.04, 0.02, 0.04 / 3)
 LOAD_FIELDS_END = 5.8
+LOAD_BLOCK = (11.0, 11.4, 0.0, 0.2)  # the block's outline in the cases (x0, x1, z0, z1), m
 # The same block under the other two surges of the cases/structures/ README: test 3's dry
 # surge (d0 = 0.82 m) and test 6's bore (d0 = 0.82 m on h0 = 0.05 m), coupled, each at two
 # spacings: (test, case, spacings, key of a spacing). Test 6 at 2 and 3 layers of still

@@ -1001,12 +1001,14 @@ class Report:
                 hit = np.nonzero(np.abs(fx) > 0.05 * abs(fpeak))[0] if fpeak > 0 else np.array([])
                 first = float(t[hit[0]]) if hit.size else None
             press = measure.read_table(os.path.join(d.dir, "pressures.csv"))
-            p_low = None
+            p_low = t_wet = None
             if press is not None and "face_low" in press[0]:
                 t, p = press[1][:, 0], press[1][:, press[0].index("face_low")]
                 p_low = float(np.max(figures.moving_average(t, p, 0.05)))
+                wet = np.nonzero(p != 0.0)[0]
+                t_wet = float(t[wet[0]]) if wet.size else None
             rows.append(dict(key=key, mode=d.mode, dx=d.run.meta["dx"], first=first,
-                             test=d.run.meta.get("test"),
+                             test=d.run.meta.get("test"), t_wet=t_wet,
                              overlap=d.prm_float("Coupling/Overlap width") if d.mode == "coupled" else None,
                              peak=peak, t_peak=t_peak, fpeak=fpeak, t_fpeak=t_fpeak, low=low, t_low=t_low,
                              quasi=dc.get("simulated_quasi_steady_Fx"), Fh=dc.get("hydrostatic_Fx"),
@@ -1104,9 +1106,67 @@ class Report:
                   fmt_err(a["fpeak"], b["fpeak"]), fmt(a["quasi"], 0), fmt_err(a["quasi"], b["quasi"]),
                   "%.0f %%" % (100.0 * a["wall"] / b["wall"]) if a["wall"] and b["wall"] else "–"))
             w("")
+        self.loads_spray()
         self.fig(figs.get("loads"), "The block hit by test 1's surge: Fx (0.05 s average) and the "
                                     "upstream face's low pressure, per run; the design-practice "
                                     "forces at the finest run's station")
+
+    def loads_spray(self):
+        """What loads the block before the front's body reaches it: the particles of the
+        fields run (plan.load_runs) at the block, frame by frame."""
+        dx = plan.LOAD_SPACINGS[-1]
+        d = self.data.get("coupled-block-n%d-fields" % round(plan.TESTS[1]["d0"] / dx))
+        if d is None or not d.ok:
+            return
+        press = measure.read_table(os.path.join(d.dir, "pressures.csv"))
+        forces = measure.read_table(os.path.join(d.dir, "forces.csv"))
+        if press is None or forces is None or "face_low" not in press[0]:
+            return
+        tp, pl = press[1][:, 0], press[1][:, press[0].index("face_low")]
+        wet = np.nonzero(pl != 0.0)[0]
+        tf, fx, fz = forces[1][:, 0], forces[1][:, 1], forces[1][:, 2]
+        loaded = np.nonzero(np.abs(fx) + np.abs(fz) > 1.0)[0]
+        if not loaded.size:
+            return
+        t_first = float(tf[loaded[0]])
+        t_body = float(tp[wet[0]]) if wet.size else float(tf[-1])
+        reach = 2 * 2.1 * dx
+        frames = [f for f in d.fluid_at_box(plan.LOAD_BLOCK, reach) if t_first <= f[0] < t_body]
+        if not frames:
+            return
+        m = (tf >= t_first) & (tf < t_body)
+        inside = [f for f in frames if f[2] > 0]
+        rho = [v for f in inside for v in f[3]]
+        p = [v for f in inside for v in f[4]]
+        w = self.w
+        w("**What loads the block before the front's body arrives** (`%s`: the finest coupled run "
+          "again to %g s with particle fields every 0.02 s; its output times shorten some steps, so "
+          "its series differs from the run above in detail). From the first load at %.2f s until "
+          "the upstream face's probe first reads water at %s, the block carries Fx from %.0f to "
+          "%.0f N/m and Fz from %.0f to %.0f N/m, yet at most %d fluid particles are within the "
+          "kernel support 2l = %.3f m of it (median %d over %d frames). %s" % (
+              d.run.key, plan.LOAD_FIELDS_END, t_first,
+              "%.2f s" % t_body if wet.size else "the run's end", float(fx[m].min()), float(fx[m].max()),
+              float(fz[m].min()), float(fz[m].max()), max(f[1] for f in frames), reach,
+              int(np.median([f[1] for f in frames])), len(frames),
+              ("In %d of those frames some are inside the block's outline, that is inside its wall "
+               "layer (its wall particles fill it to 2l from the surface), with densities %.0f–%.0f "
+               "kg/m³ and pressures %.1f to %.1f kPa: lone spray particles ahead of the front, "
+               "sliding in the wall layer where nothing damps their density, whose pressure the "
+               "wall extrapolation hands to the block. The same lone-particle rattle on the floor is "
+               "described in docs/performance.md (*Time to solution*); these spikes are an artefact "
+               "of it, not a load." % (len(inside), min(rho), max(rho), min(p) / 1e3, max(p) / 1e3))
+              if inside else "None is inside the block's outline."))
+        early = [r for r in self.load_rows() if r["t_wet"] is not None and r["t_fpeak"] is not None
+                 and r["t_fpeak"] < r["t_wet"]]
+        if early:
+            w("")
+            w("So in %s the filtered peak comes before water first reaches the face probe (%s): "
+              "it is the spray's, and the GCI row of the filtered peak above measures that "
+              "artefact, not the surge's impact." % (
+                  ", ".join(r["key"] for r in early),
+                  "; ".join("%.2f s against %.2f s" % (r["t_fpeak"], r["t_wet"]) for r in early)))
+        w("")
 
     def loads_more_section(self, figs):
         """The same block under test 3's surge and test 6's bore (cases/structures/)."""
@@ -2072,8 +2132,9 @@ class Report:
                      " and ".join(levels))
         items.append("SPH runs use a shortened reservoir (8-10 m); its effect is quantified with the "
                      "SWE (*Reservoir length*) and masked out of the profile RMS.")
-        items.append("2D only (the seed's model); the 3D SPH and the 2D SWE (plan view) are not "
-                     "exercised by this suite.")
+        items.append("The Table 2 comparisons are 2D (the seed's model); the 3D SPH is exercised here "
+                     "by SPHERIC Test 2 only%s, and the 2D (plan-view) SWE not at all (its tests: "
+                     "docs/swe.md §6)." % ("" if self.spheric_results() else " (not run for this page)"))
         vr = os.path.join(self.out_dir, "vertical_release.json")
         if os.path.isfile(vr):
             try:
@@ -2105,13 +2166,17 @@ class Report:
         missing = [m for m, have in (("the seed's 40 s runs", long_ok),
                                      ("the front shapes of its Figs. 3 and 7", shapes_ok)) if not have]
         loads_ok = any(getattr(self.data.get(k), "ok", False) for k in figures.LOAD_STYLE)
+        bore_ok = any(getattr(self.data.get(k), "ok", False) for k in figures.LOAD_MORE_STYLE[6])
         if loads_ok:
-            missing.append("wet-bed bores on a structure")
+            if not bore_ok:
+                missing.append("wet-bed bores on a structure")
         else:
             missing.insert(0, "the 2D bore on a block (cases/structures/)")
         items.append("Not in this report yet: %s%s%s." % (
-                         "the coupled SWE–SPH mode beyond test 1 (at 5 mm%s; the other tests coupled: "
-                         "their own tests and docs/performance.md), " % (" and over 40 s" if long_ok else "")
+                         "the coupled SWE–SPH mode's Table 2 comparisons beyond test 1 (at 5 mm%s%s; the "
+                         "other tests coupled: their own tests and docs/performance.md), " % (
+                             " and over 40 s" if long_ok else "",
+                             "; tests 3 and 6 coupled appear only as the block's loads" if bore_ok else "")
                          if hd is not None and hd.ok else
                          "the coupled SWE–SPH mode (its own tests and docs/performance.md), ",
                          "sweeps of the full Table 2 tests (those above use the quick-regression "
