@@ -106,14 +106,51 @@ REPORT_ONLY_PATHS = ("docs/", "tests/", "bench/", ".ci/", "README.md", "scripts/
 RUN_PATHS = ("scripts/validation/runner.py",)
 
 
-def same_solver(src, run_version, head, cases_used=None):
+def _structure_file(base, value):
+    """The structure files of a Structures/Files value, relative to the source tree (from a
+    case file's relative paths, or a run.prm's absolute ones)."""
+    out = []
+    for item in value.split(","):
+        path = os.path.normpath(os.path.join(base, item.strip())).replace(os.sep, "/")
+        out.append(path[path.rfind("meshes/"):] if "meshes/" in path else path)
+    return out
+
+
+def case_matches_runs(src, case, runs_of_case):
+    """True if every finished run of `case` recorded (its run.prm) the parameters that the
+    tree's case file with the run's overrides gives: the runs read this content, even if the
+    file changed (or was added) after the version that made them. `runs_of_case`: [(overrides
+    {path: value}, run.prm {path: value})]."""
+    if not runs_of_case:
+        return False
+    try:
+        current = ref.plot_run.parse_prm(os.path.join(src, case))
+    except OSError:
+        return False
+    for overrides, recorded in runs_of_case:
+        want = dict(current)
+        want.update(overrides)
+        for key, value in want.items():
+            got = recorded.get(key)
+            if got is None:
+                return False
+            if key == "Structures/Files":
+                if _structure_file(os.path.dirname(case), value) != _structure_file("", got):
+                    return False
+            elif str(got).strip() != str(value).strip():
+                return False
+    return True
+
+
+def same_solver(src, run_version, head, cases_used=None, case_runs=None):
     """True if the runs of `run_version` are the runs the tree at `head` would make.
 
     Either the same version, or both committed and every file that differs between them
     is in REPORT_ONLY_PATHS (the report was redrawn after the runs, nothing that runs
     changed). With `cases_used` (the case files the runs read, relative to src), a case
     or mesh under cases/ or meshes/ that none of them is, or names, does not count either
-    (a new structure case does not change the dam-break runs); nor does a README there.
+    (a new structure case does not change the dam-break runs); nor does a README there;
+    nor does a case file that its runs read as it is now (`case_runs`, case_matches_runs).
     """
     if run_version == head:
         return True
@@ -136,6 +173,8 @@ def same_solver(src, run_version, head, cases_used=None):
             texts.append("")
 
     def unused(f):
+        if cases_used is not None and f in cases_used and case_runs is not None:
+            return case_matches_runs(src, f, case_runs.get(f))
         if cases_used is None or not f.startswith(("cases/", "meshes/")) or f in cases_used:
             return False
         return f.endswith(".md") or not any(os.path.basename(f) in t for t in texts)
