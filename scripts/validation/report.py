@@ -1257,13 +1257,19 @@ class Report:
         """SPHERIC Test 2's runs of the plan against the MARIN record: [(key, dx, end, res, series)]."""
         if getattr(self, "_spheric", None) is None:
             from validation import spheric_test2 as st2
-            self._spheric = []
-            for dx, end in plan.SPHERIC_RUNS:
-                d = self.data.get(plan.spheric_key(dx))
-                if d is None or not d.ok or not self.shared:
-                    continue
-                res, series = st2.compare(d.dir, self.shared, end, SPHERIC_FILTER, 500.0, 0.01)
+            self._spheric, self._spheric_full = [], []
+            done = [(dx, end) for dx, end in plan.SPHERIC_RUNS
+                    if getattr(self.data.get(plan.spheric_key(dx)), "ok", False) and self.shared]
+            # the tables compare every spacing over the time they all cover; a longer run's
+            # whole record is compared besides (spheric_section)
+            common = min((end for _dx, end in done), default=0.0)
+            for dx, end in done:
+                d = self.data[plan.spheric_key(dx)]
+                res, series = st2.compare(d.dir, self.shared, common, SPHERIC_FILTER, 500.0, 0.01)
                 self._spheric.append((plan.spheric_key(dx), dx, end, res, series))
+                if end > common + 1e-9:
+                    full, _ = st2.compare(d.dir, self.shared, end, SPHERIC_FILTER, 500.0, 0.01)
+                    self._spheric_full.append((plan.spheric_key(dx), dx, end, full))
         return self._spheric
 
     def spheric_section(self, figs):
@@ -1343,6 +1349,14 @@ class Report:
                          "lowest filtered pressure on the top (P5–P7) %.1f kPa, where the record stays "
                          "near zero" % (dx, "–".join(fmt(r, 2) for r in (min(ratios), max(ratios))),
                                         quasi, low / 1e3))
+        for _k, dx, end, full in self._spheric_full:
+            lines.append("dx = %.3g m over the record's whole %g s: height RMS differences %s m "
+                         "(H1–H4), pressure filtered peaks of P5–P8 %s × the record's (the wave back "
+                         "from the far wall over the box)" % (
+                             dx, full["t_range"][1],
+                             " / ".join(fmt(full["heights"][n]["rms_difference"], 3) for n in st2.GAUGES),
+                             " / ".join(fmt(full["pressures"][n].get("peak_filtered_ratio"), 2)
+                                        for n in ("P5", "P6", "P7", "P8"))))
         for text in lines:
             w("* " + text + ".")
         w("")
