@@ -83,7 +83,33 @@ echo "# change" >> cases/dam_break/test1_dry_d040.prm && git commit -qam "a case
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > used.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "one report stamps one version" used.log && echo "ok   ... refused after changing a case a run reads (exit 2)" ||
   fail "used case change: exit $rc, $(tail -2 used.log)"
-git reset -q --hard HEAD~1
+# ... unless the runs recorded (run.prm) the parameters the changed case gives: a comment
+# changes nothing they read, a parameter does
+/usr/bin/python3 - "$w/runs/swe-t1/run.prm" <<'PY'
+import sys
+sys.path.insert(0, "scripts")
+from validation import plan, reference as ref
+run = [r for r in plan.build("coarse", {"swe"}) if r.key == "swe-t1"][0]
+values = ref.plot_run.parse_prm(run.case)
+values.update(dict(run.effective_overrides()))
+lines = []
+for key, value in values.items():
+    parts = key.split("/")
+    lines += ["subsection " + p for p in parts[:-1]] + ["set %s = %s" % (parts[-1], value)] + ["end"] * (len(parts) - 1)
+open(sys.argv[1], "w").write("\n".join(lines) + "\n")
+PY
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > comment.log 2>&1; rc=$?
+accepted $rc comment.log && echo "ok   ... accepted after a comment in a case whose runs recorded its parameters" ||
+  fail "comment in a case its runs read as it is: exit $rc, $(tail -2 comment.log)"
+git checkout -q -- .
+sed -i 's/^\( *set Impoundment depth *= *\)0.40/\10.41/' cases/dam_break/test1_dry_d040.prm
+grep -q "Impoundment depth *= *0.41" cases/dam_break/test1_dry_d040.prm || fail "could not change the case's depth"
+git commit -qam "a parameter of a case the suite runs"
+/usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > param.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "one report stamps one version" param.log && echo "ok   ... refused after changing a parameter of a case its runs read (exit 2)" ||
+  fail "case parameter change: exit $rc, $(tail -2 param.log)"
+rm -f "$w/runs/swe-t1/run.prm"
+git reset -q --hard HEAD~2
 echo "// change" >> sph/kernel.h && git commit -qam "solver change"
 /usr/bin/python3 scripts/validate --report-only --mode swe --shared "$src/../shared" --out "$w/runs" > solver.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "one report stamps one version" solver.log && echo "ok   ... and refused after a solver commit (exit 2)" ||
