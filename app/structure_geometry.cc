@@ -221,17 +221,24 @@ namespace tsunamix
     }
 
 
+    /// The wall thickness of a structure, m: SPH/Wall layers, or ceil(2 l / dx) layers.
+    double wall_thickness(const SphParameters &sph)
+    {
+      const double dx = sph.particle_spacing;
+      const double l  = sph.smoothing_length_ratio * dx;
+      const int    nl = sph.wall_layers > 0 ? sph.wall_layers :
+                                              static_cast<int>(std::ceil(2.0 * l / dx));
+      return nl * dx;
+    }
+
+
     sph::StructureSites make_structure_sites_3d(const RunParameters &prm)
     {
       const auto         &S  = prm.structures;
       const auto         &db = prm.dam_break;
-      const auto         &sph = prm.sph;
-      const double        dx = sph.particle_spacing;
+      const double        dx = prm.sph.particle_spacing;
       const double        L = db.reservoir_length, Wc = db.channel_width;
-      const double        l  = sph.smoothing_length_ratio * dx;
-      const int           nl = sph.wall_layers > 0 ? sph.wall_layers :
-                                                     static_cast<int>(std::ceil(2.0 * l / dx));
-      const double        thick = nl * dx;
+      const double        thick = wall_thickness(prm.sph);
       const long          nW = std::max(1L, std::lround(Wc / dx));
       sph::StructureSites out;
       const std::vector<Mesh> meshes = placed_meshes_3d(prm, 1e-9 * dx);
@@ -319,13 +326,9 @@ namespace tsunamix
     if (prm.dimension == 3)
       return make_structure_sites_3d(prm);
     const auto  &db   = prm.dam_break;
-    const auto  &sph  = prm.sph;
-    const double dx   = sph.particle_spacing;
+    const double dx   = prm.sph.particle_spacing;
     const double L    = db.reservoir_length, Lc = db.channel_length;
-    const double l    = sph.smoothing_length_ratio * dx;
-    const int    nl   = sph.wall_layers > 0 ? sph.wall_layers :
-                                              static_cast<int>(std::ceil(2.0 * l / dx));
-    const double thick = nl * dx;
+    const double thick = wall_thickness(prm.sph);
     const double tol   = 1e-9 * dx;
     const bool   closed_end = db.channel_end == "wall";
 
