@@ -499,9 +499,12 @@ namespace tsunamix
     for (auto &b : *bodies) // after the vector stops moving: the test keeps a pointer to its mesh
       b.side = std::make_unique<CGAL::Side_of_triangle_mesh<Mesh, Kernel>>(b.mesh);
     out.names = prm.structures.names;
-    out.body  = [bodies](const double x, const double y) {
+    // the SWE asks once per cell: the box test spares the CGAL query for all but the
+    // cells under a structure
+    out.body = [bodies, boxes = out.boxes](const double x, const double y) {
       for (std::size_t k = 0; k < bodies->size(); ++k)
-        if ((*(*bodies)[k].side)(Point3(x, y, (*bodies)[k].z)) != CGAL::ON_UNBOUNDED_SIDE)
+        if (x >= boxes[k][0] && x <= boxes[k][3] && y >= boxes[k][1] && y <= boxes[k][4] &&
+            (*(*bodies)[k].side)(Point3(x, y, (*bodies)[k].z)) != CGAL::ON_UNBOUNDED_SIDE)
           return static_cast<int>(k);
       return -1;
     };

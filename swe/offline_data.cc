@@ -127,13 +127,15 @@ namespace tsunamix::swe
             if (solid)
               {
                 // the structures are holes: leave out every cell whose centre lies in a
-                // footprint; the faces this opens are walls (id 0), the ends keep theirs
-                std::set<typename Triangulation<dim>::active_cell_iterator> out;
+                // footprint; the faces this opens are structure k's walls (id 10 + k), the
+                // ends keep theirs
+                using Cell = typename Triangulation<dim>::active_cell_iterator;
+                std::map<Cell, int>   out; // removed cell -> its structure
                 std::vector<unsigned> per_body(solid.names.size(), 0);
                 for (const auto &cell : coarse.active_cell_iterators())
                   if (const int k = solid.body(cell->center()[0], cell->center()[1]); k >= 0)
                     {
-                      out.insert(cell);
+                      out.emplace(cell, k);
                       removed_area += cell->measure();
                       ++per_body.at(k);
                     }
@@ -155,59 +157,50 @@ namespace tsunamix::swe
                   return std::make_pair(std::llround(c[0] / q), std::llround(c[1] / q));
                 };
                 std::map<std::pair<long long, long long>, int> wall_of;
-                std::map<unsigned, std::set<int>>              bodies_at_vertex;
-                for (const auto &cell : out)
+                // per vertex of a removed cell: the removed cells around it (structure, centre)
+                std::map<unsigned, std::vector<std::pair<int, Point<dim>>>> removed_at;
+                for (const auto &[cell, k] : out)
                   {
-                    const int k = solid.body(cell->center()[0], cell->center()[1]);
                     for (const auto f : cell->face_indices())
                       if (!cell->face(f)->at_boundary() && out.count(cell->neighbor(f)) == 0)
                         wall_of[key(cell->face(f)->center())] = k;
                     for (const auto v : cell->vertex_indices())
-                      bodies_at_vertex[cell->vertex_index(v)].insert(k);
+                      removed_at[cell->vertex_index(v)].emplace_back(k, cell->center());
                   }
-                // a vertex where removed and kept cells alternate (two removed cells that
-                // touch only at a corner) has wall normals that cancel; a vertex of two
-                // structures would need two wall entries in one slot: both refused
-                std::map<unsigned, unsigned> removed_around;
-                for (const auto &cell : out)
-                  for (const auto v : cell->vertex_indices())
-                    ++removed_around[cell->vertex_index(v)];
+                // refused at a vertex that a kept cell shares: two structures (their walls
+                // would need two entries in one ledger slot), or two removed cells that touch
+                // only at that corner (their wall normals cancel there)
                 for (const auto &cell : coarse.active_cell_iterators())
                   if (out.count(cell) == 0)
                     for (const auto v : cell->vertex_indices())
                       {
-                        const unsigned vi = cell->vertex_index(v);
-                        const auto     it = removed_around.find(vi);
-                        if (it == removed_around.end())
+                        const auto it = removed_at.find(cell->vertex_index(v));
+                        if (it == removed_at.end())
                           continue;
-                        const auto &here = bodies_at_vertex[vi];
-                        if (here.size() > 1)
-                          throw InputError(prm.case_file + ": Structures/Files: structures '" +
-                                           solid.names[*here.begin()] + "' and '" +
-                                           solid.names[*here.rbegin()] + "' are less than a cell "
-                                           "apart in the SWE mesh (SWE/Cell size = " +
-                                           std::to_string(h) + " m): move them apart or refine");
-                        if (it->second == 2)
-                          {
-                            // two removed cells at this vertex: refused if they are diagonal
-                            std::vector<Point<dim>> centres;
-                            for (const auto &c2 : out)
-                              for (const auto v2 : c2->vertex_indices())
-                                if (c2->vertex_index(v2) == vi)
-                                  centres.push_back(c2->center());
-                            if (centres.size() == 2 && std::abs(centres[0][0] - centres[1][0]) > 0.5 * h &&
-                                std::abs(centres[0][1] - centres[1][1]) > 0.5 * h)
-                              throw InputError(prm.case_file + ": Structures/Files: structure '" +
-                                               solid.names[*here.begin()] + "': its base, cut to "
-                                               "whole SWE cells, has two cells that touch only at "
-                                               "a corner near (" + std::to_string(cell->vertex(v)[0]) +
-                                               ", " + std::to_string(cell->vertex(v)[1]) +
-                                               ") m (a wall thinner than about 1.4 cells): "
-                                               "refine SWE/Cell size or thicken it");
-                          }
+                        const auto &around = it->second;
+                        for (const auto &[k, c] : around)
+                          if (k != around.front().first)
+                            throw InputError(prm.case_file + ": Structures/Files: structures '" +
+                                             solid.names[around.front().first] + "' and '" +
+                                             solid.names[k] + "' are less than a cell apart in "
+                                             "the SWE mesh (SWE/Cell size = " + std::to_string(h) +
+                                             " m): move them apart or refine");
+                        if (around.size() == 2 &&
+                            std::abs(around[0].second[0] - around[1].second[0]) > 0.5 * h &&
+                            std::abs(around[0].second[1] - around[1].second[1]) > 0.5 * h)
+                          throw InputError(prm.case_file + ": Structures/Files: structure '" +
+                                           solid.names[around.front().first] + "': its base, cut "
+                                           "to whole SWE cells, has two cells that touch only at "
+                                           "a corner near (" + std::to_string(cell->vertex(v)[0]) +
+                                           ", " + std::to_string(cell->vertex(v)[1]) +
+                                           ") m (a wall thinner than about 1.4 cells): refine "
+                                           "SWE/Cell size or thicken it");
                       }
+                std::set<Cell> removed;
+                for (const auto &entry : out)
+                  removed.insert(entry.first);
                 Triangulation<dim> holed;
-                GridGenerator::create_triangulation_with_removed_cells(coarse, out, holed);
+                GridGenerator::create_triangulation_with_removed_cells(coarse, removed, holed);
                 // the ends keep their ids, the hole's faces their structure's
                 const double eps = 1e-9 * (x_max - x_min);
                 for (auto &face : holed.active_face_iterators())
