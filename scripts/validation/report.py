@@ -1146,12 +1146,12 @@ class Report:
                   fmt_err(a["fpeak"], b["fpeak"]), fmt(a["quasi"], 0), fmt_err(a["quasi"], b["quasi"]),
                   "%.0f %%" % (100.0 * a["wall"] / b["wall"]) if a["wall"] and b["wall"] else "–"))
             w("")
-        self.loads_spray()
+        self.loads_spray(rows)
         self.fig(figs.get("loads"), "The block hit by test 1's surge: Fx (0.05 s average) and the "
                                     "upstream face's low pressure, per run; the design-practice "
                                     "forces at the finest run's station")
 
-    def loads_spray(self):
+    def loads_spray(self, rows):
         """What loads the block before the front's body reaches it: the particles of the
         fields run (plan.load_runs) at the block, frame by frame."""
         dx = plan.LOAD_SPACINGS[-1]
@@ -1197,7 +1197,7 @@ class Report:
                "described in docs/performance.md (*Time to solution*); these spikes are an artefact "
                "of it, not a load." % (len(inside), min(rho), max(rho), min(p) / 1e3, max(p) / 1e3))
               if inside else "None is inside the block's outline."))
-        early = [r for r in self.load_rows() if r["t_wet"] is not None and r["t_fpeak"] is not None
+        early = [r for r in rows if r["t_wet"] is not None and r["t_fpeak"] is not None
                  and r["t_fpeak"] < r["t_wet"]]
         if early:
             w("")
