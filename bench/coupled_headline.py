@@ -10,8 +10,13 @@ front's 2 sqrt(g d0)); the seed took 125 m/s, which costs 3.1 x the steps.
     /usr/bin/python3 bench/coupled_headline.py --record-only   # adopt a finished run
 
 Writes DIR/validate.json (the record the validation report reads, as for the suite's own
-runs) and bench/results/coupled_headline.json; the validation report shows the run as
-"Test 1 coupled at the seed's spacing" when DIR is out/headline/coupled_t1_dx5mm.
+runs), bench/results/coupled_headline.json and a page of its own,
+bench/results/coupled_headline.md with docs/figures/coupled_test1_dx5mm.png (its gauges
+and profile against Ritter and, where the validation suite's coarse runs are in
+out/validation/coarse, against them; --results and --figure move them); the validation
+report shows the run as "Test 1 coupled at the seed's spacing" when DIR is
+out/headline/coupled_t1_dx5mm. Neither page is overwritten with another run's numbers
+unless --overwrite.
 """
 import argparse
 import json
@@ -22,6 +27,7 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
 CASE = "cases/multiscale/test1_dry_d040.prm"
 OVERRIDES = [("SPH/Particle spacing", "0.005"), ("SPH/Speed of sound", "40"), ("End time", "10"),
              ("Output/Field interval", "1"), ("Output/Checkpoint interval", "600"),
@@ -35,6 +41,12 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--record-only", action="store_true",
                     help="do not run: record the finished run in --out")
+    ap.add_argument("--results", default=os.path.join(ROOT, "bench", "results"))
+    ap.add_argument("--figure", default=os.path.join(ROOT, "docs", "figures"))
+    ap.add_argument("--suite", default=os.path.join(ROOT, "out", "validation", "coarse"),
+                    help="the validation suite's coarse runs to compare with (sph-t1, swe-t1)")
+    ap.add_argument("--overwrite", action="store_true",
+                    help="replace a results page of another run")
     a = ap.parse_args()
     cmd = [a.exe, "run", os.path.join(ROOT, CASE), "-o", a.out]
     for name, value in OVERRIDES:
@@ -69,11 +81,101 @@ def main():
            "arrival_times": s.get("arrival_times"),
            "sustained_arrival_times": s.get("sustained_arrival_times"),
            "status": record["status"]}
-    os.makedirs(os.path.join(ROOT, "bench", "results"), exist_ok=True)
-    with open(os.path.join(ROOT, "bench", "results", "coupled_headline.json"), "w") as f:
+    os.makedirs(a.results, exist_ok=True)
+    json_path = os.path.join(a.results, "coupled_headline.json")
+    old = json.load(open(json_path)) if os.path.isfile(json_path) else None
+    if old and not a.overwrite and (old.get("version"), old.get("wall_seconds")) != (
+            res["version"], res["wall_seconds"]):
+        sys.exit("%s holds another run (tsunamix %s); --overwrite replaces it" % (json_path, old.get("version")))
+    with open(json_path, "w") as f:
         json.dump(res, f, indent=1)
     print(json.dumps(res, indent=1))
+    if ok:
+        page(a, record, res)
     return 0 if ok else 1
+
+
+def page(a, record, res):
+    """bench/results/coupled_headline.md and its figure: the validation report's metrics of
+    test 1 for this run, beside the suite's coarse SPH-only and SWE runs when present."""
+    import numpy as np
+    from validation import figures, measure, plan, report
+    from validation import reference as ref
+    run = plan.Run("coupled-t1-dx5mm", "coupled", CASE, [],
+                   dict(test=1, d0=0.4, h0=0.0, dx=0.005, reservoir=50.0, layers=80, still_layers=0,
+                        group="headline", cost=0.0))
+    d = measure.RunData(a.out, run)
+    suite = {r.key: r for r in plan.build("coarse", ["sph", "swe"])}
+    runs = {}
+    for key in ("sph-t1", "swe-t1"):
+        data = measure.RunData(os.path.join(a.suite, key), suite[key])
+        if data.ok:
+            runs[key] = data
+    os.makedirs(a.figure, exist_ok=True)
+    fig = figures.coupled_headline(runs, d, a.figure)
+    m, r = report.table2_metrics(d, 1), report.references(1)
+    others = [(k, report.table2_metrics(runs[k], 1)) for k in ("sph-t1", "swe-t1") if k in runs]
+    names = {"sph-t1": "SPH-only, dx = 2 cm", "swe-t1": "SWE, 2 cm cells"}
+    lines = ["# Test 1 coupled at the seed's spacing (issue 10's headline)", "",
+             "`/usr/bin/python3 bench/coupled_headline.py` at tsunamix %s on %s, OpenMP threads: %s, "
+             "1 MPI rank: **%.2f h** of wall time for %g s of flow. `cases/multiscale/test1_dry_d040.prm` "
+             "with %s: the 50 m reservoir in the 1D SWE, the 2D SPH from x_i = %g m, `Coupling/Inlet "
+             "condition = %s`. %s SPH sub-steps in %s SWE steps, %s to %s fluid particles, %s wall "
+             "particles, %.3g particle-steps/s, counted-once mass imbalance %.1e." % (
+                 res["version"], res["machine"], res["threads"], res["wall_hours"], res["end_time"] or 0,
+                 ", ".join("%s = %s" % (n, d.prm.get(n, v)) for n, v in OVERRIDES),
+                 d.prm_float("Coupling/Interface position", -1.2),
+                 d.prm.get("Coupling/Inlet condition", "?"), "{:,}".format(res["sph_substeps"] or 0),
+                 "{:,}".format(res["swe_steps"] or 0), "{:,}".format((res["sizes"] or {}).get("particles", 0)),
+                 "{:,}".format((res["sizes"] or {}).get("particles_final", 0)),
+                 "{:,}".format((res["sizes"] or {}).get("wall_particles", 0)),
+                 res["particle_steps_per_second"] or 0, res["counted_once_relative_imbalance"] or 0),
+             "", "Metrics as in docs/validation/README.md (sustained arrivals: depth above 1 cm for "
+             "0.1 s; the profile RMS over the wetted x range at the time the front reaches US7).", "",
+             "| metric | reference | coupled, dx = %g mm | error |" % (
+                 1000 * d.prm_float("SPH/Particle spacing", 0.005)) +
+             "".join(" %s | error |" % names[k] for k, _ in others),
+             "|---|---|---|---|" + "---|---|" * len(others)]
+
+    def row(label, key, reference, ref_label, digits=3):
+        cells = [label, ref_label]
+        for mm in [m] + [o for _, o in others]:
+            v = mm.get(key) if mm else None
+            cells += [report.fmt(v, digits), report.fmt_err(v, reference, digits=digits)]
+        lines.append("| " + " | ".join(cells) + " |")
+
+    row("arrival at US1, sustained (s)", "arr_us1", r["arr_us1"], "%.3f (Ritter, 1 cm)" % r["arr_us1"])
+    row("arrival at US7, first crossing (s)", "arr_us7_raw", r["arr_us7"], "%.3f (Ritter, 1 cm)" % r["arr_us7"])
+    row("arrival at US7, sustained (s)", "arr_us7", r["arr_us7"], "%.3f (Ritter, 1 cm)" % r["arr_us7"])
+    row("arrival at US7 against the friction front, f = 0.02 (s)", "arr_us7", r["friction_arr_us7"],
+        "%.3f (Chanson, 1 cm)" % r["friction_arr_us7"])
+    row("U, eq. (10), US1→US7 (m/s)", "u_us7", r["u_us7"], "%.3f (Ritter at 1 cm)" % r["u_us7"])
+    row("depth at the dam at the profile time (m)", "h_dam", r["h_dam"], "%.4f (4 d0/9)" % r["h_dam"], 4)
+    row("profile RMS(h − h_Ritter) (m)", "rms", None, "0", 4)
+    lines.append("")
+    prof, tp = d.profile(), d.profile_time
+    if prof is not None and tp is not None:
+        x, h = prof
+        x_i = d.prm_float("Coupling/Interface position", -1.2)
+        near = (x >= x_i - 0.5) & (x <= 0.0) & np.isfinite(h)
+        if near.sum() > 2:
+            excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
+            k = int(np.argmax(np.abs(excess)))
+            lines += ["**Across the interface.** At t = %.2f s (the front at US7) the profile between "
+                      "x_i − 0.5 m and the dam departs from Ritter by at most %+.4f m (%+.1f %% of d0), "
+                      "at x = %.2f m; the depth at the dam is %s of 4 d0/9." % (
+                          tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
+                          report.fmt_err(m["h_dam"] if m else None, r["h_dam"])), ""]
+    if fig:
+        fig = os.path.join(a.figure, os.path.basename(fig))
+        lines += ["![Test 1 coupled](%s)" % os.path.relpath(fig, a.results), "",
+                  "*The profile when the front reached US7 (SWE left of x_i, SPH right) and the depth "
+                  "at US1, US4 and US7, against Ritter, the friction front and the suite's coarse "
+                  "runs.*", ""]
+    lines += ["Command: `%s`." % record["commands"][0], ""]
+    with open(os.path.join(a.results, "coupled_headline.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("wrote %s" % os.path.join(a.results, "coupled_headline.md"))
 
 
 if __name__ == "__main__":

@@ -79,7 +79,9 @@ CONFIGS = [("default: Verlet, l = 2.1 dx, CFL 0.2", []),
                        ("SPH/Time integrator", "dual")]),
            ("log-law wall, dx x 4/3, CFL 0.4, dual",
             LOG_LAW + [("dx factor", "1.333333333333"), ("SPH/CFL number", "0.4"),
-                       ("SPH/Time integrator", "dual")])]
+                       ("SPH/Time integrator", "dual")]),
+           # the wall model's "one finer spacing" (issue 11): 25 particles over d0
+           ("log-law wall, dx x 0.8 (25 particles over d0)", LOG_LAW + [("dx factor", "0.8")])]
 
 
 def config_runs(label, overrides, tests, res):

@@ -5,12 +5,15 @@
  * the log-law wall condition (docs/theory.md, "Wall model"):
  *
  *   u / u_tau = U+(y) = min( y+ , (1/kappa) ln(y / y0) ),
- *   y+ = y u_tau / nu,   y0 = nu / (9 u_tau) + k_s / 30,   kappa = 0.41.
+ *   y+ = y u_tau / nu,   y0 = nu / (9 u_tau) + k_s / 30,   kappa = 0.40.
  *
  * y0 is the sum of the smooth-wall (nu / (9 u_tau), additive constant
- * ln(9)/kappa = 5.36) and the fully rough (k_s / 30, constant
- * ln(30)/kappa = 8.30) roughness lengths, so the law passes smoothly through
- * the transitional regime, as Colebrook's formula does. Below y+ ~ 11 the
+ * ln(9)/kappa = 5.49) and the fully rough (k_s / 30, constant
+ * ln(30)/kappa = 8.50) roughness lengths, so the law passes smoothly through
+ * the transitional regime, as Colebrook's formula does. kappa = 0.40 makes
+ * both constants Nikuradse's (5.5 and 8.5), from whose pipe data
+ * Colebrook-White is built (its coefficient 2.0 is kappa = 0.407); with
+ * 0.41 this y0 gives 5.36 and 8.30 instead (docs/theory.md). Below y+ ~ 11 the
  * viscous sublayer u+ = y+ gives the smaller u+ and is taken. Pure
  * functions; no loops over particles.
  */
@@ -19,7 +22,7 @@
 
 namespace tsunamix::sph::wall_law
 {
-  constexpr double kappa = 0.41;
+  constexpr double kappa = 0.40;
 
   /// y0 = nu / (9 u_tau) + k_s / 30, m.
   inline double roughness_length(const double u_tau, const double nu, const double ks)

@@ -10,6 +10,12 @@ tree's are refused when the report is drawn (report.same_solver).
 
 Left out of an archive: checkpoint/ (large, and a finished run needs none), the runs
 that did not finish, and runs whose fields/ exceed the limit (those are rerun).
+
+Runs outside the plan's directory that the report reads (the 2 h headline run of
+bench/coupled_headline.py, in out/headline/) travel as "extra" runs: packed under their
+key with their place in the tree in the manifest, restored to that place only. The report
+reads no fields of them, so their fields/ are left out when over the limit instead of the
+run being left out.
 """
 
 import io
@@ -40,10 +46,23 @@ def finished(directory):
     return None
 
 
-def pack(runs, out_root, path, field_limit=FIELD_LIMIT):
-    """Pack the finished runs among `runs` (plan.Run) from `out_root` into `path` (tar.xz).
-    Returns (packed keys, [(key, why left out)]). Refuses (FileExistsError) to overwrite
-    `path`: an archive is a record."""
+def _add_run(tar, key, directory, skip_fields):
+    """Add the files of one run directory under `key`/ (no checkpoint/, and no fields/ if
+    `skip_fields`)."""
+    for root, dirs, files in os.walk(directory):
+        dirs[:] = sorted(d for d in dirs if not (root == directory and (
+            d == "checkpoint" or (skip_fields and d == "fields"))))
+        for name in sorted(files):
+            full = os.path.join(root, name)
+            tar.add(full, arcname=os.path.join(key, os.path.relpath(full, directory)), recursive=False)
+
+
+def pack(runs, out_root, path, field_limit=FIELD_LIMIT, extra=None):
+    """Pack the finished runs among `runs` (plan.Run) from `out_root` into `path` (tar.xz),
+    and the finished ones of `extra` ({key: (directory, place)}: a run outside the plan's
+    directory, `place` its path relative to the tree, see the module's text). Returns
+    (packed keys, [(key, why left out)]). Refuses (FileExistsError) to overwrite `path`: an
+    archive is a record."""
     if os.path.exists(path):
         raise FileExistsError("%s exists; an archive is not overwritten (remove it first)" % path)
     packed, left, manifest = [], [], {}
@@ -62,15 +81,24 @@ def pack(runs, out_root, path, field_limit=FIELD_LIMIT):
                 left.append((run.key, "fields/ is %.0f MiB (limit %.0f MiB): rerun it" % (
                     size / 2 ** 20, field_limit / 2 ** 20)))
                 continue
-            for root, dirs, files in os.walk(directory):
-                dirs[:] = sorted(d for d in dirs if not (root == directory and d == "checkpoint"))
-                for name in sorted(files):
-                    full = os.path.join(root, name)
-                    tar.add(full, arcname=os.path.join(run.key, os.path.relpath(full, directory)),
-                            recursive=False)
+            _add_run(tar, run.key, directory, False)
             summary = _load(os.path.join(directory, "summary.json")) or {}
             manifest[run.key] = {"version": summary.get("version"), "spec": record.get("spec")}
             packed.append(run.key)
+        for key, (directory, place) in sorted((extra or {}).items()):
+            record = finished(directory)
+            if record is None:
+                if os.path.isdir(directory):
+                    left.append((key, "not finished"))
+                continue
+            fields = os.path.join(directory, "fields")
+            big = os.path.isdir(fields) and _size(fields) > field_limit
+            _add_run(tar, key, directory, big)
+            summary = _load(os.path.join(directory, "summary.json")) or {}
+            manifest[key] = {"version": summary.get("version"), "spec": record.get("spec"), "place": place}
+            packed.append(key)
+            if big:
+                left.append((key, "its fields/ (%.0f MiB, not read by the report)" % (_size(fields) / 2 ** 20)))
         data = json.dumps(manifest, indent=1, sort_keys=True).encode("utf-8")
         info = tarfile.TarInfo(MANIFEST)
         info.size = len(data)
@@ -79,11 +107,12 @@ def pack(runs, out_root, path, field_limit=FIELD_LIMIT):
     return packed, left
 
 
-def unpack(path, out_root, keys, force=False):
+def unpack(path, out_root, keys, force=False, extra=None):
     """Restore the runs of archive `path` whose keys are in `keys` (the plan's) into
-    `out_root`. A run directory that already holds a finished run is kept unless `force`.
-    Returns (restored keys, [(key, why not)]). Members outside a run directory of the
-    archive's manifest are refused (ValueError)."""
+    `out_root`, and those of `extra` ({key: (directory, place)}, as for pack) into their
+    directory, if the archive's place for them is the same. A run directory that already
+    holds a finished run is kept unless `force`. Returns (restored keys, [(key, why not)]).
+    Members outside a run directory of the archive's manifest are refused (ValueError)."""
     restored, kept = [], []
     with tarfile.open(path, "r:xz") as tar:
         member = tar.getmember(MANIFEST)
@@ -97,17 +126,29 @@ def unpack(path, out_root, keys, force=False):
                     or not (m.isfile() or m.isdir())):
                 raise ValueError("%s: refusing member %r" % (path, m.name))
             members.setdefault(parts[0], []).append(m)
+        extra = extra or {}
         for key in sorted(manifest):
-            if key not in keys:
+            place = (manifest[key] or {}).get("place")
+            if place is not None:
+                if key not in extra or extra[key][1] != place:
+                    kept.append((key, "not a run this tree reads at %s" % place))
+                    continue
+                directory = extra[key][0]
+            elif key in keys:
+                directory = os.path.join(out_root, key)
+            else:
                 kept.append((key, "not a run of this plan"))
                 continue
-            directory = os.path.join(out_root, key)
             if not force and finished(directory):
                 kept.append((key, "a finished run is already there (--force replaces it)"))
                 continue
             if os.path.isdir(directory):
                 shutil.rmtree(directory)
+            os.makedirs(directory)
             for m in members.get(key, []):
-                tar.extract(m, out_root, set_attrs=False)
+                if m.isdir():
+                    continue
+                m.name = os.path.relpath(m.name, key)
+                tar.extract(m, directory, set_attrs=False)
             restored.append(key)
     return restored, kept

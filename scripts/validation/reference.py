@@ -131,7 +131,7 @@ def equivalent_friction(d0, x1, x2, t1, t2, threshold, g=G):
 
 
 # --- the log-law wall (Python twins of sph/wall_law.h, docs/theory.md "Wall model")
-KAPPA = 0.41
+KAPPA = 0.40  # sph/wall_law.h: Nikuradse's constants with y0 = nu/(9 u_tau) + k_s/30
 
 
 def wall_law_friction_factor(U, h, ks, nu=1e-6):

@@ -742,7 +742,19 @@ class Report:
             x, h = prof
             x_i = d.prm_float("Coupling/Interface position", -1.2)
             near = (x >= x_i) & (x <= 0.0) & np.isfinite(h)
-            if near.sum() > 2:
+            inlet = d.prm.get("Coupling/Inlet condition", "state")
+            if near.sum() > 2 and inlet != "discharge":
+                excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
+                k = int(np.argmax(np.abs(excess)))
+                w("**Across the interface.** With `Coupling/Inlet condition = %s`, between the "
+                  "interface x_i = %.2f m and the dam the profile at t = %.2f s departs from Ritter by "
+                  "at most %+.3f m (%+.1f %% of d0), at x = %.2f m; the depth at the dam is %s of "
+                  "4 d0/9. The run of 9af6b35 with the `discharge` inlet stood up to 0.056 m (14 %% of "
+                  "d0) above Ritter there (docs/validation/interface_artefact.md)." % (
+                      inlet, x_i, tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
+                      fmt_err(m["h_dam"] if m else None, r["h_dam"])))
+                w("")
+            elif near.sum() > 2:
                 excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
                 k = int(np.argmax(excess))
                 w("**An interface artefact at this spacing.** Between the interface x_i = %.2f m and the "
@@ -1884,7 +1896,7 @@ class Report:
                          "of %.4f m instead of %.4f m." % (
                              cel, pct(cel, references(1)["u_us7"]), pct(base["u_us7"], references(1)["u_us7"]),
                              err["rms"] if err else float("nan"), base["rms"] or float("nan")))
-            law = []
+            law, smooth_u = [], None
             for tag, ks in plan.WALL_LAW_RUNS:
                 run = self.data.get("sph-t1" + tag)
                 if run is None or not run.ok:
@@ -1896,16 +1908,19 @@ class Report:
                                                plan.THRESHOLD)
                 gap = max(abs(sus[g] - first[g]) / first[g] for g in sus if sus.get(g) and first.get(g))
                 err = measure.profile_error(run)
+                if smooth_u is None or ks < smooth_u[0]:
+                    smooth_u = (ks, 11.85 / (sus["US7"] - sus["US1"]))
                 law.append("k_s = %g mm: %.2f m/s, f = %s, profile RMS %.4f m, first-crossing and "
                            "sustained arrivals within %.1f %%" % (
                                1e3 * ks, 11.85 / (sus["US7"] - sus["US1"]),
                                "%.4f" % f_eq if f_eq else "–", err["rms"] if err else float("nan"),
                                100 * gap))
             if law:
+                own = [ref.wall_law_friction_factor(smooth_u[1], h, smooth_u[0]) for h in (0.02, 0.10)]
                 text += (" With the log-law wall model (`SPH/Wall condition = log-law`, docs/theory.md) "
                          "test 1 gives: " + "; ".join(law) + ". The wall law's own Darcy f for a layer "
-                         "2-10 cm deep at the front's speed (the tip region) is 0.013-0.017 on the "
-                         "smooth bed.")
+                         "2-10 cm deep at the front's speed (the tip region) is %.3f-%.3f on the "
+                         "smooth bed." % (min(own), max(own)))
             outside = [t for t, m, r, _f in dry if not (r["friction_u"] <= m["u_us7"] <= r["two_c0"])]
             text += (" The seed reports measured and SPH fronts slower than 2 c0 as well, and calls its "
                      "SPH celerity 'precise' by comparison with design formulas.")

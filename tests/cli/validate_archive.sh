@@ -44,5 +44,29 @@ PY
 "${v[@]}" --out "$w/c/out" --restore "$w/evil.tar.xz" > evil.log 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "refusing member" evil.log && [ ! -e "$w/c/escaped.txt" ] && [ ! -e "$w/escaped.txt" ] &&
   echo "ok   a member outside its run is refused (exit 2)" || fail "evil: exit $rc, $(cat evil.log)"
+# a run outside the plan's directory (the headline): packed with its place, restored to that
+# place only, its fields left out when over the limit (the report reads none of them)
+mkdir -p "$w/a/swe-t1/fields" && echo data > "$w/a/swe-t1/fields/big.h5"
+PYTHONPATH="$src/scripts" /usr/bin/python3 - "$w" > extra.log 2>&1 <<'PY'
+import os, sys, tarfile
+from validation import archive
+w = sys.argv[1]
+place = "out/headline/run"
+packed, left = archive.pack([], w + "/a", w + "/extra.tar.xz", field_limit=1,
+                            extra={"headline": (w + "/a/swe-t1", place)})
+assert packed == ["headline"], packed
+assert left and "fields/" in left[0][1], left
+names = tarfile.open(w + "/extra.tar.xz").getnames()
+assert "headline/summary.json" in names and not any("/fields/" in n or "/checkpoint/" in n for n in names), names
+got, kept = archive.unpack(w + "/extra.tar.xz", w + "/d", set(), extra={"headline": (w + "/e/run", "elsewhere")})
+assert got == [] and "not a run this tree reads" in kept[0][1], (got, kept)
+assert not os.path.exists(w + "/e/run")
+got, kept = archive.unpack(w + "/extra.tar.xz", w + "/d", set(), extra={"headline": (w + "/e/run", place)})
+assert got == ["headline"] and os.path.isfile(w + "/e/run/summary.json"), (got, kept)
+assert open(w + "/e/run/gauges.csv").read() == open(w + "/a/swe-t1/gauges.csv").read()
+print("extra ok")
+PY
+grep -q "extra ok" extra.log && echo "ok   a run outside the plan travels with its place, fields over the limit left out" ||
+  fail "extra: $(tail -5 extra.log)"
 echo "$fails failures"
 [ $fails -eq 0 ]

@@ -17,6 +17,7 @@
 #include "common/run_parameters.h"
 #include "sph/dam_break_geometry.h"
 #include "sph/sph_system.h"
+#include "sph/wall_law.h"
 
 using namespace tsunamix;
 using namespace tsunamix::sph;
@@ -370,7 +371,7 @@ TEST(OuterLayer, MixingLengthOfTheLogWakeLaw)
   //   l_m = kappa z sqrt(1 - eta) / (1 + Pi pi eta sin(pi eta)),  eta = z / h,
   // in the interior layers (supports inside the water), for Pi = 0.2 and
   // Pi = 0 (pure log law); a wrong distance, damping or wake term fails.
-  const double kappa = 0.41, a = 2.0, h = 0.1, dx = 0.01;
+  const double kappa = tsunamix::sph::wall_law::kappa, a = 2.0, h = 0.1, dx = 0.01;
   for (const double Pi : {0.2, 0.0})
     {
       const auto S = evaluated_layer([&](double z) { return a * z; }, 4, Pi);

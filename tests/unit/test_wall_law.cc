@@ -49,19 +49,20 @@ TEST(WallLaw, ViscousSublayerIsExact)
 TEST(WallLaw, SmoothAndRoughLimitsOfNikuradse)
 {
   // Nikuradse (1932, 1933): smooth u+ = 2.5 ln y+ + 5.5, fully rough
-  // u+ = 2.5 ln(y / k_s) + 8.5; the law (kappa = 0.41, y0 = nu/(9 u_tau) + k_s/30)
-  // stays within 3 % of both over the log layer.
+  // u+ = 2.5 ln(y / k_s) + 8.5; the law (kappa = 0.40, y0 = nu/(9 u_tau) + k_s/30)
+  // is both to 0.5 % over the log layer (ln(9)/0.40 = 5.49, ln(30)/0.40 = 8.50;
+  // kappa = 0.41 would give 5.36 and 8.30, 1.5-2.5 % off, and fail).
   for (const double yplus : {100.0, 1e3, 1e4})
     {
       const double ut = 0.05, y = yplus * nu / ut;
       const double nik = 2.5 * std::log(yplus) + 5.5;
-      EXPECT_NEAR(wl::u_plus(y, ut, nu, 0.0), nik, 0.03 * nik) << "y+ " << yplus;
+      EXPECT_NEAR(wl::u_plus(y, ut, nu, 0.0), nik, 0.005 * nik) << "y+ " << yplus;
     }
   for (const double y_over_ks : {3.0, 10.0, 100.0})
     {
       const double ks = 5e-3, ut = 0.1, y = y_over_ks * ks; // k_s+ = 500: fully rough
       const double nik = 2.5 * std::log(y_over_ks) + 8.5;
-      EXPECT_NEAR(wl::u_plus(y, ut, nu, ks), nik, 0.03 * nik) << "y/ks " << y_over_ks;
+      EXPECT_NEAR(wl::u_plus(y, ut, nu, ks), nik, 0.005 * nik) << "y/ks " << y_over_ks;
     }
   // a hydraulically smooth k_s (k_s+ < 1) changes u+ by < 1 %
   EXPECT_NEAR(wl::u_plus(0.01, 0.05, nu, 2e-6), wl::u_plus(0.01, 0.05, nu, 0.0),
@@ -71,9 +72,10 @@ TEST(WallLaw, SmoothAndRoughLimitsOfNikuradse)
 TEST(WallLaw, FrictionFactorAgainstColebrook)
 {
   // Depth-mean law of a wide channel against Colebrook-White (open-channel
-  // form): smooth, transitional and rough. The pure log profile (no wake)
-  // gives f 6-8 % above Colebrook on a smooth bed and 4-5 % above on rough
-  // beds (measured); the bound is 8.5 %.
+  // form): smooth, transitional and rough. With Nikuradse's constants
+  // (kappa = 0.40) the pure log profile gives f 1.4-3.1 % above Colebrook on
+  // smooth beds and -0.8 ... +0.4 % on rough ones; the bound is 3.5 %
+  // (kappa = 0.41: +6.2 ... +7.8 % smooth, fails).
   struct Case
   {
     double U, h, ks;
@@ -83,8 +85,7 @@ TEST(WallLaw, FrictionFactorAgainstColebrook)
     {
       const double f  = wl::darcy_friction_factor(c.U, c.h, nu, c.ks);
       const double fc = wl::colebrook_friction_factor(c.U, c.h, nu, c.ks);
-      EXPECT_NEAR(f / fc, 1.0, 0.085) << "U " << c.U << " h " << c.h << " ks " << c.ks;
-      EXPECT_GT(f, fc); // the missing wake makes the law's U lower
+      EXPECT_NEAR(f / fc, 1.0, 0.035) << "U " << c.U << " h " << c.h << " ks " << c.ks;
     }
   // f rises with the roughness
   double f_prev = 0;
