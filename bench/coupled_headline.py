@@ -81,18 +81,26 @@ def main():
            "arrival_times": s.get("arrival_times"),
            "sustained_arrival_times": s.get("sustained_arrival_times"),
            "status": record["status"]}
+    print(json.dumps(res, indent=1))
+    if not ok:
+        print("the run did not finish: %s left as it is" % a.results, file=sys.stderr)
+        return 1
     os.makedirs(a.results, exist_ok=True)
     json_path = os.path.join(a.results, "coupled_headline.json")
-    old = json.load(open(json_path)) if os.path.isfile(json_path) else None
-    if old and not a.overwrite and (old.get("version"), old.get("wall_seconds")) != (
-            res["version"], res["wall_seconds"]):
-        sys.exit("%s holds another run (tsunamix %s); --overwrite replaces it" % (json_path, old.get("version")))
+    md_path = os.path.join(a.results, "coupled_headline.md")
+    try:
+        old = json.load(open(json_path)) if os.path.isfile(json_path) else None
+    except ValueError:
+        old = {"version": "unreadable"}
+    same = old is not None and (old.get("version"), old.get("wall_seconds")) == (
+        res["version"], res["wall_seconds"])
+    if not a.overwrite and not same and (old is not None or os.path.isfile(md_path)):
+        sys.exit("%s holds another run (tsunamix %s); --overwrite replaces it" % (
+            a.results, (old or {}).get("version", "?")))
     with open(json_path, "w") as f:
         json.dump(res, f, indent=1)
-    print(json.dumps(res, indent=1))
-    if ok:
-        page(a, record, res)
-    return 0 if ok else 1
+    page(a, record, res)
+    return 0
 
 
 def page(a, record, res):
@@ -118,14 +126,16 @@ def page(a, record, res):
     names = {"sph-t1": "SPH-only, dx = 2 cm", "swe-t1": "SWE, 2 cm cells"}
     lines = ["# Test 1 coupled at the seed's spacing (issue 10's headline)", "",
              "`/usr/bin/python3 bench/coupled_headline.py` at tsunamix %s on %s, OpenMP threads: %s, "
-             "1 MPI rank: **%.2f h** of wall time for %g s of flow. `cases/multiscale/test1_dry_d040.prm` "
+             "MPI ranks: %s: **%.2f h** of wall time for %g s of flow. `cases/multiscale/test1_dry_d040.prm` "
              "with %s: the 50 m reservoir in the 1D SWE, the 2D SPH from x_i = %g m, `Coupling/Inlet "
              "condition = %s`. %s SPH sub-steps in %s SWE steps, %s to %s fluid particles, %s wall "
              "particles, %.3g particle-steps/s, counted-once mass imbalance %.1e." % (
-                 res["version"], res["machine"], res["threads"], res["wall_hours"], res["end_time"] or 0,
+                 res["version"], res["machine"], res["threads"], res["mpi_ranks"], res["wall_hours"],
+                 res["end_time"] or 0,
                  ", ".join("%s = %s" % (n, d.prm.get(n, v)) for n, v in OVERRIDES),
                  d.prm_float("Coupling/Interface position", -1.2),
-                 d.prm.get("Coupling/Inlet condition", "?"), "{:,}".format(res["sph_substeps"] or 0),
+                 d.prm.get("Coupling/Inlet condition", "state (the default)"),
+                 "{:,}".format(res["sph_substeps"] or 0),
                  "{:,}".format(res["swe_steps"] or 0), "{:,}".format((res["sizes"] or {}).get("particles", 0)),
                  "{:,}".format((res["sizes"] or {}).get("particles_final", 0)),
                  "{:,}".format((res["sizes"] or {}).get("wall_particles", 0)),
@@ -157,13 +167,13 @@ def page(a, record, res):
     if prof is not None and tp is not None:
         x, h = prof
         x_i = d.prm_float("Coupling/Interface position", -1.2)
-        near = (x >= x_i - 0.5) & (x <= 0.0) & np.isfinite(h)
+        near = (x >= x_i) & (x <= 0.0) & np.isfinite(h)
         if near.sum() > 2:
             excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
             k = int(np.argmax(np.abs(excess)))
             lines += ["**Across the interface.** At t = %.2f s (the front at US7) the profile between "
-                      "x_i − 0.5 m and the dam departs from Ritter by at most %+.4f m (%+.1f %% of d0), "
-                      "at x = %.2f m; the depth at the dam is %s of 4 d0/9." % (
+                      "x_i and the dam (the SPH side) departs from Ritter by at most %+.4f m (%+.1f %% "
+                      "of d0), at x = %.2f m; the depth at the dam differs from 4 d0/9 by %s." % (
                           tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
                           report.fmt_err(m["h_dam"] if m else None, r["h_dam"])), ""]
     if fig:

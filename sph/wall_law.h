@@ -12,7 +12,7 @@
  * ln(30)/kappa = 8.50) roughness lengths, so the law passes smoothly through
  * the transitional regime, as Colebrook's formula does. kappa = 0.40 makes
  * both constants Nikuradse's (5.5 and 8.5), from whose pipe data
- * Colebrook-White is built (its coefficient 2.0 is kappa = 0.407); with
+ * Colebrook-White is built (its coefficient 2.0 corresponds to kappa = 0.407); with
  * 0.41 this y0 gives 5.36 and 8.30 instead (docs/theory.md). Below y+ ~ 11 the
  * viscous sublayer u+ = y+ gives the smaller u+ and is taken. Pure
  * functions; no loops over particles.

@@ -98,7 +98,8 @@ def pack(runs, out_root, path, field_limit=FIELD_LIMIT, extra=None):
             manifest[key] = {"version": summary.get("version"), "spec": record.get("spec"), "place": place}
             packed.append(key)
             if big:
-                left.append((key, "its fields/ (%.0f MiB, not read by the report)" % (_size(fields) / 2 ** 20)))
+                left.append((key, "packed without its fields/ (%.0f MiB; the report reads none)" % (
+                    _size(fields) / 2 ** 20)))
         data = json.dumps(manifest, indent=1, sort_keys=True).encode("utf-8")
         info = tarfile.TarInfo(MANIFEST)
         info.size = len(data)
@@ -110,28 +111,34 @@ def pack(runs, out_root, path, field_limit=FIELD_LIMIT, extra=None):
 def unpack(path, out_root, keys, force=False, extra=None):
     """Restore the runs of archive `path` whose keys are in `keys` (the plan's) into
     `out_root`, and those of `extra` ({key: (directory, place)}, as for pack) into their
-    directory, if the archive's place for them is the same. A run directory that already
-    holds a finished run is kept unless `force`. Returns (restored keys, [(key, why not)]).
-    Members outside a run directory of the archive's manifest are refused (ValueError)."""
+    directory, if the archive's place for them is the same. A run directory already there
+    (a finished run, or one still running or stopped with its checkpoint) is kept unless
+    `force`. Each run is unpacked beside its directory and moved into place whole.
+    Returns (restored keys, [(key, why not)]). Members outside a run directory of the
+    archive's manifest, and a malformed manifest, are refused (ValueError)."""
     restored, kept = [], []
     with tarfile.open(path, "r:xz") as tar:
         member = tar.getmember(MANIFEST)
         manifest = json.load(tar.extractfile(member))
+        if not isinstance(manifest, dict) or not all(isinstance(v, dict) for v in manifest.values()):
+            raise ValueError("%s: malformed %s" % (path, MANIFEST))
         members = {}
         for m in tar.getmembers():
             if m.name == MANIFEST:
                 continue
-            parts = m.name.split("/")
-            if (os.path.isabs(m.name) or ".." in parts or parts[0] not in manifest
-                    or not (m.isfile() or m.isdir())):
+            parts = [p for p in m.name.split("/") if p not in ("", ".")]
+            if (os.path.isabs(m.name) or ".." in parts or not parts or parts[0] not in manifest
+                    or not (m.isfile() or m.isdir()) or (m.isfile() and len(parts) < 2)):
                 raise ValueError("%s: refusing member %r" % (path, m.name))
-            members.setdefault(parts[0], []).append(m)
+            if m.isfile():
+                members.setdefault(parts[0], []).append((m, "/".join(parts[1:])))
         extra = extra or {}
         for key in sorted(manifest):
-            place = (manifest[key] or {}).get("place")
+            place = manifest[key].get("place")
             if place is not None:
                 if key not in extra or extra[key][1] != place:
-                    kept.append((key, "not a run this tree reads at %s" % place))
+                    kept.append((key, "not restored: its place %s is not read with these options "
+                                      "(the headline travels without --out)" % place))
                     continue
                 directory = extra[key][0]
             elif key in keys:
@@ -139,16 +146,19 @@ def unpack(path, out_root, keys, force=False, extra=None):
             else:
                 kept.append((key, "not a run of this plan"))
                 continue
-            if not force and finished(directory):
-                kept.append((key, "a finished run is already there (--force replaces it)"))
+            if not force and os.path.isdir(directory) and os.listdir(directory):
+                kept.append((key, "a %s run is already there (--force replaces it)" % (
+                    "finished" if finished(directory) else "running or unfinished")))
                 continue
+            part = directory.rstrip("/") + ".part"
+            if os.path.isdir(part):
+                shutil.rmtree(part)
+            os.makedirs(part)
+            for m, name in members.get(key, []):
+                m.name = name
+                tar.extract(m, part, set_attrs=False)
             if os.path.isdir(directory):
                 shutil.rmtree(directory)
-            os.makedirs(directory)
-            for m in members.get(key, []):
-                if m.isdir():
-                    continue
-                m.name = os.path.relpath(m.name, key)
-                tar.extract(m, directory, set_attrs=False)
+            os.replace(part, directory)
             restored.append(key)
     return restored, kept

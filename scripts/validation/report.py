@@ -747,10 +747,10 @@ class Report:
                 excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
                 k = int(np.argmax(np.abs(excess)))
                 w("**Across the interface.** With `Coupling/Inlet condition = %s`, between the "
-                  "interface x_i = %.2f m and the dam the profile at t = %.2f s departs from Ritter by "
-                  "at most %+.3f m (%+.1f %% of d0), at x = %.2f m; the depth at the dam is %s of "
-                  "4 d0/9. The run of 9af6b35 with the `discharge` inlet stood up to 0.056 m (14 %% of "
-                  "d0) above Ritter there (docs/validation/interface_artefact.md)." % (
+                  "interface x_i = %.2f m and the dam (the SPH side) the profile at t = %.2f s departs "
+                  "from Ritter by at most %+.3f m (%+.1f %% of d0), at x = %.2f m; the depth at the dam "
+                  "differs from 4 d0/9 by %s. The run of 9af6b35 with the `discharge` inlet stood up to "
+                  "0.056 m (14 %% of d0) above Ritter there (docs/validation/interface_artefact.md)." % (
                       inlet, x_i, tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
                       fmt_err(m["h_dam"] if m else None, r["h_dam"])))
                 w("")
@@ -1919,8 +1919,8 @@ class Report:
                 own = [ref.wall_law_friction_factor(smooth_u[1], h, smooth_u[0]) for h in (0.02, 0.10)]
                 text += (" With the log-law wall model (`SPH/Wall condition = log-law`, docs/theory.md) "
                          "test 1 gives: " + "; ".join(law) + ". The wall law's own Darcy f for a layer "
-                         "2-10 cm deep at the front's speed (the tip region) is %.3f-%.3f on the "
-                         "smooth bed." % (min(own), max(own)))
+                         "2-10 cm deep at the front's speed (the tip region) is %.3f-%.3f at k_s = "
+                         "%g mm." % (min(own), max(own), 1e3 * smooth_u[0]))
             outside = [t for t, m, r, _f in dry if not (r["friction_u"] <= m["u_us7"] <= r["two_c0"])]
             text += (" The seed reports measured and SPH fronts slower than 2 c0 as well, and calls its "
                      "SPH celerity 'precise' by comparison with design formulas.")

@@ -59,14 +59,33 @@ assert left and "fields/" in left[0][1], left
 names = tarfile.open(w + "/extra.tar.xz").getnames()
 assert "headline/summary.json" in names and not any("/fields/" in n or "/checkpoint/" in n for n in names), names
 got, kept = archive.unpack(w + "/extra.tar.xz", w + "/d", set(), extra={"headline": (w + "/e/run", "elsewhere")})
-assert got == [] and "not a run this tree reads" in kept[0][1], (got, kept)
-assert not os.path.exists(w + "/e/run")
+assert got == [] and "not restored" in kept[0][1], (got, kept)
+assert not os.path.exists(w + "/e/run") and not os.path.exists(w + "/d/headline")
+# a run in progress there (a checkpoint, no record yet) is kept, not wiped
+os.makedirs(w + "/e/run/checkpoint")
+got, kept = archive.unpack(w + "/extra.tar.xz", w + "/d", set(), extra={"headline": (w + "/e/run", place)})
+assert got == [] and "running or unfinished" in kept[0][1] and os.path.isdir(w + "/e/run/checkpoint"), (got, kept)
+os.rmdir(w + "/e/run/checkpoint")
 got, kept = archive.unpack(w + "/extra.tar.xz", w + "/d", set(), extra={"headline": (w + "/e/run", place)})
 assert got == ["headline"] and os.path.isfile(w + "/e/run/summary.json"), (got, kept)
 assert open(w + "/e/run/gauges.csv").read() == open(w + "/a/swe-t1/gauges.csv").read()
+assert not os.path.exists(w + "/e/run.part") and not os.path.exists(w + "/d/headline")
+# a member that is a file named like its run, or a manifest that is not a dict of dicts: refused
+import io, json
+for bad in ({"MANIFEST.json": json.dumps({"k": {}}), "k": "x"}, {"MANIFEST.json": json.dumps({"k": "x"})}):
+    with tarfile.open(w + "/bad.tar.xz", "w:xz") as tar:
+        for name, text in bad.items():
+            info = tarfile.TarInfo(name); info.size = len(text.encode()); tar.addfile(info, io.BytesIO(text.encode()))
+    try:
+        archive.unpack(w + "/bad.tar.xz", w + "/f", {"k"})
+        raise AssertionError("accepted %r" % bad)
+    except ValueError:
+        pass
+    os.remove(w + "/bad.tar.xz")
+assert not os.path.exists(w + "/f/k")
 print("extra ok")
 PY
-grep -q "extra ok" extra.log && echo "ok   a run outside the plan travels with its place, fields over the limit left out" ||
+grep -q "extra ok" extra.log && echo "ok   a run outside the plan travels with its place, fields over the limit left out, a running one kept" ||
   fail "extra: $(tail -5 extra.log)"
 echo "$fails failures"
 [ $fails -eq 0 ]

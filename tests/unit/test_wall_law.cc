@@ -51,7 +51,7 @@ TEST(WallLaw, SmoothAndRoughLimitsOfNikuradse)
   // Nikuradse (1932, 1933): smooth u+ = 2.5 ln y+ + 5.5, fully rough
   // u+ = 2.5 ln(y / k_s) + 8.5; the law (kappa = 0.40, y0 = nu/(9 u_tau) + k_s/30)
   // is both to 0.5 % over the log layer (ln(9)/0.40 = 5.49, ln(30)/0.40 = 8.50;
-  // kappa = 0.41 would give 5.36 and 8.30, 1.5-2.5 % off, and fail).
+  // kappa = 0.41 would give 5.36 and 8.30, 2.5 % off, and fail).
   for (const double yplus : {100.0, 1e3, 1e4})
     {
       const double ut = 0.05, y = yplus * nu / ut;
@@ -74,8 +74,10 @@ TEST(WallLaw, FrictionFactorAgainstColebrook)
   // Depth-mean law of a wide channel against Colebrook-White (open-channel
   // form): smooth, transitional and rough. With Nikuradse's constants
   // (kappa = 0.40) the pure log profile gives f 1.4-3.1 % above Colebrook on
-  // smooth beds and -0.8 ... +0.4 % on rough ones; the bound is 3.5 %
-  // (kappa = 0.41: +6.2 ... +7.8 % smooth, fails).
+  // smooth beds and -0.8 ... +0.4 % on transitional and rough ones (k_s =
+  // 0.1 mm here is k_s+ ~ 4.6, transitional); the bound is 3.5 %
+  // (kappa = 0.41: +6.2 ... +7.8 % smooth, fails). Without the wake the
+  // smooth-bed law stays above Colebrook.
   struct Case
   {
     double U, h, ks;
@@ -86,6 +88,8 @@ TEST(WallLaw, FrictionFactorAgainstColebrook)
       const double f  = wl::darcy_friction_factor(c.U, c.h, nu, c.ks);
       const double fc = wl::colebrook_friction_factor(c.U, c.h, nu, c.ks);
       EXPECT_NEAR(f / fc, 1.0, 0.035) << "U " << c.U << " h " << c.h << " ks " << c.ks;
+      if (c.ks <= 2e-6)
+        EXPECT_GT(f, fc) << "U " << c.U << " h " << c.h; // no wake: U a little low
     }
   // f rises with the roughness
   double f_prev = 0;
