@@ -64,7 +64,9 @@ def main():
     ok = rc == 0 and s.get("end_time", 0) >= 10.0 - 1e-9
     record = {"spec": {"key": "coupled-t1-dx5mm", "mode": "coupled", "case": CASE,
                        "overrides": OVERRIDES},
-              "commands": [" ".join(cmd[:1] + ["run", CASE, "-o", a.out] + cmd[5:])],
+              "commands": [" ".join([os.path.relpath(a.exe, ROOT), "run", CASE, "-o",
+                                     os.path.relpath(a.out, ROOT)] + ["'%s'" % c if " " in c else c
+                                                                      for c in cmd[5:]])],
               "threads": s.get("threads_per_rank"), "status": "ok" if ok else "failed",
               "wall_seconds": s.get("wall_seconds")}
     with open(os.path.join(a.out, "validate.json"), "w") as f:
