@@ -7,7 +7,9 @@ exe=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 cd "$w"
 fails=0
-args=( "$src/cases/swe/stoker_1d.prm" -s "SWE/Cell size=0.01" -s "End time=5" -s "Output/Field interval=1" -s "Output/Checkpoint interval=0.3" )
+# 5 mm cells: long enough (several seconds) that the kill comes before the end even on
+# an idle machine (with 1 cm cells the run ended within the 1.6 s the loop waited)
+args=( "$src/cases/swe/stoker_1d.prm" -s "SWE/Cell size=0.005" -s "End time=5" -s "Output/Field interval=1" -s "Output/Checkpoint interval=0.3" )
 mpirun --oversubscribe -np 2 "$exe" run "${args[@]}" -o full > full.log 2>&1 || { echo "FAIL full run"; tail full.log; exit 1; }
 mpirun --oversubscribe -np 2 "$exe" run "${args[@]}" -o cut > cut.log 2>&1 &
 pid=$!
