@@ -70,8 +70,8 @@ static void BM_WallCondition2D(benchmark::State &state)
 // the log-law (2) wall: the cost of an acoustic step of dual time stepping against a
 // leapfrog step (the same acoustic step length; dual makes ~14 of its steps per advection
 // step on this case):
-//   build/bench/bench_sph --benchmark_filter=Integrator --benchmark_repetitions=5 \
-//     --benchmark_enable_random_interleaving=true
+//   build/bench/bench_sph --benchmark_filter=Integrator --benchmark_repetitions=5
+//     --benchmark_enable_random_interleaving=true   (one command line)
 static void BM_Integrator2D(benchmark::State &state)
 {
   const WallCondition wc[] = {WallCondition::no_slip, WallCondition::free_slip,
