@@ -110,7 +110,6 @@ def page(a, record, res):
     test 1 for this run, beside the suite's coarse SPH-only and SWE runs when present."""
     import numpy as np
     from validation import figures, measure, plan, report
-    from validation import reference as ref
     run = plan.Run("coupled-t1-dx5mm", "coupled", CASE, [],
                    dict(test=1, d0=0.4, h0=0.0, dx=0.005, reservoir=50.0, layers=80, still_layers=0,
                         group="headline", cost=0.0))
@@ -165,19 +164,15 @@ def page(a, record, res):
     row("depth at the dam at the profile time (m)", "h_dam", r["h_dam"], "%.4f (4 d0/9)" % r["h_dam"], 4)
     row("profile RMS(h − h_Ritter) (m)", "rms", None, "0", 4)
     lines.append("")
-    prof, tp = d.profile(), d.profile_time
-    if prof is not None and tp is not None:
-        x, h = prof
-        x_i = d.prm_float("Coupling/Interface position", -1.2)
-        near = (x >= x_i) & (x <= 0.0) & np.isfinite(h)
-        if near.sum() > 2:
-            excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
-            k = int(np.argmax(np.abs(excess)))
-            lines += ["**Across the interface.** At t = %.2f s (the front at US7) the profile between "
-                      "x_i and the dam (the SPH side) departs from Ritter by at most %+.4f m (%+.1f %% "
-                      "of d0), at x = %.2f m; the depth at the dam differs from 4 d0/9 by %s." % (
-                          tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
-                          report.fmt_err(m["h_dam"] if m else None, r["h_dam"])), ""]
+    near = report.interface_excess(d)
+    if near is not None:
+        _x_i, xn, excess = near
+        k = int(np.argmax(np.abs(excess)))
+        lines += ["**Across the interface.** At t = %.2f s (the front at US7) the profile between "
+                  "x_i and the dam (the SPH side) departs from Ritter by at most %+.4f m (%+.1f %% "
+                  "of d0), at x = %.2f m; the depth at the dam differs from 4 d0/9 by %s." % (
+                      d.profile_time, excess[k], 100 * excess[k] / 0.4, xn[k],
+                      report.fmt_err(m["h_dam"] if m else None, r["h_dam"])), ""]
     if fig:
         fig = os.path.join(a.figure, os.path.basename(fig))
         lines += ["![Test 1 coupled](%s)" % os.path.relpath(fig, a.results), "",

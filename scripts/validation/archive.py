@@ -24,7 +24,7 @@ import os
 import shutil
 import tarfile
 
-from validation.runner import _load
+from validation.runner import _load, finished
 
 FIELD_LIMIT = 20 * 2 ** 20  # bytes of fields/ a run may bring into an archive
 MANIFEST = "MANIFEST.json"
@@ -35,15 +35,6 @@ def _size(directory):
     for root, _dirs, files in os.walk(directory):
         total += sum(os.path.getsize(os.path.join(root, f)) for f in files)
     return total
-
-
-def finished(directory):
-    """The run's validate.json record if the run in `directory` finished (status ok, with
-    its summary.json), else None."""
-    record = _load(os.path.join(directory, "validate.json"))
-    if record and record.get("status") == "ok" and os.path.isfile(os.path.join(directory, "summary.json")):
-        return record
-    return None
 
 
 def _add_run(tar, key, directory, skip_fields):
@@ -66,40 +57,32 @@ def pack(runs, out_root, path, field_limit=FIELD_LIMIT, extra=None):
     if os.path.exists(path):
         raise FileExistsError("%s exists; an archive is not overwritten (remove it first)" % path)
     packed, left, manifest = [], [], {}
+    todo = [(run.key, os.path.join(out_root, run.key), None) for run in runs]
+    todo += [(key, directory, place) for key, (directory, place) in sorted((extra or {}).items())]
     tmp = path + ".part"
     with tarfile.open(tmp, "w:xz") as tar:
-        for run in runs:
-            directory = os.path.join(out_root, run.key)
-            record = finished(directory)
-            if record is None:
-                if os.path.isdir(directory):
-                    left.append((run.key, "not finished"))
-                continue
-            fields = os.path.join(directory, "fields")
-            size = _size(fields) if os.path.isdir(fields) else 0
-            if size > field_limit:
-                left.append((run.key, "fields/ is %.0f MiB (limit %.0f MiB): rerun it" % (
-                    size / 2 ** 20, field_limit / 2 ** 20)))
-                continue
-            _add_run(tar, run.key, directory, False)
-            summary = _load(os.path.join(directory, "summary.json")) or {}
-            manifest[run.key] = {"version": summary.get("version"), "spec": record.get("spec")}
-            packed.append(run.key)
-        for key, (directory, place) in sorted((extra or {}).items()):
+        for key, directory, place in todo:
             record = finished(directory)
             if record is None:
                 if os.path.isdir(directory):
                     left.append((key, "not finished"))
                 continue
             fields = os.path.join(directory, "fields")
-            big = os.path.isdir(fields) and _size(fields) > field_limit
+            size = _size(fields) if os.path.isdir(fields) else 0
+            big = size > field_limit
+            if big and place is None:
+                left.append((key, "fields/ is %.0f MiB (limit %.0f MiB): rerun it" % (
+                    size / 2 ** 20, field_limit / 2 ** 20)))
+                continue
             _add_run(tar, key, directory, big)
             summary = _load(os.path.join(directory, "summary.json")) or {}
-            manifest[key] = {"version": summary.get("version"), "spec": record.get("spec"), "place": place}
+            manifest[key] = {"version": summary.get("version"), "spec": record.get("spec")}
+            if place is not None:
+                manifest[key]["place"] = place
             packed.append(key)
             if big:
                 left.append((key, "packed without its fields/ (%.0f MiB; the report reads none)" % (
-                    _size(fields) / 2 ** 20)))
+                    size / 2 ** 20)))
         data = json.dumps(manifest, indent=1, sort_keys=True).encode("utf-8")
         info = tarfile.TarInfo(MANIFEST)
         info.size = len(data)

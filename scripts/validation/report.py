@@ -207,6 +207,21 @@ def load_headline(src, head):
     return {"data": data, "why": "", "older": None}
 
 
+def interface_excess(data):
+    """(x_i, x, h - h_Ritter) of the coupled test-1 run's profile between the interface x_i
+    and the dam (the SPH side) at its profile time, or None (no profile, fewer than three
+    points)."""
+    prof, tp = data.profile(), data.profile_time
+    if prof is None or tp is None:
+        return None
+    x, h = prof
+    x_i = data.prm_float("Coupling/Interface position", -1.2)
+    near = (x >= x_i) & (x <= 0.0) & np.isfinite(h)
+    if near.sum() <= 2:
+        return None
+    return x_i, x[near], h[near] - ref.stoker_profile(x[near], tp, plan.TESTS[1]["d0"], 0.0)[0]
+
+
 # --------------------------------------------------------------------------- metrics per test
 
 def table2_metrics(data, test):
@@ -737,25 +752,22 @@ class Report:
                      "friction of the no-slip wall stays (issue 11; *Where tsunamix disagrees*).")
             w(text)
             w("")
-        prof, tp = d.profile(), d.profile_time
-        if prof is not None and tp is not None:
-            x, h = prof
-            x_i = d.prm_float("Coupling/Interface position", -1.2)
-            near = (x >= x_i) & (x <= 0.0) & np.isfinite(h)
+        near = interface_excess(d)
+        if near is not None:
+            x_i, xn, excess = near
+            tp = d.profile_time
             inlet = d.prm.get("Coupling/Inlet condition", "state")
-            if near.sum() > 2 and inlet != "discharge":
-                excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
+            if inlet != "discharge":
                 k = int(np.argmax(np.abs(excess)))
                 w("**Across the interface.** With `Coupling/Inlet condition = %s`, between the "
                   "interface x_i = %.2f m and the dam (the SPH side) the profile at t = %.2f s departs "
                   "from Ritter by at most %+.3f m (%+.1f %% of d0), at x = %.2f m; the depth at the dam "
                   "differs from 4 d0/9 by %s. The run of 9af6b35 with the `discharge` inlet stood up to "
                   "0.056 m (14 %% of d0) above Ritter there (docs/validation/interface_artefact.md)." % (
-                      inlet, x_i, tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
+                      inlet, x_i, tp, excess[k], 100 * excess[k] / 0.4, xn[k],
                       fmt_err(m["h_dam"] if m else None, r["h_dam"])))
                 w("")
-            elif near.sum() > 2:
-                excess = h[near] - ref.stoker_profile(x[near], tp, 0.4, 0.0)[0]
+            else:
                 k = int(np.argmax(excess))
                 w("**An interface artefact at this spacing.** Between the interface x_i = %.2f m and the "
                   "dam the SPH's profile at t = %.2f s stands up to %.3f m (%.0f %% of d0) above Ritter, "
@@ -767,7 +779,7 @@ class Report:
                   "show it too (+0.023 m across x_i at 5.5-7 s). `state`, the default since, imposes the "
                   "SWE's depth and discharge and removes it at 2 cm (-0.0003 m); the 5 mm run has not been "
                   "repeated with it." % (
-                      x_i, tp, excess[k], 100 * excess[k] / 0.4, x[near][k],
+                      x_i, tp, excess[k], 100 * excess[k] / 0.4, xn[k],
                       fmt_err(m["h_dam"] if m else None, r["h_dam"])))
                 w("")
         self.fig(figs.get("headline"), "Test 1 coupled at dx = 5 mm: the profile when the front reached "
@@ -1908,11 +1920,12 @@ class Report:
                                                plan.THRESHOLD)
                 gap = max(abs(sus[g] - first[g]) / first[g] for g in sus if sus.get(g) and first.get(g))
                 err = measure.profile_error(run)
+                u = 11.85 / (sus["US7"] - sus["US1"])
                 if smooth_u is None or ks < smooth_u[0]:
-                    smooth_u = (ks, 11.85 / (sus["US7"] - sus["US1"]))
+                    smooth_u = (ks, u)
                 law.append("k_s = %g mm: %.2f m/s, f = %s, profile RMS %.4f m, first-crossing and "
                            "sustained arrivals within %.1f %%" % (
-                               1e3 * ks, 11.85 / (sus["US7"] - sus["US1"]),
+                               1e3 * ks, u,
                                "%.4f" % f_eq if f_eq else "–", err["rms"] if err else float("nan"),
                                100 * gap))
             if law:

@@ -38,6 +38,15 @@ def _load(path):
         return None
 
 
+def finished(directory):
+    """The validate.json record of the run in `directory` if it finished (status ok, with
+    its summary.json), else None: what makes a run reusable (run_one) and archivable."""
+    record = _load(os.path.join(directory, "validate.json"))
+    if record and record.get("status") == "ok" and os.path.isfile(os.path.join(directory, "summary.json")):
+        return record
+    return None
+
+
 def _last_gauge_arrival(directory):
     """Sustained arrival (measure.RunData.sustained_arrivals) at the last gauge, or None."""
     from validation import measure
@@ -79,9 +88,8 @@ def run_one(run, exe, out_root, src, threads, nice=10, force=False, timeout=None
     """Run (or reuse) one run; returns its record (the content of validate.json)."""
     directory = run_dir(out_root, run)
     record_path = os.path.join(directory, "validate.json")
-    old = _load(record_path)
-    if (not force and old and old.get("spec") == run.spec() and old.get("status") == "ok"
-            and os.path.isfile(os.path.join(directory, "summary.json"))):
+    old = finished(directory)
+    if not force and old and old.get("spec") == run.spec():
         old["reused"] = True
         return old
     os.makedirs(out_root, exist_ok=True)
