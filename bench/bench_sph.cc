@@ -17,7 +17,7 @@ using namespace tsunamix;
 
 static void dam_break_steps(benchmark::State &state, const WallCondition wc,
                             const TimeIntegrator ti = TimeIntegrator::verlet,
-                            const bool outer_layer = false)
+                            const bool outer_layer = false, const double skin_ratio = -1)
 {
   // Reservoir of d0 = 0.4 m; the spacing sets the particle count.
   const double        dx = 0.4 / state.range(0);
@@ -32,6 +32,8 @@ static void dam_break_steps(benchmark::State &state, const WallCondition wc,
   sph.equivalent_sand_roughness = 2e-6;
   sph.integrator       = ti;
   sph.mixing_length_outer_layer = outer_layer;
+  if (skin_ratio >= 0)
+    sph.neighbour_skin_ratio = skin_ratio;
   sph::SphSystem<2> system(sph, dx, MPI_COMM_SELF);
   const sph::TaitEOS eos(sph.reference_density, sph.speed_of_sound);
   auto G = sph::make_dam_break_geometry<2>(db, sph, eos);
@@ -80,6 +82,17 @@ static void BM_Integrator2D(benchmark::State &state)
                   state.range(2) ? TimeIntegrator::dual : TimeIntegrator::verlet);
 }
 
+// BM_Skin2D: SPH/Neighbour skin ratio (third argument, in percent of 2 l): the pairs
+// beyond 2 l that the fused loop evaluates against the list rebuilds a thinner skin
+// makes more frequent:
+//   build/bench/bench_sph --benchmark_filter=Skin --benchmark_repetitions=3
+static void BM_Skin2D(benchmark::State &state)
+{
+  dam_break_steps(state, WallCondition::no_slip, TimeIntegrator::verlet, false,
+                  state.range(2) / 100.0);
+  state.counters["skin_percent"] = static_cast<double>(state.range(2));
+}
+
 // (particles over d0, reservoir length in cm): ~21 000 and ~101 000 fluid particles
 BENCHMARK(BM_DamBreak2D)->Args({80, 131})->Args({160, 158})->Unit(benchmark::kMillisecond)->UseRealTime();
 // ~21 000 fluid particles, each wall condition
@@ -96,6 +109,17 @@ BENCHMARK(BM_Integrator2D)
   ->Args({80, 131, 1, 0})
   ->Args({80, 131, 0, 2})
   ->Args({80, 131, 1, 2})
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+BENCHMARK(BM_Skin2D)
+  ->Args({80, 131, 4})
+  ->Args({80, 131, 6})
+  ->Args({80, 131, 8})
+  ->Args({80, 131, 10})
+  ->Args({80, 131, 15})
+  ->Args({160, 158, 4})
+  ->Args({160, 158, 15})
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 

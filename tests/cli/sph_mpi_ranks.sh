@@ -77,7 +77,9 @@ wait_checkpoint $pid killed || fail "SIGKILL: no periodic checkpoint while the r
 kill_run $pid
 [ ! -f killed/summary.json ] || fail "SIGKILL: the run ended before the kill (nothing to resume)"
 mpi 2 run --resume killed/checkpoint > killed_resume.log 2>&1 || fail "resume after SIGKILL exit $?"
-for f in $files; do cmp -s "np1/$f" "killed/$f" || fail "after SIGKILL + resume $f differs"; done
+for f in $files; do
+  cmp -s "np1/$f" "killed/$f" || { fail "after SIGKILL + resume $f differs"; explain_diff "np1/$f" "killed/$f"; }
+done
 
 # SIGTERM to mpirun: forwarded, every rank joins the checkpoint, log says so;
 # the run then resumes (here on 3 ranks) and carries on from where it stopped

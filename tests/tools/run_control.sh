@@ -16,3 +16,21 @@ wait_checkpoint() {
 }
 # kill_run PID: SIGKILL mpirun and the ranks it started (their PIDs only)
 kill_run() { local ranks; ranks=$(pgrep -P "$1"); kill -9 "$1" $ranks 2>/dev/null; wait "$1" 2>/dev/null; }
+# explain_diff REF GOT: where two result files part (first differing line of
+# each, with its line number) and the lengths, so that a failure of a resume
+# test says whether the run diverged or the file was cut at the wrong place
+explain_diff() {
+  local n; n=$(cmp "$1" "$2" 2>&1 | sed -n 's/.* line \([0-9]*\).*/\1/p')
+  echo "     $1: $(wc -l < "$1") lines, $2: $(wc -l < "$2") lines; first difference at line ${n:-?}:"
+  [ -n "$n" ] && { sed -n "${n}p" "$1" | cut -c1-160 | sed 's/^/       ref: /'
+                   sed -n "${n}p" "$2" | cut -c1-160 | sed 's/^/       got: /'; }
+  return 0
+}
+# keep_for_diagnosis DIR...: copy the directories of a failed resume test
+# (checkpoint included) to $TSUNAMIX_TEST_KEEP (when set) before the work
+# directory is removed
+keep_for_diagnosis() {
+  [ -n "${TSUNAMIX_TEST_KEEP:-}" ] || return 0
+  local k="$TSUNAMIX_TEST_KEEP/$(basename "$0" .sh)-$$"; mkdir -p "$k"; cp -r "$@" "$k"/ 2>/dev/null
+  echo "     kept for diagnosis in $k"
+}
