@@ -10,6 +10,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TSUNAMIX_NATIVE "Compile the hot code for this CPU (-march=native)" ON)
+set(TSUNAMIX_SPH_VECTOR_WIDTH "256" CACHE STRING
+    "Preferred SIMD width of the SPH pair loops in bits (-mprefer-vector-width; empty: the compiler's)")
 option(TSUNAMIX_TESTS "Build the test suite" ON)
 option(TSUNAMIX_BENCH "Build the benchmarks" ON)
 option(TSUNAMIX_WITH_SWE "Build the deal.II shallow-water solver" ON)
@@ -75,6 +77,19 @@ set(TSUNAMIX_HOT_FLAGS -O3 -fno-math-errno -Wall -Wextra)
 if(TSUNAMIX_NATIVE)
   list(APPEND TSUNAMIX_HOT_FLAGS -march=native)
 endif()
+# The SPH pair loops gather every neighbour's fields. GCC 12 vectorises them
+# with 512-bit vectors on AVX-512 CPUs whose tuning it lacks (it takes Zen 4
+# for znver3) and with 256-bit ones on those it knows (its Intel AVX-512
+# tunings prefer 256); measured here, 256 bits make the SPH step 1.35-1.5 x
+# faster (docs/performance.md, "Vector width").
+set(TSUNAMIX_SPH_FLAGS)
+if(TSUNAMIX_NATIVE AND TSUNAMIX_SPH_VECTOR_WIDTH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mprefer-vector-width=${TSUNAMIX_SPH_VECTOR_WIDTH} TSUNAMIX_HAVE_VECTOR_WIDTH)
+  if(TSUNAMIX_HAVE_VECTOR_WIDTH)
+    list(APPEND TSUNAMIX_SPH_FLAGS -mprefer-vector-width=${TSUNAMIX_SPH_VECTOR_WIDTH})
+  endif()
+endif()
 
 # ---- libraries -------------------------------------------------------------
 # common/: plain C++ shared by every solver (parameters as structs, analytic
@@ -98,7 +113,7 @@ target_link_libraries(tsunamix_common PUBLIC nlohmann_json::nlohmann_json MPI::M
 # sph/: the SPH solver. No deal.II headers: fast to build, free to optimise.
 file(GLOB TSUNAMIX_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sph/*.cc)
 add_library(tsunamix_sph STATIC ${TSUNAMIX_SPH_SOURCES})
-target_compile_options(tsunamix_sph PRIVATE ${TSUNAMIX_HOT_FLAGS})
+target_compile_options(tsunamix_sph PRIVATE ${TSUNAMIX_HOT_FLAGS} ${TSUNAMIX_SPH_FLAGS})
 target_link_libraries(tsunamix_sph PUBLIC tsunamix_common OpenMP::OpenMP_CXX ${Zoltan_LIBRARIES})
 target_include_directories(tsunamix_sph SYSTEM PRIVATE ${Zoltan_INCLUDE_DIRS})
 target_link_directories(tsunamix_sph PUBLIC ${Zoltan_LIBRARY_DIRS})

@@ -49,10 +49,27 @@ def main():
            "wall_seconds": {n: s[n]["wall_seconds"] for n in runs},
            "particles": {n: s[n]["particles"] for n in runs},
            "speedup": s["sph"]["wall_seconds"] / s["coupled"]["wall_seconds"],
+           # fluid particle-steps (the rate times the wall time): their ratio is
+           # the speed-up if a particle-step cost the same in both runs, the
+           # bound that the released water sets on the coupled run
+           "fluid_particle_steps": {n: s[n]["particle_steps_per_second"] * s[n]["wall_seconds"]
+                                    for n in runs},
+           "wall_particles": {n: s[n]["sizes"].get("wall_particles", 0) for n in runs},
+           "sph_steps": {"sph": s["sph"]["steps"],
+                         "coupled": s["coupled"]["solver"]["coupling"]["time"]["sph_substeps"]},
+           "stage_seconds": {n: (s[n]["solver"]["sph"] if n == "coupled" else s[n]["solver"])
+                             .get("stage_seconds", {}) for n in runs},
            "machine": os.uname().nodename + ", " + str(os.cpu_count()) + " cores",
            "version": s["coupled"]["version"]}
     print("coupled %.1f s, SPH-only %.1f s: %.1f x" % (res["wall_seconds"]["coupled"],
                                                        res["wall_seconds"]["sph"], res["speedup"]))
+    ps = res["fluid_particle_steps"]
+    res["particle_step_ratio"] = ps["sph"] / ps["coupled"]
+    print("fluid particle-steps: SPH-only %.3g, coupled %.3g: ratio %.1f (mean fluid particles "
+          "%.0f and %.0f over %d and %d SPH steps)" %
+          (ps["sph"], ps["coupled"], res["particle_step_ratio"],
+           ps["sph"] / res["sph_steps"]["sph"], ps["coupled"] / res["sph_steps"]["coupled"],
+           res["sph_steps"]["sph"], res["sph_steps"]["coupled"]))
     cc.versus(os.path.join(a.out, "coupled"), os.path.join(a.out, "sph"), 0.4, 0.01)
     os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
     with open(os.path.join(root, "bench", "results", "coupled_speedup.json"), "w") as f:
