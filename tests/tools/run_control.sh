@@ -14,8 +14,26 @@ wait_checkpoint() {
   done
   return 1
 }
-# kill_run PID: SIGKILL mpirun and the ranks it started (their PIDs only)
-kill_run() { local ranks; ranks=$(pgrep -P "$1"); kill -9 "$1" $ranks 2>/dev/null; wait "$1" 2>/dev/null; }
+# descendants PID: every process below PID (children, grandchildren, ...)
+descendants() { local c; for c in $(pgrep -P "$1"); do echo "$c"; descendants "$c"; done; }
+# kill_run PID: SIGKILL PID and every process below it, then wait until all are
+# gone (or zombies). PID may be mpirun itself or a subshell running it (a
+# shell function started with &): the ranks are then mpirun's children, not
+# PID's, and a rank left alive would go on writing the run's files while the
+# resumed run cuts them back (the intermittent cli.coupled_mpi failure of
+# 2026-12: rows of the killed run after the checkpoint, then the resumed ones).
+kill_run() {
+  local all p i
+  all="$1 $(descendants "$1")"
+  kill -9 $all 2>/dev/null
+  wait "$1" 2>/dev/null
+  for p in $all; do
+    for i in $(seq 1 250); do
+      case "$(ps -o stat= -p "$p" 2>/dev/null)" in ""|Z*) break ;; esac
+      sleep 0.02
+    done
+  done
+}
 # explain_diff REF GOT: where two result files part (first differing line of
 # each, with its line number) and the lengths, so that a failure of a resume
 # test says whether the run diverged or the file was cut at the wrong place
