@@ -48,13 +48,11 @@ if wait_checkpoint $pid cut; then
   kill_run $pid
   [ ! -f cut/summary.json ] || fail "the run ended before it was killed"
   mpi 3 run --resume cut/checkpoint > resume.log 2>&1 || { fail "resume exit $?"; tail -5 resume.log; }
-  grep -h "resuming\|set-up" resume.log | head -2 | cut -c1-200
-  bad=0
+  # on a failure: where the files part (KEEP=1 keeps the runs and the checkpoint)
   for f in $files; do
     if cmp -s "np1/$f" "cut/$f"; then echo "ok   $f bitwise after SIGKILL on 2 ranks + resume on 3"
-    else fail "$f differs after SIGKILL + resume"; explain_diff "np1/$f" "cut/$f"; bad=1; fi
+    else fail "$f differs after SIGKILL + resume"; explain_diff "np1/$f" "cut/$f"; fi
   done
-  [ $bad -eq 0 ] || keep_for_diagnosis np1 cut cut.log resume.log
 else
   wait $pid; fail "no periodic checkpoint before the run ended"
 fi

@@ -44,11 +44,3 @@ explain_diff() {
                    sed -n "${n}p" "$2" | cut -c1-160 | sed 's/^/       got: /'; }
   return 0
 }
-# keep_for_diagnosis DIR...: copy the directories of a failed resume test
-# (checkpoint included) to $TSUNAMIX_TEST_KEEP (when set) before the work
-# directory is removed
-keep_for_diagnosis() {
-  [ -n "${TSUNAMIX_TEST_KEEP:-}" ] || return 0
-  local k="$TSUNAMIX_TEST_KEEP/$(basename "$0" .sh)-$$"; mkdir -p "$k"; cp -r "$@" "$k"/ 2>/dev/null
-  echo "     kept for diagnosis in $k"
-}
