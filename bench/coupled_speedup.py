@@ -11,6 +11,8 @@ arrivals, and writes bench/results/coupled_speedup.json.
 
     bench/coupled_speedup.py                 # 2 cm, 10 s: about 27 min on this machine
     bench/coupled_speedup.py --end 2         # a quick look
+    bench/coupled_speedup.py --set "SPH/Wall condition=log-law" --tag loglaw
+                                             # both runs with the wall model
 """
 import argparse
 import json
@@ -30,9 +32,15 @@ def main():
     ap.add_argument("--end", type=float, default=10.0)
     ap.add_argument("--exe", default=os.path.join(root, "build", "tsunamix"))
     ap.add_argument("--out", default="/tmp/tsunamix_coupled_speedup")
+    ap.add_argument("--set", action="append", default=[], metavar="SECTION/NAME=VALUE",
+                    help="a parameter for both runs (repeatable)")
+    ap.add_argument("--tag", default="",
+                    help="results go to bench/results/coupled_speedup_TAG.json")
     a = ap.parse_args()
     common = ["-s", "SPH/Particle spacing=%g" % a.dx, "-s", "SPH/Speed of sound=%g" % a.c0,
               "-s", "End time=%g" % a.end, "-s", "Output/Field interval=0", "--overwrite"]
+    for x in a.set:
+        common += ["-s", x]
     env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
     runs = {"coupled": os.path.join(root, "cases", "multiscale", "test1_dry_d040.prm"),
             "sph": os.path.join(root, "cases", "dam_break", "test1_dry_d040.prm")}
@@ -45,7 +53,7 @@ def main():
         if p.wait() != 0:
             sys.exit("%s run failed" % name)
     s = {n: json.load(open(os.path.join(a.out, n, "summary.json"))) for n in runs}
-    res = {"dx": a.dx, "c0": a.c0, "end_time": a.end,
+    res = {"dx": a.dx, "c0": a.c0, "end_time": a.end, "settings": a.set,
            "wall_seconds": {n: s[n]["wall_seconds"] for n in runs},
            "particles": {n: s[n]["particles"] for n in runs},
            "speedup": s["sph"]["wall_seconds"] / s["coupled"]["wall_seconds"],
@@ -72,7 +80,8 @@ def main():
            res["sph_steps"]["sph"], res["sph_steps"]["coupled"]))
     cc.versus(os.path.join(a.out, "coupled"), os.path.join(a.out, "sph"), 0.4, 0.01)
     os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
-    with open(os.path.join(root, "bench", "results", "coupled_speedup.json"), "w") as f:
+    name = "coupled_speedup" + ("_" + a.tag if a.tag else "") + ".json"
+    with open(os.path.join(root, "bench", "results", name), "w") as f:
         json.dump(res, f, indent=1)
 
 

@@ -1,0 +1,124 @@
+#!/usr/bin/env python3
+"""Coupled against SPH-only arrivals, as ensembles (docs/performance.md, "Coupled mode").
+
+A single pair of runs cannot decide whether the coupled front arrives within
+2 % of the SPH-only one at 2 cm: the no-slip front is one or two particles
+thick, and a change of the speed of sound by 0.05 % moves a coupled run's
+sustained arrivals by up to 4 % of the arrival time. So this runs each mode
+as an ensemble of members that differ by such perturbations (physically
+nothing: c0 by +-0.05 %, +0.1 %, the 50 m reservoir two spacings shorter), on
+test 1 (d0 = 0.40 m, dry bed) at --dx, and reports per gauge the mean and
+spread of the sustained arrivals (depth above 1 cm for 0.1 s,
+tests/tools/coupled_checks.py) of each mode, and the difference of the
+means with its standard error.
+
+    bench/coupled_arrivals.py                       # 5 + 5 members, about 55 min
+    bench/coupled_arrivals.py --set "SPH/Wall condition=log-law" --tag loglaw
+    bench/coupled_arrivals.py --analyse-only        # the runs already in --out
+
+Members run --jobs at a time, each on one OpenMP thread; results go to
+bench/results/coupled_arrivals[_TAG].json.
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(root, "tests", "tools"))
+import coupled_checks as cc  # noqa: E402
+
+CASES = {"coupled": os.path.join(root, "cases", "multiscale", "test1_dry_d040.prm"),
+         "sph": os.path.join(root, "cases", "dam_break", "test1_dry_d040.prm")}
+GAUGES = ["US1", "US2", "US3", "US4", "US5", "US6", "US7"]
+
+
+def members(c0, dx, length):
+    """The perturbations: each a list of -s settings (the first is none)."""
+    return [[], ["SPH/Speed of sound=%.6g" % (c0 * 1.0005)],
+            ["SPH/Speed of sound=%.6g" % (c0 * 0.9995)],
+            ["SPH/Speed of sound=%.6g" % (c0 * 1.001)],
+            ["Dam break/Reservoir length=%.6g" % (length - 2 * dx)]]
+
+
+def stats(v):
+    m = sum(v) / len(v)
+    sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else 0.0
+    return m, sd
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--dx", type=float, default=0.02)
+    ap.add_argument("--c0", type=float, default=40.0)
+    ap.add_argument("--end", type=float, default=8.0, help="s (US7's front is in by 7.3 s)")
+    ap.add_argument("--members", type=int, default=5)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--exe", default=os.path.join(root, "build", "tsunamix"))
+    ap.add_argument("--out", default="/tmp/tsunamix_coupled_arrivals")
+    ap.add_argument("--set", action="append", default=[], metavar="SECTION/NAME=VALUE",
+                    help="a parameter for every run (repeatable)")
+    ap.add_argument("--tag", default="")
+    ap.add_argument("--threshold", type=float, default=0.01, help="m (the case's)")
+    ap.add_argument("--analyse-only", action="store_true")
+    a = ap.parse_args()
+    perturb = members(a.c0, a.dx, 50.0)[:a.members]
+    common = ["-s", "SPH/Particle spacing=%g" % a.dx, "-s", "SPH/Speed of sound=%g" % a.c0,
+              "-s", "End time=%g" % a.end, "-s", "Output/Field interval=0", "--overwrite"]
+    for x in a.set:
+        common += ["-s", x]
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
+    jobs = [(mode, i) for mode in ("sph", "coupled") for i in range(len(perturb))]
+
+    def run(job):
+        mode, i = job
+        d = os.path.join(a.out, "%s_%d" % (mode, i))
+        extra = sum((["-s", x] for x in perturb[i]), [])
+        rc = subprocess.call([a.exe, "run", CASES[mode], "-o", d] + common + extra, env=env,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+        if rc != 0:
+            sys.exit("%s member %d failed (%d)" % (mode, i, rc))
+
+    if not a.analyse_only:
+        with ThreadPoolExecutor(a.jobs) as ex:
+            list(ex.map(run, jobs))
+
+    arrivals = {m: {g: [] for g in GAUGES} for m in CASES}
+    for mode, i in jobs:
+        t = cc.table(os.path.join(a.out, "%s_%d" % (mode, i), "gauges.csv"))
+        for g in GAUGES:
+            arrivals[mode][g].append(cc.sustained_arrival(t[g], t["t"], a.threshold))
+    version = json.load(open(os.path.join(a.out, "coupled_0", "summary.json")))["version"]
+    res = {"dx": a.dx, "c0": a.c0, "end_time": a.end, "settings": a.set, "version": version,
+           "members": perturb, "threshold": a.threshold, "arrivals": arrivals, "gauges": {}}
+    print("%-4s  %-17s  %-17s  %-14s  %s" % ("", "SPH-only (s)", "coupled (s)", "means differ",
+                                             "members' spread (max-min, % of mean)"))
+    worst = 0.0
+    for g in GAUGES:
+        sa, sc = arrivals["sph"][g], arrivals["coupled"][g]
+        if None in sa or None in sc:
+            print("%-4s  no sustained arrival in some member" % g)
+            continue
+        (ma, da), (mc, dc) = stats(sa), stats(sc)
+        diff = mc / ma - 1
+        se = math.sqrt(da ** 2 / len(sa) + dc ** 2 / len(sc)) / ma
+        worst = max(worst, abs(diff))
+        res["gauges"][g] = {"sph_mean": ma, "sph_sd": da, "coupled_mean": mc, "coupled_sd": dc,
+                            "difference": diff, "standard_error": se}
+        print("%-4s  %.3f +- %.3f    %.3f +- %.3f    %+6.2f +- %.2f %%  SPH-only %.1f %%, "
+              "coupled %.1f %%" % (g, ma, da, mc, dc, 100 * diff, 100 * se,
+                                   100 * (max(sa) - min(sa)) / ma,
+                                   100 * (max(sc) - min(sc)) / mc))
+    res["largest_difference"] = worst
+    print("largest difference of the means: %.2f %% (target 2 %%)" % (100 * worst))
+    os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
+    name = "coupled_arrivals" + ("_" + a.tag if a.tag else "") + ".json"
+    with open(os.path.join(root, "bench", "results", name), "w") as f:
+        json.dump(res, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
