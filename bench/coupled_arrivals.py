@@ -13,6 +13,7 @@ tests/tools/coupled_checks.py) of each mode, and the difference of the
 means with its standard error.
 
     bench/coupled_arrivals.py                       # 5 + 5 members, about 55 min
+    bench/coupled_arrivals.py --coupled-members 10  # 5 SPH-only + 10 coupled
     bench/coupled_arrivals.py --set "SPH/Wall condition=log-law" --tag loglaw
     bench/coupled_arrivals.py --analyse-only        # the runs already in --out
 
@@ -38,10 +39,11 @@ GAUGES = ["US1", "US2", "US3", "US4", "US5", "US6", "US7"]
 
 def members(c0, dx, length):
     """The perturbations: each a list of -s settings (the first is none)."""
-    return [[], ["SPH/Speed of sound=%.6g" % (c0 * 1.0005)],
-            ["SPH/Speed of sound=%.6g" % (c0 * 0.9995)],
-            ["SPH/Speed of sound=%.6g" % (c0 * 1.001)],
-            ["Dam break/Reservoir length=%.6g" % (length - 2 * dx)]]
+    sound = lambda f: ["SPH/Speed of sound=%.6g" % (c0 * f)]  # noqa: E731
+    return [[], sound(1.0005), sound(0.9995), sound(1.001),
+            ["Dam break/Reservoir length=%.6g" % (length - 2 * dx)],
+            sound(1.0015), sound(0.999), sound(0.9985), sound(1.002),
+            ["Dam break/Reservoir length=%.6g" % (length - 4 * dx)]]
 
 
 def stats(v):
@@ -55,7 +57,10 @@ def main():
     ap.add_argument("--dx", type=float, default=0.02)
     ap.add_argument("--c0", type=float, default=40.0)
     ap.add_argument("--end", type=float, default=8.0, help="s (US7's front is in by 7.3 s)")
-    ap.add_argument("--members", type=int, default=5)
+    ap.add_argument("--members", type=int, default=5, help="SPH-only members (at most 10)")
+    ap.add_argument("--coupled-members", type=int, default=0,
+                    help="coupled members (at most 10; 0: as many as SPH-only); they cost a "
+                    "tenth, and their scatter is the larger")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--exe", default=os.path.join(root, "build", "tsunamix"))
     ap.add_argument("--out", default="/tmp/tsunamix_coupled_arrivals")
@@ -65,13 +70,14 @@ def main():
     ap.add_argument("--threshold", type=float, default=0.01, help="m (the case's)")
     ap.add_argument("--analyse-only", action="store_true")
     a = ap.parse_args()
-    perturb = members(a.c0, a.dx, 50.0)[:a.members]
+    perturb = members(a.c0, a.dx, 50.0)
+    count = {"sph": a.members, "coupled": a.coupled_members or a.members}
     common = ["-s", "SPH/Particle spacing=%g" % a.dx, "-s", "SPH/Speed of sound=%g" % a.c0,
               "-s", "End time=%g" % a.end, "-s", "Output/Field interval=0", "--overwrite"]
     for x in a.set:
         common += ["-s", x]
     env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
-    jobs = [(mode, i) for mode in ("sph", "coupled") for i in range(len(perturb))]
+    jobs = [(mode, i) for mode in ("sph", "coupled") for i in range(count[mode])]
 
     def run(job):
         mode, i = job
@@ -93,7 +99,7 @@ def main():
             arrivals[mode][g].append(cc.sustained_arrival(t[g], t["t"], a.threshold))
     version = json.load(open(os.path.join(a.out, "coupled_0", "summary.json")))["version"]
     res = {"dx": a.dx, "c0": a.c0, "end_time": a.end, "settings": a.set, "version": version,
-           "members": perturb, "threshold": a.threshold, "arrivals": arrivals, "gauges": {}}
+           "members": {m: perturb[:count[m]] for m in count}, "threshold": a.threshold, "arrivals": arrivals, "gauges": {}}
     print("%-4s  %-17s  %-17s  %-14s  %s" % ("", "SPH-only (s)", "coupled (s)", "means differ",
                                              "members' spread (max-min, % of mean)"))
     worst = 0.0
@@ -114,6 +120,25 @@ def main():
                                    100 * (max(sc) - min(sc)) / mc))
     res["largest_difference"] = worst
     print("largest difference of the means: %.2f %% (target 2 %%)" % (100 * worst))
+    # the front (front.csv: the furthest particle of the water body) at a few times
+    res["front"] = {}
+    print("front x (m)  SPH-only           coupled            coupled ahead by")
+    for T in (1.0, 2.0, 3.0, 4.0, 5.0, 6.0):
+        if T > a.end:
+            break
+        x = {}
+        for mode in CASES:
+            x[mode] = []
+            for i in range(count[mode]):
+                f = cc.table(os.path.join(a.out, "%s_%d" % (mode, i), "front.csv"))
+                k = min(range(len(f["t"])), key=lambda k: abs(f["t"][k] - T))
+                x[mode].append(f["x_front"][k])
+        (ma, da), (mc, dc) = stats(x["sph"]), stats(x["coupled"])
+        se = math.sqrt(da ** 2 / len(x["sph"]) + dc ** 2 / len(x["coupled"]))
+        res["front"]["%g" % T] = {"sph_mean": ma, "sph_sd": da, "coupled_mean": mc,
+                                  "coupled_sd": dc, "difference": mc - ma, "standard_error": se}
+        print("t = %g s     %6.3f +- %.3f    %6.3f +- %.3f    %+.3f +- %.3f m" %
+              (T, ma, da, mc, dc, mc - ma, se))
     os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
     name = "coupled_arrivals" + ("_" + a.tag if a.tag else "") + ".json"
     with open(os.path.join(root, "bench", "results", name), "w") as f:
