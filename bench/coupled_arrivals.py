@@ -28,13 +28,13 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from coupled_runs import CASES, ENV, root, run_args, save_result
+
 sys.path.insert(0, os.path.join(root, "tests", "tools"))
 import coupled_checks as cc  # noqa: E402
 
-CASES = {"coupled": os.path.join(root, "cases", "multiscale", "test1_dry_d040.prm"),
-         "sph": os.path.join(root, "cases", "dam_break", "test1_dry_d040.prm")}
 GAUGES = ["US1", "US2", "US3", "US4", "US5", "US6", "US7"]
+FRONT_TIMES = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)  # s
 
 
 def members(c0, dx, length):
@@ -50,6 +50,14 @@ def stats(v):
     m = sum(v) / len(v)
     sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else 0.0
     return m, sd
+
+
+def compare(sa, sc):
+    """Means and standard deviations of the SPH-only and coupled samples, and
+    the standard error of the difference of the means."""
+    (ma, da), (mc, dc) = stats(sa), stats(sc)
+    return {"sph_mean": ma, "sph_sd": da, "coupled_mean": mc, "coupled_sd": dc,
+            "standard_error": math.sqrt(da ** 2 / len(sa) + dc ** 2 / len(sc))}
 
 
 def main():
@@ -72,18 +80,16 @@ def main():
     a = ap.parse_args()
     perturb = members(a.c0, a.dx, 50.0)
     count = {"sph": a.members, "coupled": a.coupled_members or a.members}
-    common = ["-s", "SPH/Particle spacing=%g" % a.dx, "-s", "SPH/Speed of sound=%g" % a.c0,
-              "-s", "End time=%g" % a.end, "-s", "Output/Field interval=0", "--overwrite"]
-    for x in a.set:
-        common += ["-s", x]
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
+    if not all(1 <= n <= len(perturb) for n in count.values()):
+        ap.error("--members and --coupled-members: 1 to %d" % len(perturb))
+    common = run_args(a.dx, a.c0, a.end, a.set)
     jobs = [(mode, i) for mode in ("sph", "coupled") for i in range(count[mode])]
 
     def run(job):
         mode, i = job
         d = os.path.join(a.out, "%s_%d" % (mode, i))
         extra = sum((["-s", x] for x in perturb[i]), [])
-        rc = subprocess.call([a.exe, "run", CASES[mode], "-o", d] + common + extra, env=env,
+        rc = subprocess.call([a.exe, "run", CASES[mode], "-o", d] + common + extra, env=ENV,
                              stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
         if rc != 0:
             sys.exit("%s member %d failed (%d)" % (mode, i, rc))
@@ -92,11 +98,20 @@ def main():
         with ThreadPoolExecutor(a.jobs) as ex:
             list(ex.map(run, jobs))
 
+    # per member: the sustained arrival at each gauge, and the front (front.csv:
+    # the furthest particle of the water body) at FRONT_TIMES up to the end
+    times = [T for T in FRONT_TIMES if T <= a.end]
     arrivals = {m: {g: [] for g in GAUGES} for m in CASES}
+    fronts = {m: {T: [] for T in times} for m in CASES}
     for mode, i in jobs:
-        t = cc.table(os.path.join(a.out, "%s_%d" % (mode, i), "gauges.csv"))
+        d = os.path.join(a.out, "%s_%d" % (mode, i))
+        t = cc.table(os.path.join(d, "gauges.csv"))
         for g in GAUGES:
             arrivals[mode][g].append(cc.sustained_arrival(t[g], t["t"], a.threshold))
+        f = cc.table(os.path.join(d, "front.csv"))
+        for T in times:
+            k = min(range(len(f["t"])), key=lambda k: abs(f["t"][k] - T))
+            fronts[mode][T].append(f["x_front"][k])
     version = json.load(open(os.path.join(a.out, "coupled_0", "summary.json")))["version"]
     res = {"dx": a.dx, "c0": a.c0, "end_time": a.end, "settings": a.set, "version": version,
            "members": {m: perturb[:count[m]] for m in count}, "threshold": a.threshold, "arrivals": arrivals, "gauges": {}}
@@ -108,41 +123,27 @@ def main():
         if None in sa or None in sc:
             print("%-4s  no sustained arrival in some member" % g)
             continue
-        (ma, da), (mc, dc) = stats(sa), stats(sc)
-        diff = mc / ma - 1
-        se = math.sqrt(da ** 2 / len(sa) + dc ** 2 / len(sc)) / ma
+        c = compare(sa, sc)
+        ma, da, mc, dc = c["sph_mean"], c["sph_sd"], c["coupled_mean"], c["coupled_sd"]
+        diff, se = mc / ma - 1, c["standard_error"] / ma
         worst = max(worst, abs(diff))
-        res["gauges"][g] = {"sph_mean": ma, "sph_sd": da, "coupled_mean": mc, "coupled_sd": dc,
-                            "difference": diff, "standard_error": se}
+        res["gauges"][g] = dict(c, difference=diff, standard_error=se)
         print("%-4s  %.3f +- %.3f    %.3f +- %.3f    %+6.2f +- %.2f %%  SPH-only %.1f %%, "
               "coupled %.1f %%" % (g, ma, da, mc, dc, 100 * diff, 100 * se,
                                    100 * (max(sa) - min(sa)) / ma,
                                    100 * (max(sc) - min(sc)) / mc))
     res["largest_difference"] = worst
     print("largest difference of the means: %.2f %% (target 2 %%)" % (100 * worst))
-    # the front (front.csv: the furthest particle of the water body) at a few times
     res["front"] = {}
     print("front x (m)  SPH-only           coupled            coupled ahead by")
-    for T in (1.0, 2.0, 3.0, 4.0, 5.0, 6.0):
-        if T > a.end:
-            break
-        x = {}
-        for mode in CASES:
-            x[mode] = []
-            for i in range(count[mode]):
-                f = cc.table(os.path.join(a.out, "%s_%d" % (mode, i), "front.csv"))
-                k = min(range(len(f["t"])), key=lambda k: abs(f["t"][k] - T))
-                x[mode].append(f["x_front"][k])
-        (ma, da), (mc, dc) = stats(x["sph"]), stats(x["coupled"])
-        se = math.sqrt(da ** 2 / len(x["sph"]) + dc ** 2 / len(x["coupled"]))
-        res["front"]["%g" % T] = {"sph_mean": ma, "sph_sd": da, "coupled_mean": mc,
-                                  "coupled_sd": dc, "difference": mc - ma, "standard_error": se}
+    for T in times:
+        c = compare(fronts["sph"][T], fronts["coupled"][T])
+        c["difference"] = c["coupled_mean"] - c["sph_mean"]
+        res["front"]["%g" % T] = c
         print("t = %g s     %6.3f +- %.3f    %6.3f +- %.3f    %+.3f +- %.3f m" %
-              (T, ma, da, mc, dc, mc - ma, se))
-    os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
-    name = "coupled_arrivals" + ("_" + a.tag if a.tag else "") + ".json"
-    with open(os.path.join(root, "bench", "results", name), "w") as f:
-        json.dump(res, f, indent=1)
+              (T, c["sph_mean"], c["sph_sd"], c["coupled_mean"], c["coupled_sd"],
+               c["difference"], c["standard_error"]))
+    save_result("coupled_arrivals", a.tag, res)
 
 
 if __name__ == "__main__":

@@ -20,7 +20,8 @@ import os
 import subprocess
 import sys
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from coupled_runs import CASES, ENV, root, run_args, save_result
+
 sys.path.insert(0, os.path.join(root, "tests", "tools"))
 import coupled_checks as cc  # noqa: E402
 
@@ -37,17 +38,12 @@ def main():
     ap.add_argument("--tag", default="",
                     help="results go to bench/results/coupled_speedup_TAG.json")
     a = ap.parse_args()
-    common = ["-s", "SPH/Particle spacing=%g" % a.dx, "-s", "SPH/Speed of sound=%g" % a.c0,
-              "-s", "End time=%g" % a.end, "-s", "Output/Field interval=0", "--overwrite"]
-    for x in a.set:
-        common += ["-s", x]
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
-    runs = {"coupled": os.path.join(root, "cases", "multiscale", "test1_dry_d040.prm"),
-            "sph": os.path.join(root, "cases", "dam_break", "test1_dry_d040.prm")}
+    common = run_args(a.dx, a.c0, a.end, a.set)
+    runs = CASES
     procs = {}
     for name, case in runs.items():
         d = os.path.join(a.out, name)
-        procs[name] = subprocess.Popen([a.exe, "run", case, "-o", d] + common, env=env,
+        procs[name] = subprocess.Popen([a.exe, "run", case, "-o", d] + common, env=ENV,
                                        stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
     for name, p in procs.items():
         if p.wait() != 0:
@@ -79,10 +75,7 @@ def main():
            ps["sph"] / res["sph_steps"]["sph"], ps["coupled"] / res["sph_steps"]["coupled"],
            res["sph_steps"]["sph"], res["sph_steps"]["coupled"]))
     cc.versus(os.path.join(a.out, "coupled"), os.path.join(a.out, "sph"), 0.4, 0.01)
-    os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
-    name = "coupled_speedup" + ("_" + a.tag if a.tag else "") + ".json"
-    with open(os.path.join(root, "bench", "results", name), "w") as f:
-        json.dump(res, f, indent=1)
+    save_result("coupled_speedup", a.tag, res)
 
 
 if __name__ == "__main__":
