@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "app/csv.h"
 #include "app/recorder.h"
@@ -58,6 +59,16 @@ namespace
         rec.sample_gauges(s.t);
       }
   }
+  /// A Recorder on @p s with its files open (resumed: from the checkpoint in @p dir).
+  std::unique_ptr<Recorder> start(driver_test::FakeSolver &s, const RunParameters &prm,
+                                  const std::filesystem::path &dir, const bool resuming)
+  {
+    auto rec = std::make_unique<Recorder>(s, prm, dir, resuming, true);
+    if (resuming)
+      rec->read_checkpoint();
+    rec->open_files();
+    return rec;
+  }
 } // namespace
 
 TEST(DriverRecorder, ArrivalIsTheInterpolatedFirstCrossing)
@@ -96,11 +107,11 @@ TEST(DriverRecorder, NoArrivalBelowTheThresholdOrAtTheFirstSample)
 
 TEST(DriverRecorder, RecordsGaugesArrivalsAndTheProfile)
 {
-  const auto    dir = driver_test::fresh_directory("recorder_bore");
-  RunParameters prm = bore_case();
-  auto          s   = bore_solver();
-  Recorder      rec(s, prm, dir, false, true);
-  rec.open_files();
+  const RunParameters prm  = bore_case();
+  auto                s    = bore_solver();
+  const auto          dir  = driver_test::fresh_directory("recorder_bore");
+  auto                r    = start(s, prm, dir, false);
+  Recorder           &rec  = *r;
   sample(rec, s, 0, 21);
   // G1 (x = 0.5): h = 10 t - 0.5 passes 0.01 m at t = 0.051 s; G2 at 0.101 s
   EXPECT_NEAR(rec.state.gauges[0].arrival, 0.051, 1e-12);
@@ -138,20 +149,18 @@ TEST(DriverRecorder, ResumeContinuesFromTheCheckpoint)
   const auto    dir = driver_test::fresh_directory("recorder_resume");
   RunParameters prm = bore_case();
   {
-    auto     s = bore_solver();
-    Recorder rec(s, prm, dir, false, true);
-    rec.open_files();
-    sample(rec, s, 0, 6); // to t = 0.05: before G1's arrival
-    rec.checkpoint();
-    sample(rec, s, 6, 12); // lost: after the checkpoint
+    auto first = bore_solver();
+    auto rec   = start(first, prm, dir, false);
+    sample(*rec, first, 0, 6); // to t = 0.05: before G1's arrival
+    rec->checkpoint();
+    sample(*rec, first, 6, 12); // lost: after the checkpoint
   }
-  auto     s = bore_solver();
-  Recorder rec(s, prm, dir, true, true);
-  rec.read_checkpoint();
+  auto      s      = bore_solver();
+  auto      resumed = start(s, prm, dir, true);
+  Recorder &rec    = *resumed;
   EXPECT_NEAR(s.t, 0.05, 1e-12);
   EXPECT_EQ(rec.state.n_gauge_samples, 6u);
   EXPECT_FALSE(rec.state.gauges[0].arrived);
-  rec.open_files();
   sample(rec, s, 6, 21); // the crossing interpolated from the checkpointed last sample
   EXPECT_NEAR(rec.state.gauges[0].arrival, 0.051, 1e-12);
   rec.checkpoint();
@@ -170,10 +179,9 @@ TEST(DriverRecorder, StructureFilesOfA2DRun)
   auto s  = bore_solver();
   s.boxes = {{1.2, 0, 0, 1.4, 0, 0.3}};
   s.loads = {{10, 20, 30, 40, 50, 60}};
-  Recorder rec(s, prm, dir, false, true);
-  rec.open_files();
-  sample(rec, s, 0, 11);
-  rec.checkpoint();
+  auto     rec = start(s, prm, dir, false);
+  sample(*rec, s, 0, 11);
+  rec->checkpoint();
   const auto f = read_columns(dir / "forces.csv");
   ASSERT_EQ(f.names, (std::vector<std::string>{"t", "S.Fx", "S.Fz"})); // 2D: Fx, Fz
   EXPECT_EQ(f.data[2].back(), 30.0);
