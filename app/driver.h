@@ -2,9 +2,13 @@
 /**
  * @file driver.h
  * The run driver: one time loop for every mode. It owns the output
- * directory (CONTRACT §4), the probes' bookkeeping (gauges, arrival times,
- * front, profile, velocity profiles), progress, checkpoints and
- * summary.json; the solvers only answer through the Solver face.
+ * directory (CONTRACT §4), progress and signals, and orchestrates the
+ * units that do the rest: the solver factory and size estimate
+ * (solver_factory.h), the recordings (recorder.h: gauges, arrival times,
+ * front, profile, velocity profiles, checkpoints through
+ * checkpoint_file.h), the structures' report (structure_report.h),
+ * summary.json (summary.h) and log.txt (run_log.h); the solvers only
+ * answer through the Solver face.
  */
 #include <string>
 #include <vector>
