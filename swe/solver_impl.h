@@ -66,7 +66,6 @@ namespace tsunamix::swe
     const Graph<dim> &graph() const { return offline.graph; }
     const StateVectors<dim> &state() const { return U; }
     StateVectors<dim> &state() { return U; }
-    HyperbolicModule<dim> &module() { return *hyperbolic; }
     /// max |v| over wet nodes (global)
     double max_velocity() const;
     /// min h over all nodes (global)
