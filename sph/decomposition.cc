@@ -114,17 +114,6 @@ namespace tsunamix::sph
     return destination;
   }
 
-  std::vector<int> Decomposition::ranks_overlapping(const std::array<double, 3> &lo,
-                                                    const std::array<double, 3> &hi) const
-  {
-    std::vector<int> procs(size);
-    int              n = 0;
-    check(Zoltan_LB_Box_Assign(zz, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], procs.data(), &n),
-          "Zoltan_LB_Box_Assign");
-    procs.resize(n);
-    return procs;
-  }
-
   int Decomposition::owner(const std::array<double, 3> &x) const
   {
     double p[3] = {x[0], x[1], x[2]};

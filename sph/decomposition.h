@@ -45,10 +45,6 @@ namespace tsunamix::sph
     /// used by the next partition(); default: equal.
     void set_part_sizes(const std::vector<float> &fractions);
 
-    /// Ranks whose part intersects the box [lo, hi] (after partition()).
-    std::vector<int> ranks_overlapping(const std::array<double, 3> &lo,
-                                       const std::array<double, 3> &hi) const;
-
     /// Rank whose part contains @p x (after partition()).
     int owner(const std::array<double, 3> &x) const;
 

@@ -23,7 +23,8 @@ foreach(script ${CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:tsunamix> ${CMAKE_SOURCE_DIR}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties(cli.${name} PROPERTIES LABELS quick TIMEOUT 900
+  # exit 77: skipped (what the test needs is not there, e.g. ../shared/data)
+  set_tests_properties(cli.${name} PROPERTIES LABELS quick TIMEOUT 900 SKIP_RETURN_CODE 77
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_WAIT_POLICY=PASSIVE")
 endforeach()
 

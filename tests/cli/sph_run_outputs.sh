@@ -9,6 +9,7 @@ w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 cd "$w"
 fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
+source "$src/tests/tools/run_control.sh"
 cp "$src/tests/cli/tiny_sph.prm" tiny.prm
 "$exe" run tiny.prm -o full > full.log 2>&1 || fail "run exit $?"
 for f in run.prm log.txt gauges.csv front.csv summary.json profile.csv velocity_A.csv \
@@ -42,18 +43,25 @@ for f in gauges.csv front.csv profile.csv velocity_A.csv velocity_B.csv velocity
   cmp -s "full/$f" "part/$f" || fail "resumed $f differs from the uninterrupted run"
 done
 
-# SIGKILL once a periodic checkpoint exists, then resume
-"$exe" run tiny.prm -o killed -s "Output/Checkpoint interval=0.3" > killed.log 2>&1 &
+# SIGKILL once a periodic checkpoint exists (wait_checkpoint: a state.bin newer
+# than the one of t = 0, the run still going), then resume. The kill must land
+# before the end: a run that wrote summary.json resumed nothing.
+"$exe" run tiny.prm -o killed -s "Output/Checkpoint interval=0.1" > killed.log 2>&1 &
 pid=$!
-for i in $(seq 1 100); do
-  sleep 0.1
-  if [ -f killed/checkpoint/state.bin ] && grep -q "t = 0\.[1-9]" killed.log 2>/dev/null; then break; fi
-done
-kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
-"$exe" run --resume killed/checkpoint > killed_resume.log 2>&1 || fail "resume after SIGKILL exit $?"
-for f in gauges.csv front.csv velocity_A.csv; do
-  cmp -s "full/$f" "killed/$f" || fail "after SIGKILL + resume $f differs"
-done
+if wait_checkpoint $pid killed; then
+  kill_run $pid
+  if [ -f killed/summary.json ]; then
+    fail "the run ended before it was killed (nothing to resume)"
+  else
+    "$exe" run --resume killed/checkpoint > killed_resume.log 2>&1 ||
+      fail "resume after SIGKILL exit $?"
+    for f in gauges.csv front.csv velocity_A.csv; do
+      cmp -s "full/$f" "killed/$f" || { fail "after SIGKILL + resume $f differs"; explain_diff "full/$f" "killed/$f"; }
+    done
+  fi
+else
+  wait $pid; fail "no periodic checkpoint while the run went on"
+fi
 
 # numerical failure: exit 3, message with step and time, checkpoint kept
 "$exe" run tiny.prm -o failed -s "SPH/Gravity=1000" > failed.log 2>&1; rc=$?

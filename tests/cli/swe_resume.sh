@@ -7,19 +7,16 @@ exe=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 cd "$w"
 fails=0
+source "$src/tests/tools/run_control.sh"
 # 5 mm cells: long enough (several seconds) that the kill comes before the end even on
-# an idle machine (with 1 cm cells the run ended within the 1.6 s the loop waited)
+# an idle machine (with 1 cm cells the run once ended before a sleep-timed kill)
 args=( "$src/cases/swe/stoker_1d.prm" -s "SWE/Cell size=0.005" -s "End time=5" -s "Output/Field interval=1" -s "Output/Checkpoint interval=0.3" )
 mpirun --oversubscribe -np 2 "$exe" run "${args[@]}" -o full > full.log 2>&1 || { echo "FAIL full run"; tail full.log; exit 1; }
 mpirun --oversubscribe -np 2 "$exe" run "${args[@]}" -o cut > cut.log 2>&1 &
 pid=$!
-for i in $(seq 1 300); do   # wait for a checkpoint while the run still goes on, then kill
-  sleep 0.1
-  [ -f cut/checkpoint/state.bin ] && [ $i -gt 15 ] && break
-  kill -0 $pid 2>/dev/null || break
-done
-ranks=$(pgrep -P $pid)   # the ranks mpirun started: kill those PIDs, nothing else
-kill -9 $pid $ranks 2>/dev/null; wait $pid 2>/dev/null
+# kill (mpirun and its ranks) once a periodic checkpoint exists while the run goes on
+wait_checkpoint $pid cut || { wait $pid; echo "FAIL: no periodic checkpoint while the run went on"; exit 1; }
+kill_run $pid
 # the test must really resume: a checkpoint, no summary (the run did not end)
 # and fewer gauge rows than the full run
 [ -f cut/checkpoint/state.bin ] || { echo "FAIL: no checkpoint before the kill"; exit 1; }

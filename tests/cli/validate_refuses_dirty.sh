@@ -5,7 +5,7 @@
 # writes elsewhere or a draft.
 set -u
 source "$(dirname "$0")/../tools/cli_common.sh"
-git clone -q --no-hardlinks "$src" tree 2>/dev/null || { echo "SKIP: $src is not a git work tree"; exit 0; }
+git clone -q --no-hardlinks "$src" tree 2>/dev/null || { echo "SKIP: $src is not a git work tree"; exit 77; }
 cd tree
 git config user.email t@t; git config user.name t
 # a clean clone passes the check (nothing to report from: no runs)

@@ -7,9 +7,9 @@
 set -u
 source "$(dirname "$0")/../tools/cli_common.sh"
 shared="$src/../shared"
-[ -d "$shared/data" ] || { echo "SKIP: no $shared/data"; exit 0; }
+[ -d "$shared/data" ] || { echo "SKIP: no $shared/data"; exit 77; }
 report="$src/docs/validation/README.md"
-[ -f "$report" ] || { echo "SKIP: no committed report"; exit 0; }
+[ -f "$report" ] || { echo "SKIP: no committed report"; exit 77; }
 res=$(sed -n 's/^# tsunamix validation report (\(.*\) resolution).*/\1/p' "$report")
 [ -n "$res" ] || { fail "no resolution in the report's title"; exit 1; }
 keys=$(/usr/bin/python3 "$src/scripts/validate" --resolution "$res" --mode swe --list --report "$w/rerun" | awk '{print $1}' | paste -sd, -)

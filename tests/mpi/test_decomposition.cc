@@ -1,12 +1,12 @@
 // MPI tests of the SPH domain decomposition (Zoltan RCB), run by ctest at 1,
 // 2 and 3 ranks: balance, ownership, conservation of particles, halo
-// completeness against brute force.
+// completeness against brute force, through what the SPH system calls
+// (partition, box, owner: sph/sph_distribution.cc).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <algorithm>
 #include <random>
-#include <set>
 
 #include "sph/decomposition.h"
 #include "world.h"
@@ -52,6 +52,17 @@ namespace
       w[i] = P.kind[i] == fluid ? 1.0f : 0.25f;
     return w;
   }
+
+  /// Is (x, z) within @p margin of the box of rank @p r? The test the SPH
+  /// system makes of a part's box for ghosts and for migration between
+  /// repartitions (sph/sph_distribution.cc).
+  bool near_box(const Decomposition &dec, const int r, const double x, const double z,
+                const double margin)
+  {
+    const auto [lo, hi] = dec.box(r);
+    return x >= lo[0] - margin && x <= hi[0] + margin && z >= lo[1] - margin &&
+           z <= hi[1] + margin;
+  }
 } // namespace
 
 TEST(Decomposition, BalancesConservesAndAssignsOwners)
@@ -83,24 +94,30 @@ TEST(Decomposition, BalancesConservesAndAssignsOwners)
   for (std::size_t i = 0; i < P.size(); ++i)
     ASSERT_EQ(P.rho[i], 1000.0);
 
-  // each particle is inside its owner's part; a particle exactly on an RCB cut
-  // (the cut passes through a particle coordinate) may be assigned to either
-  // side, so it must at least touch its owner's box.
+  // each particle is inside its rank's box (the system keeps a particle that
+  // is, and asks owner() for one that is not); owner() says the same but for
+  // a particle exactly on an RCB cut (the cut passes through a particle
+  // coordinate), which may be assigned to either side: then it must at
+  // least touch this rank's box.
   // (collectives follow: count failures, don't return early)
   int wrong = 0;
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (dec.owner({P.x[0][i], P.x[1][i], 0.0}) != rank())
-      {
-        const double e = 1e-12;
-        const auto   r = dec.ranks_overlapping({P.x[0][i] - e, P.x[1][i] - e, 0.0},
-                                               {P.x[0][i] + e, P.x[1][i] + e, 0.0});
-        if (std::find(r.begin(), r.end(), rank()) != r.end())
-          continue;
-        if (wrong < 3)
-          std::printf("rank %d owns (%.17g, %.17g) but Point_Assign says %d\n", rank(), P.x[0][i],
-                      P.x[1][i], dec.owner({P.x[0][i], P.x[1][i], 0.0}));
-        ++wrong;
-      }
+    {
+      if (!near_box(dec, rank(), P.x[0][i], P.x[1][i], 0.0))
+        {
+          if (wrong < 3)
+            std::printf("rank %d owns (%.17g, %.17g) outside its box\n", rank(), P.x[0][i],
+                        P.x[1][i]);
+          ++wrong;
+        }
+      else if (dec.owner({P.x[0][i], P.x[1][i], 0.0}) != rank() &&
+               !near_box(dec, rank(), P.x[0][i], P.x[1][i], 1e-12))
+        {
+            std::printf("rank %d owns (%.17g, %.17g) but Point_Assign says %d\n", rank(), P.x[0][i],
+                        P.x[1][i], dec.owner({P.x[0][i], P.x[1][i], 0.0}));
+          ++wrong;
+        }
+    }
   EXPECT_EQ(wrong, 0);
 
   // weighted balance
@@ -113,7 +130,7 @@ TEST(Decomposition, BalancesConservesAndAssignsOwners)
   EXPECT_LT(imb, 1.1);
 }
 
-TEST(Decomposition, HaloQueryFindsEveryRankThatNeedsAParticle)
+TEST(Decomposition, BoxesFindEveryRankThatNeedsAParticleAsAGhost)
 {
   const std::size_t N = 6000;
   auto              P = dam_break_cloud(N);
@@ -138,21 +155,18 @@ TEST(Decomposition, HaloQueryFindsEveryRankThatNeedsAParticle)
     for (int k = offsets[r]; k < offsets[r + 1]; ++k)
       owner[k] = r;
 
-  // For my particles i: every rank that owns a particle within h of i must be
-  // among the ranks whose parts overlap i's halo box.
+  // For my particles i: every rank that owns a particle within h of i must
+  // have its box within h of i (the system sends i there as a ghost).
   std::size_t checked = 0;
   for (std::size_t i = 0; i < P.size(); ++i)
     {
-      const auto ranks = dec.ranks_overlapping({P.x[0][i] - h, P.x[1][i] - h, 0.0},
-                                               {P.x[0][i] + h, P.x[1][i] + h, 0.0});
-      const std::set<int> listed(ranks.begin(), ranks.end());
-      ASSERT_TRUE(listed.count(rank()));
+      ASSERT_TRUE(near_box(dec, rank(), P.x[0][i], P.x[1][i], h));
       for (std::size_t j = 0; j < N; ++j)
         {
           const double dx = P.x[0][i] - X[j], dz = P.x[1][i] - Z[j];
           if (dx * dx + dz * dz < h * h && owner[j] != rank())
             {
-              ASSERT_TRUE(listed.count(owner[j]))
+              ASSERT_TRUE(near_box(dec, owner[j], P.x[0][i], P.x[1][i], h))
                 << "rank " << owner[j] << " needs particle " << P.id[i] << " as a ghost";
               ++checked;
             }

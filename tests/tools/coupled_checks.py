@@ -100,11 +100,16 @@ def versus(d_cpl, d_sph, d0, threshold):
         ta = sustained_arrival(a[k], a["t"], threshold)
         tb = sustained_arrival(b[k], b["t"], threshold)
         f += report(rms < 0.05, "%s %s: gauge RMS coupled - SPH-only %.3f d0 (< 0.05)" % (d_cpl, k, rms))
-        if ta:
-            f += report(tb is not None and abs(tb / ta - 1) < 0.02,
-                        "%s %s: sustained arrival SPH-only %.3f s, coupled %s s (%s)"
-                        % (d_cpl, k, ta, "%.3f" % tb if tb else None,
-                           "%.2f%%" % (100 * (tb / ta - 1)) if tb else "-"))
+        if ta is None:
+            # a gauge the reference never reaches compares no arrival: the
+            # case or the threshold is wrong, not the coupling right
+            f += report(False, "%s %s: the SPH-only run never stays above %g m: no arrival to "
+                        "compare (coupled %s)" % (d_cpl, k, threshold, "%.3f s" % tb if tb else None))
+            continue
+        f += report(tb is not None and abs(tb / ta - 1) < 0.02,
+                    "%s %s: sustained arrival SPH-only %.3f s, coupled %s s (%s)"
+                    % (d_cpl, k, ta, "%.3f" % tb if tb else None,
+                       "%.2f%%" % (100 * (tb / ta - 1)) if tb else "-"))
     return f
 
 

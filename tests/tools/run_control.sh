@@ -1,4 +1,5 @@
-# Sourced by the CLI tests that interrupt runs (sph_mpi_ranks.sh, coupled_mpi.sh).
+# Sourced by the CLI tests that interrupt runs (sph_mpi_ranks.sh, coupled_mpi.sh,
+# sph_run_outputs.sh, swe_resume.sh).
 # wait_checkpoint PID DIR [SECONDS]: until the run PID has written a periodic
 # checkpoint (a state.bin newer than the one of t = 0) and is still running;
 # fails after SECONDS (default 60) or when the run ended.
