@@ -92,8 +92,9 @@ if(TSUNAMIX_NATIVE AND TSUNAMIX_SPH_VECTOR_WIDTH)
 endif()
 
 # ---- libraries -------------------------------------------------------------
-# common/: plain C++ shared by every solver (parameters as structs, analytic
-# solutions, probes post-processing, output helpers). No deal.II.
+# common/: plain C++ shared by every solver (the run parameters as structs,
+# the solver face of common/solver.h, analytic solutions, the error classes
+# and their exit codes, checkpoint binary I/O, the version). No deal.II.
 file(GLOB TSUNAMIX_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/*.cc)
 # version.cc: `git describe` at every build (scripts/version.cmake rewrites it
 # only when the version changes)
