@@ -3,7 +3,7 @@
 
     scripts/plot_run.py RUN_DIR [-o PNG_DIR] [--d0 D0] [--h0 H0] [--friction F] [--gravity G]
 
-Reads the output directory of `tsunamix run` (CONTRACT §4):
+Reads the output directory of `tsunamix run` (docs/user_guide.md, Output directory):
 
     run.prm       Dam break/Impoundment depth, Still water depth; Gauges/Names,
                   Positions, Arrival threshold; SWE/Darcy friction factor

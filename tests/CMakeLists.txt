@@ -1,4 +1,4 @@
-# Test layers (STYLE.md §5):
+# Test layers (unit, regression and verification, end-to-end):
 #  unit/*.cc      GoogleTest unit, regression and verification tests (one binary)
 #  cli/*.sh       end-to-end tests of build/tsunamix (exit codes, outputs, MPI)
 # Every test carries the label "quick" (scripts/test) or "long".

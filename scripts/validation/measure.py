@@ -148,7 +148,7 @@ class RunData:
     def sustained_arrivals(self, hold=0.1):
         """Arrival times with the depth above h0 + threshold for at least `hold` seconds after.
 
-        The seed's (and CONTRACT's) arrival is the first crossing. In coarse
+        The seed's (and summary.json's arrival_times) arrival is the first crossing. In coarse
         SPH a few isolated particles can run ahead of a dry-bed front and lift
         a gauge over 1 cm for one sample; requiring the depth to stay above the
         threshold for 0.1 s (about one sample of the flume's 12.5 Hz sensors)

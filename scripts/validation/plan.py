@@ -353,7 +353,7 @@ def build(resolution, modes):
         run.overrides.append(("SPH/Wall condition", "free-slip"))
         run.meta["group"] = "wall"
         runs.append(run)
-        # The log-law wall model (issue 11): test 1 on a smooth PVC bed (k_s = 2 um) and on
+        # The log-law wall model (docs/theory.md, Wall model): test 1 on a smooth PVC bed (k_s = 2 um) and on
         # rough beds (k_s = 1, 5 mm), and tests 3, 4, 6 on the smooth bed.
         for tag, ks in WALL_LAW_RUNS:
             run = table2_sph(1, res, tag=tag)
@@ -382,7 +382,7 @@ def build(resolution, modes):
                               ("SPH/Outer layer model", "mixing-length")]
             run.meta["group"] = "wall"
             runs.append(run)
-        # The seed's scheme as printed (issue 14, item 3): its symplectic-Euler integrator
+        # The seed's scheme as printed (report section "The seed's scheme against tsunamix's"): its symplectic-Euler integrator
         # (kick, then drift), no density diffusion (the seed has none), its no-slip smooth
         # floor; the same tests as the default column, so the table shows what each of
         # tsunamix's departures (Verlet leapfrog, delta-SPH) buys.

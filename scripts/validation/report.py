@@ -473,7 +473,7 @@ class Report:
                     ", ".join("%.2f in [%.2f, %.2f]" % (u, lo, hi) for _t, u, lo, hi in vals),
                     "**met**" if ok else "**not met**"))
         vals = []
-        for test in (1, 2, 3):  # the same target with the wall model (issue 11)
+        for test in (1, 2, 3):  # the same target with the wall model (docs/theory.md, Wall model)
             m = table2_metrics(self.data.get("sph-t%d-loglaw" % test), test)
             r = references(test)
             if m and m["u_us7"] is not None:
@@ -1389,7 +1389,7 @@ class Report:
                                       "against the MARIN record" % SPHERIC_FILTER)
 
     def scheme_section(self):
-        """Issue 14 item 3: the seed's scheme as printed, tsunamix's default and the log-law wall."""
+        """The seed's scheme as printed, tsunamix's default and the log-law wall."""
         w = self.w
         cols = [("-seed", "seed scheme"), ("", "tsunamix default"), ("-loglaw", "default + log-law wall")]
         # the outer layer's column once its runs exist (tests 1, 3, 6)

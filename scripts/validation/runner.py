@@ -1,6 +1,6 @@
 """Runs the validation runs: in parallel up to --jobs, niced, reusing finished runs.
 
-A run directory holds, besides tsunamix's own files (CONTRACT §4),
+A run directory holds, besides tsunamix's own files (docs/user_guide.md, Output directory),
 validate.json: the run's spec (case + overrides), the commands that ran, the
 exit status and wall time. A run whose validate.json has the same spec and
 status "ok" is reused, not rerun (unless --force).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A structure in coupled mode (issue 12, item 4): the test-1 surge on a
+# A structure in coupled mode (docs/user_guide.md, Structures): the test-1 surge on a
 # 0.4 m x 0.2 m block 2 m downstream of the dam, dx = 0.04 m, 2 s. The
 # coupled run (SWE reservoir, SPH from x_i = -1.2 m) against the SPH-only run
 # with an 8 m reservoir (the negative wave reaches 4.0 m upstream in 2 s).

@@ -34,7 +34,7 @@ expect2 "typo in a name (file)"  "did you mean 'SPH/Particle spacing'" run typo_
 printf 'subsection SHP\n  set Particle spacing = 0.01\nend\n' > typo_section.prm
 expect2 "typo in a subsection"   "did you mean 'SPH'" run typo_section.prm -o o19
 expect2 "typo in a path (-s)"    "did you mean 'Dam break/Channel end'" run case.prm -o o20 -s "Dam brake/Channel end=wall"
-# open boundaries (issue 9)
+# open boundaries (docs/theory.md, Open boundaries)
 inl=( -s "Dam break/Reservoir end=inflow" -s "Dam break/Channel end=outflow" )
 expect2 "negative inflow depth"  "Inflow/Depth"       run case.prm -o o9 "${inl[@]}" -s "Inflow/Depth=-0.1"
 expect2 "inflow depth < dx"      "Inflow/Depth"       run case.prm -o o10 "${inl[@]}" -s "Inflow/Depth=0.001"

@@ -2,7 +2,7 @@
 # Robust fronts and arrivals (docs/theory.md, "Probes") on the coarse dry-bed
 # dam break of cases/validation/regression_dry.prm (16 particles over d0,
 # isolated particles run ahead of the front):
-#  - the first-crossing arrival (CONTRACT) and the sustained one (depth above
+#  - the first-crossing arrival (the seed's, docs/user_guide.md) and the sustained one (depth above
 #    h0 + 1 cm for 0.1 s, summary.json sustained_arrival_times) agree within
 #    3 % at every gauge;
 #  - front.csv never falls back from its running maximum by more than 3 dx;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The log-law wall model on a dry-bed dam break (issue 11): the short test-1
+# The log-law wall model on a dry-bed dam break (docs/theory.md, Wall model): the short test-1
 # case of the quick regression (cases/validation/regression_dry.prm, dx
 # 2.5 cm) with free-slip and with the log-law at k_s = 2 um (smooth PVC),
 # 1 mm and 5 mm. Checks that can fail:

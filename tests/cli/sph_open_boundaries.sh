@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SPH open boundaries (issue 9): inlet and outlet buffers on a 1 m channel.
+# SPH open boundaries (docs/theory.md, Open boundaries): inlet and outlet buffers on a 1 m channel.
 #  - still water with an inlet and an outlet at its own depth: surface drift
 #    < 0.5 dx over 10 s, no net creation;
 #  - uniform subcritical (Fr 0.3) and supercritical (Fr 2) flow on a

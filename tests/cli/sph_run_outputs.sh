@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A small SPH run writes every CONTRACT §4 file; the XDMF is valid and points
+# A small SPH run writes every output file (docs/user_guide.md, Output directory); the XDMF is valid and points
 # at the HDF5 datasets; stop + --resume and SIGKILL + --resume end bitwise
 # identical to the uninterrupted run; a numerical failure exits 3 and keeps
 # the checkpoint.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The six dam-break tests of cases/dam_break/ and of cases/vertical_release/
 # run in SWE mode (1D, 2 cm cells):
-# same output files as SPH mode (CONTRACT §4) and arrival times at the
+# same output files as SPH mode (docs/user_guide.md, Output directory) and arrival times at the
 # gauges US2..US7 within 2 % of the exact frictionless solution (Stoker for
 # the wet bed, Ritter with the 1 cm threshold for the dry bed).
 set -u

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Threads per rank and the OpenMP wait policy when the user sets nothing
-# (issue 13, item 3): the executable shares the node's cores among its ranks
+# (docs/user_guide.md, The executable): the executable shares the node's cores among its ranks
 # (MPI shared-memory split), warns when ranks x threads exceed the cores,
 # and runs with OMP_WAIT_POLICY=PASSIVE unless told otherwise; the user's
 # OMP_NUM_THREADS / OMP_WAIT_POLICY / SPH/Threads win.

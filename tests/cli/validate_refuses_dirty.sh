@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/validate refuses to write the committed report (docs/validation)
 # from a tree with uncommitted changes, or from runs made with another
-# version than the tree's (issue 14, item 1); --report DIR or --allow-dirty
+# version than the tree's (docs/user_guide.md, The validation suite); --report DIR or --allow-dirty
 # writes elsewhere or a draft.
 set -u
 source "$(dirname "$0")/../tools/cli_common.sh"

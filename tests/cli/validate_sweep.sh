@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scripts/validate --sweep (issue 14, item 5): one run per value and test,
+# scripts/validate --sweep (docs/user_guide.md, The validation suite): one run per value and test,
 # keyed by parameter and value, with the value as the last override; a
 # malformed sweep or an unknown test exits 2; the report writer turns
 # finished runs into sweeps/<parameter>.md with one row per run and a figure.

@@ -57,7 +57,7 @@ for c, s in runs.items():
     imbalance = abs(m["final"] + m["outflow"] - m["inflow"] - m["initial"]) / m["initial"]
     if imbalance > 1e-10:
         fails.append("%s mass imbalance %.1e" % (c, imbalance))
-# Stoker (1957) for d0 = 0.40 m, h0 = 0.05 m (shared/reference/analytic.md): U = 1.93045 m/s.
+# Stoker (1957) for d0 = 0.40 m, h0 = 0.05 m (docs/analytic.md): U = 1.93045 m/s.
 U = ref["wet"]["stoker_celerity"]
 u = runs["wet"]["front_celerity"].get("R4")
 ok = u is not None and abs(u - U) <= tol["stoker_relative"] * U

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The committed validation report (docs/validation/README.md) says what its runs give
-# (issue 14): every shallow-water run it names (31 runs, about a minute and a half) is rerun with
+# (docs/user_guide.md, The validation suite): every shallow-water run it names (31 runs, about a minute and a half) is rerun with
 # this build, a report is drawn from them elsewhere, and every table cell they fill must
 # read as in the committed report. Fails when a number in the report is not what its
 # run gives, e.g. after a solver change without regenerating the report.
