@@ -382,9 +382,9 @@ def build(resolution, modes):
                               ("SPH/Outer layer model", "mixing-length")]
             run.meta["group"] = "wall"
             runs.append(run)
-        # The seed's scheme as printed (report section "The seed's scheme against tsunamix's"): its symplectic-Euler integrator
-        # (kick, then drift), no density diffusion (the seed has none), its no-slip smooth
-        # floor; the same tests as the default column, so the table shows what each of
+        # The seed's scheme as printed (the report's "The seed's scheme against
+        # tsunamix's"): its symplectic-Euler integrator (kick, then drift), no density
+        # diffusion (the seed has none), its no-slip smooth floor; the same tests as the default column, so the table shows what each of
         # tsunamix's departures (Verlet leapfrog, delta-SPH) buys.
         for test in SEED_SCHEME_TESTS:
             run = table2_sph(test, res, tag="-seed")
