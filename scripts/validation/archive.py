@@ -24,7 +24,7 @@ import os
 import shutil
 import tarfile
 
-from validation.runner import _load, finished
+from .runner import _load, finished
 
 FIELD_LIMIT = 20 * 2 ** 20  # bytes of fields/ a run may bring into an archive
 MANIFEST = "MANIFEST.json"

@@ -16,10 +16,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from validation import gci  # noqa: E402
-from validation import measure  # noqa: E402
-from validation import plan  # noqa: E402
-from validation import reference as ref  # noqa: E402
+from . import gci  # noqa: E402
+from . import measure  # noqa: E402
+from . import plan  # noqa: E402
+from . import reference as ref  # noqa: E402
 
 STYLE = {"sph": dict(color="tab:blue", label="tsunamix SPH"),
          "swe": dict(color="tab:orange", label="tsunamix SWE")}
@@ -766,7 +766,7 @@ def spheric(out_dir, results, window):
     series)] of spheric_test2.compare."""
     if not results:
         return None
-    from validation import spheric_test2 as st2
+    from . import spheric_test2 as st2
     colors = ["tab:blue", "tab:red", "tab:green"]
     fig, axes = plt.subplots(3, 4, figsize=(16, 10), sharex=True)
     t_max = max(end for _k, _dx, end, _r, _s in results)

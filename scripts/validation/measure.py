@@ -20,7 +20,7 @@ import re
 
 import numpy as np
 
-from validation import reference as ref
+from . import reference as ref
 
 
 def _load_json(path):

@@ -190,7 +190,7 @@ def sound_speed(d0, paper):
 
 
 def stoker_celerity(d0, h0):
-    from validation.reference import stoker_states
+    from .reference import stoker_states
     return stoker_states(d0, h0)[2]
 
 

@@ -9,16 +9,12 @@ power-law velocity profile.
 """
 
 import math
-import os
-import sys
 
-_SCRIPTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-if _SCRIPTS not in sys.path:
-    sys.path.insert(0, _SCRIPTS)
+import numpy as np
 
-import numpy as np  # noqa: E402
-
-import plot_run  # noqa: E402  (scripts/plot_run.py)
+# scripts/plot_run.py, beside this package: scripts/ is on the path wherever
+# the package is importable (scripts/validate, python3 -m validation.X)
+import plot_run
 
 G = plot_run.G_DEFAULT
 stoker_states = plot_run.stoker_states          # (h2, u2, U); Ritter for h0 = 0

@@ -10,11 +10,11 @@ import subprocess
 
 import numpy as np
 
-from validation import figures
-from validation import gci
-from validation import measure
-from validation import plan
-from validation import reference as ref
+from . import figures
+from . import gci
+from . import measure
+from . import plan
+from . import reference as ref
 
 MODES = ("sph", "swe")
 MODE_NAME = {"sph": "SPH (2D)", "swe": "SWE (1D)", "coupled": "coupled (2D SPH + 1D SWE)",
@@ -1281,7 +1281,7 @@ class Report:
     def spheric_results(self):
         """SPHERIC Test 2's runs of the plan against the MARIN record: [(key, dx, end, res, series)]."""
         if getattr(self, "_spheric", None) is None:
-            from validation import spheric_test2 as st2
+            from . import spheric_test2 as st2
             self._spheric, self._spheric_full = [], []
             done = [(dx, end) for dx, end in plan.SPHERIC_RUNS
                     if getattr(self.data.get(plan.spheric_key(dx)), "ok", False) and self.shared]
@@ -1302,7 +1302,7 @@ class Report:
         results = self.spheric_results()
         if not results:
             return
-        from validation import spheric_test2 as st2
+        from . import spheric_test2 as st2
         w = self.w
         w("## SPHERIC Test 2: the 3D dam break on a box (Kleefsman et al. 2005)")
         w("")

@@ -49,7 +49,7 @@ def finished(directory):
 
 def _last_gauge_arrival(directory):
     """Sustained arrival (measure.RunData.sustained_arrivals) at the last gauge, or None."""
-    from validation import measure
+    from . import measure
     data = measure.RunData(directory)
     arrivals = data.sustained_arrivals()
     if not arrivals:

@@ -21,8 +21,8 @@ import math
 import os
 import re
 
-from validation import measure, plan
-from validation import reference as ref
+from . import measure, plan
+from . import reference as ref
 
 REGRESSION = {
     # end: past the arrival at R4 also on rough or slow variants

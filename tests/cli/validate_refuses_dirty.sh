@@ -25,8 +25,8 @@ accepted $rc else.log && echo "ok   --report DIR from a dirty tree is allowed" |
 git checkout -q -- . && git status --porcelain --untracked-files=no | grep -q . && fail "could not restore the clone"
 # runs made with another version than the tree's: refused (the run's record carries the
 # plan's spec of swe-t1, as scripts/validate writes it)
-record=$(/usr/bin/python3 -c "
-import json, sys; sys.path.insert(0, 'scripts')
+record=$(PYTHONPATH=scripts /usr/bin/python3 -c "
+import json
 from validation import plan
 run = [r for r in plan.build('coarse', {'swe'}) if r.key == 'swe-t1'][0]
 print(json.dumps({'status': 'ok', 'spec': run.spec()}))")
@@ -85,9 +85,8 @@ echo "# change" >> cases/dam_break/test1_dry_d040.prm && git commit -qam "a case
   fail "used case change: exit $rc, $(tail -2 used.log)"
 # ... unless the runs recorded (run.prm) the parameters the changed case gives: a comment
 # changes nothing they read, a parameter does
-/usr/bin/python3 - "$w/runs/swe-t1/run.prm" <<'PY'
+PYTHONPATH=scripts /usr/bin/python3 - "$w/runs/swe-t1/run.prm" <<'PY'
 import sys
-sys.path.insert(0, "scripts")
 from validation import plan, reference as ref
 run = [r for r in plan.build("coarse", {"swe"}) if r.key == "swe-t1"][0]
 values = ref.plot_run.parse_prm(run.case)
