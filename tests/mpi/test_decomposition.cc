@@ -55,10 +55,13 @@ namespace
 
   /// Is (x, z) within @p margin of the box of rank @p r? The test the SPH
   /// system makes of a part's box for ghosts and for migration between
-  /// repartitions (sph/sph_distribution.cc).
+  /// repartitions (sph/sph_distribution.cc). One rank has no cuts (Zoltan
+  /// makes no boxes, and the system asks for none): everything is in.
   bool near_box(const Decomposition &dec, const int r, const double x, const double z,
                 const double margin)
   {
+    if (dec.n_ranks() == 1)
+      return true;
     const auto [lo, hi] = dec.box(r);
     return x >= lo[0] - margin && x <= hi[0] + margin && z >= lo[1] - margin &&
            z <= hi[1] + margin;
