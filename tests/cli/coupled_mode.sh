@@ -28,8 +28,10 @@ run lake3 "${lake[@]}" -s "Dimension=3" -s "Dam break/Channel width=0.2" -s "SPH
   -s "Dam break/Impoundment depth=0.3" -s "Dam break/Still water depth=0.3" -s "Dam break/Channel length=1.2" \
   -s "End time=1" -s "Gauges/Positions=-2,-0.2,0.5,1.0"
 wait
-$py "$checks" lake lake2 0.02 0.4 || fails=$((fails+1))
-$py "$checks" lake lake3 0.05 0.3 || fails=$((fails+1))
+# counted-once imbalance bounds 2-3 x the measured (c7e057b): 2D/1D 2.6e-4
+# (bound 2.9 x), 3D/2D 2.3e-3 with its coarser 5 cm particles (2.2 x)
+$py "$checks" lake lake2 0.02 0.4 7.5e-4 || fails=$((fails+1))
+$py "$checks" lake lake3 0.05 0.3 5e-3 || fails=$((fails+1))
 
 flow=( -s "Dam break/Impoundment depth=0.2" -s "Dam break/Still water depth=0.2" -s "SWE/Initial state=lake at rest"
        -s "Dam break/Reservoir end=inflow" -s "Inflow/Type=discharge" -s "Inflow/Discharge=0.1" -s "Inflow/Depth=0.2"

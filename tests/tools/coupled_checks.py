@@ -59,12 +59,12 @@ def ledger(d, tol):
     return f
 
 
-def lake(d, dx, d0):
+def lake(d, dx, d0, imbalance):
     g = table(d + "/gauges.csv")
     t = g["t"]
     worst = max(abs(x - d0) for k in g if k != "t" for x, tt in zip(g[k], t) if tt > 0.2)
     return report(worst < 0.5 * dx, "%s: lake at rest, largest surface drift %.4f m = %.2f dx"
-                  % (d, worst, worst / dx)) + ledger(d, 5e-3)
+                  % (d, worst, worst / dx)) + ledger(d, imbalance)
 
 
 def steady(d, up, down, q_in):
@@ -86,6 +86,7 @@ def steady(d, up, down, q_in):
     through = mean(m["inflow"], tm, T - 1, T) - mean(m["inflow"], tm, T / 2 - 1, T / 2)
     f += report(abs(b - a) < 0.01 * through, "%s: ledger trend over the second half %.3f kg "
                 "against %.1f kg through (< 1%%)" % (d, b - a, through))
+    # counted-once imbalance 2.05e-3 measured (c7e057b): 2.4 x
     return f + ledger(d, 5e-3)
 
 
@@ -136,7 +137,7 @@ def inlet(d, swe, sph, x_swe, x_sph, d0, t0, t1, bound):
 if __name__ == "__main__":
     what = sys.argv[1]
     if what == "lake":
-        sys.exit(lake(sys.argv[2], float(sys.argv[3]), float(sys.argv[4])))
+        sys.exit(lake(sys.argv[2], *map(float, sys.argv[3:6])))
     if what == "steady":
         sys.exit(steady(sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5])))
     if what == "versus":

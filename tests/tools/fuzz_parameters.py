@@ -7,6 +7,14 @@ or 130 (accepted; stopped after a few steps by --stop-after), never crash,
 hang, exit 1 or fail numerically (3): input that the machine or the numerics
 cannot take is bad input.
 
+Coupled mode (test 1 coupled, shortened) takes the parameters it reads
+itself: every one outside the SPH, SWE, Output and Periodic channel
+sections (the geometry the coupling splits at the interface, the inflow, the
+outflow, the gauges, the structures, the coupling's own), and those of the
+solvers' sections that the coupling reads to place the interface and the
+overlap (COUPLED_SOLVER_PARAMETERS). The solvers' other parameters are the
+same code as in their own modes, fuzzed there.
+
     fuzz_parameters.py TSUNAMIX SOURCE_DIR [--jobs 2] [--only MODE]
 """
 import argparse, concurrent.futures as cf, os, re, subprocess, sys, tempfile
@@ -22,7 +30,22 @@ work = tempfile.mkdtemp(prefix="fuzz_")
 CASES = {
     "sph": ("tests/cli/tiny_sph.prm", ["Mode=sph"]),
     "swe": ("cases/swe/stoker_1d.prm", ["Mode=swe", "SWE/Cell size=0.1", "End time=0.5"]),
+    "coupled": ("cases/multiscale/test1_dry_d040.prm",
+                ["Mode=coupled", "Dam break/Reservoir length=3", "Dam break/Channel length=1"]),
 }
+# coupling/*.cc and the driver's coupled set-up read these of the solvers' sections
+COUPLED_SOLVER_PARAMETERS = {
+    "SPH/Particle spacing", "SPH/Buffer layers", "SPH/Smoothing length ratio",
+    "SPH/Reference density", "SPH/Gravity", "SPH/Neighbour skin ratio",
+    "SWE/Cell size", "SWE/Dry depth", "SWE/Mesh file", "Periodic channel/Enabled",
+}
+SOLVER_SECTIONS = ("SPH", "SWE", "Output", "Periodic channel")
+
+
+def fuzzed(mode, name):
+    if mode != "coupled":
+        return True
+    return name in COUPLED_SOLVER_PARAMETERS or name.split("/")[0] not in SOLVER_SECTIONS
 
 
 def parameters(mode):
@@ -64,7 +87,7 @@ jobs = []
 for mode in CASES:
     if a.only and mode != a.only:
         continue
-    for name in parameters(mode):
+    for name in filter(lambda n: fuzzed(mode, n), parameters(mode)):
         for v in VALUES:
             jobs.append((mode, name, v, len(jobs)))
 bad = []
