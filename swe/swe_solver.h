@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file swe_solver.h
- * Factory of the deal.II shallow-water solver (issue 3, docs/swe.md).
+ * Factory of the deal.II shallow-water solver (docs/swe.md).
  * Deliberately free of deal.II headers: the driver and the coupling include
  * only this.
  */
