@@ -141,11 +141,12 @@ TEST(SphPhysics, DryDamBreakAgainstRitter)
               100 * rms, n, front);
   EXPECT_GT(n, 200);
   EXPECT_LT(rms, 0.08);
-  // 0.69 with the main-body front (docs/theory.md, "Probes"; 0.80 when the
-  // front was any particle with three neighbours, strays included); the
-  // near-wall Smagorinsky failure of theory.md (S2) stopped it at 0.49
-  EXPECT_GT(front, 0.6);
-  EXPECT_LT(front, 1.0);
+  // 0.688 measured (c7e057b) with the main-body front (docs/theory.md,
+  // "Probes"), bounded at +-6 %; outside them: 0.80 when the front was any
+  // particle with three neighbours, strays included, and 0.49 with the
+  // near-wall Smagorinsky failure of theory.md (S2). The RMS: 3.45 % measured.
+  EXPECT_GT(front, 0.65);
+  EXPECT_LT(front, 0.73);
   const auto m = solver->mass_balance();
   EXPECT_NEAR(m.current + m.outflow, m.initial, 1e-12 * m.initial);
 }
