@@ -102,4 +102,5 @@ with cf.ThreadPoolExecutor(a.jobs) as pool:
 print("%d runs: %s" % (len(jobs), ", ".join("exit %s: %d" % kv for kv in sorted(counts.items(), key=str))))
 for b in bad:
     print("FAIL", b)
+os.rmdir(work)  # each run removed its own directory
 sys.exit(1 if bad else 0)
