@@ -14,8 +14,8 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, '..', '..', '..', 'scripts', 'validation'))
-import reference as R  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, '..', '..', '..', 'scripts'))
+from validation import reference as R  # noqa: E402
 
 D0 = 0.40
 WINDOWS = [(1.5, 2.5), (3.5, 4.5), (5.5, 6.5)]
