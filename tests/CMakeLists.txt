@@ -18,13 +18,25 @@ tsunamix_use_dealii(unit_tests)
 gtest_discover_tests(unit_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_WAIT_POLICY=PASSIVE")
 
+# Long CLI tests (`ctest -L long`; not in scripts/test): over 5 min on the
+# shared 2-core machine (c7e057b, load 10-18): validation_report_matches_runs
+# reruns the validation report's 31 SWE runs (346 s, 71 s of CPU), coupled_mode
+# went past 900 s after 180 s of CPU (its two runs at a time).
+set(TSUNAMIX_LONG_CLI_TESTS coupled_mode validation_report_matches_runs)
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:tsunamix> ${CMAKE_SOURCE_DIR}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set(label quick)
+  set(timeout 900)
+  if(name IN_LIST TSUNAMIX_LONG_CLI_TESTS)
+    set(label long)
+    set(timeout 3600)
+  endif()
   # exit 77: skipped (what the test needs is not there, e.g. ../shared/data)
-  set_tests_properties(cli.${name} PROPERTIES LABELS quick TIMEOUT 900 SKIP_RETURN_CODE 77
+  set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+    SKIP_RETURN_CODE 77
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_WAIT_POLICY=PASSIVE")
 endforeach()
 
