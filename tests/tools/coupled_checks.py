@@ -59,12 +59,12 @@ def ledger(d, tol):
     return f
 
 
-def lake(d, dx, d0):
+def lake(d, dx, d0, imbalance):
     g = table(d + "/gauges.csv")
     t = g["t"]
     worst = max(abs(x - d0) for k in g if k != "t" for x, tt in zip(g[k], t) if tt > 0.2)
     return report(worst < 0.5 * dx, "%s: lake at rest, largest surface drift %.4f m = %.2f dx"
-                  % (d, worst, worst / dx)) + ledger(d, 5e-3)
+                  % (d, worst, worst / dx)) + ledger(d, imbalance)
 
 
 def steady(d, up, down, q_in):
@@ -86,6 +86,7 @@ def steady(d, up, down, q_in):
     through = mean(m["inflow"], tm, T - 1, T) - mean(m["inflow"], tm, T / 2 - 1, T / 2)
     f += report(abs(b - a) < 0.01 * through, "%s: ledger trend over the second half %.3f kg "
                 "against %.1f kg through (< 1%%)" % (d, b - a, through))
+    # counted-once imbalance 2.05e-3 measured (c7e057b): 2.4 x
     return f + ledger(d, 5e-3)
 
 
@@ -100,11 +101,16 @@ def versus(d_cpl, d_sph, d0, threshold):
         ta = sustained_arrival(a[k], a["t"], threshold)
         tb = sustained_arrival(b[k], b["t"], threshold)
         f += report(rms < 0.05, "%s %s: gauge RMS coupled - SPH-only %.3f d0 (< 0.05)" % (d_cpl, k, rms))
-        if ta:
-            f += report(tb is not None and abs(tb / ta - 1) < 0.02,
-                        "%s %s: sustained arrival SPH-only %.3f s, coupled %s s (%s)"
-                        % (d_cpl, k, ta, "%.3f" % tb if tb else None,
-                           "%.2f%%" % (100 * (tb / ta - 1)) if tb else "-"))
+        if ta is None:
+            # a gauge the reference never reaches compares no arrival: the
+            # case or the threshold is wrong, not the coupling right
+            f += report(False, "%s %s: the SPH-only run never stays above %g m: no arrival to "
+                        "compare (coupled %s)" % (d_cpl, k, threshold, "%.3f s" % tb if tb else None))
+            continue
+        f += report(tb is not None and abs(tb / ta - 1) < 0.02,
+                    "%s %s: sustained arrival SPH-only %.3f s, coupled %s s (%s)"
+                    % (d_cpl, k, ta, "%.3f" % tb if tb else None,
+                       "%.2f%%" % (100 * (tb / ta - 1)) if tb else "-"))
     return f
 
 
@@ -131,7 +137,7 @@ def inlet(d, swe, sph, x_swe, x_sph, d0, t0, t1, bound):
 if __name__ == "__main__":
     what = sys.argv[1]
     if what == "lake":
-        sys.exit(lake(sys.argv[2], float(sys.argv[3]), float(sys.argv[4])))
+        sys.exit(lake(sys.argv[2], *map(float, sys.argv[3:6])))
     if what == "steady":
         sys.exit(steady(sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5])))
     if what == "versus":
