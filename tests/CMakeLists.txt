@@ -18,11 +18,13 @@ tsunamix_use_dealii(unit_tests)
 gtest_discover_tests(unit_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_WAIT_POLICY=PASSIVE")
 
-# Long CLI tests (`ctest -L long`; not in scripts/test): over 5 min on the
-# shared 2-core machine (c7e057b, load 10-18): validation_report_matches_runs
-# reruns the validation report's 31 SWE runs (346 s, 71 s of CPU), coupled_mode
-# went past 900 s after 180 s of CPU (its two runs at a time).
-set(TSUNAMIX_LONG_CLI_TESTS coupled_mode validation_report_matches_runs)
+# Long CLI tests (`ctest -L long`; not in scripts/test): the convergence and
+# validation series that take more than a few minutes on an idle 2-core
+# machine. None of the CLI tests is: cli.coupled_mode (about 3 min idle) and
+# cli.validation_report_matches_runs (71 s of CPU) stay in the quick suite,
+# the first because it is the coupled physics test, the second because the
+# report must be redrawn from its archive in CI.
+set(TSUNAMIX_LONG_CLI_TESTS)
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
