@@ -13,7 +13,7 @@
 #include "common/binary_io.h"
 #include "common/errors.h"
 #include "sph/dam_break_geometry.h"
-#include "sph/exact_sum.h"
+#include "common/exact_sum.h"
 #include "sph/gravity.h"
 #include "sph/particle_output.h"
 #include "sph/sph_system.h"

@@ -45,7 +45,7 @@
 #include "common/run_parameters.h"
 #include "sph/decomposition.h"
 #include "sph/eos.h"
-#include "sph/exact_sum.h"
+#include "common/exact_sum.h"
 #include "sph/kernel.h"
 #include "sph/neighbour_list.h"
 #include "sph/open_boundary.h"

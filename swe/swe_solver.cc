@@ -8,7 +8,7 @@
 
 #include "common/binary_io.h"
 #include "common/errors.h"
-#include "sph/exact_sum.h"
+#include "common/exact_sum.h"
 #include "swe/hyperbolic_system.h"
 
 namespace tsunamix::swe
@@ -422,7 +422,7 @@ namespace tsunamix::swe
     // z_b + h_i / 3), the centre of the hydrostatic pressure
     const auto       &g = offline.graph;
     const std::size_t n = offline.solid.names.size();
-    std::vector<sph::ExactSum> sum(n * 6);
+    std::vector<ExactSum> sum(n * 6);
     const double rho = prm.sph.reference_density;
     if constexpr (dim == 2)
       for (const auto &b : g.boundary)
@@ -485,7 +485,7 @@ namespace tsunamix::swe
   {
     // exact (order-independent) sums: the same bits on any number of ranks
     const auto    &g = offline.graph;
-    sph::ExactSum volume, out, in;
+    ExactSum volume, out, in;
     for (unsigned i = 0; i < g.n_owned; ++i)
       volume.add(g.mass[i] * U.h[i]);
     for (std::size_t k = 0; k < g.boundary.size(); ++k)
@@ -776,7 +776,7 @@ namespace tsunamix::swe
   double SweSolver<dim>::boundary_outflow(const int id) const
   {
     const auto   &g = offline.graph;
-    sph::ExactSum s;
+    ExactSum s;
     for (std::size_t k = 0; k < g.boundary.size(); ++k)
       if (g.boundary[k].boundary_id == id)
         s.add(U.ledger.flux[k]);
@@ -788,7 +788,7 @@ namespace tsunamix::swe
   double SweSolver<dim>::weighted_volume(const std::function<double(double, double)> &w) const
   {
     const auto   &g = offline.graph;
-    sph::ExactSum s;
+    ExactSum s;
     for (unsigned i = 0; i < g.n_owned; ++i)
       {
         const double wi = w(g.x[0][i], dim > 1 ? g.x[dim - 1][i] : 0.0);

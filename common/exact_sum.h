@@ -13,7 +13,7 @@
 #include <cmath>
 #include <vector>
 
-namespace tsunamix::sph
+namespace tsunamix
 {
   struct ExactSum
   {
@@ -40,4 +40,4 @@ namespace tsunamix::sph
       return s;
     }
   };
-} // namespace tsunamix::sph
+} // namespace tsunamix
