@@ -128,14 +128,36 @@ if(TSUNAMIX_SWE_SOURCES AND TSUNAMIX_WITH_SWE)
   target_compile_options(tsunamix_swe PRIVATE -Wno-deprecated-declarations ${TSUNAMIX_HOT_FLAGS})
 endif()
 
+# The layers (tests/tools/check_layers.sh keeps them: no include upwards):
+#   app -> coupling -> geometry -> sph, swe -> common
+# geometry/: the CGAL geometry, the one reader of polygon files and of surface
+# files: structures -> the SPH's lattice sites and the SWE's footprint, the
+# coupling overlap's polygon checks. Linked with CGAL PUBLIC and compiled with
+# deal.II's flags: the code (app/ and coupling/ before) keeps the flags it had,
+# -frounding-math included, and so its results.
+file(GLOB TSUNAMIX_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/geometry/*.cc)
+add_library(tsunamix_geometry STATIC ${TSUNAMIX_GEOMETRY_SOURCES})
+target_link_libraries(tsunamix_geometry PUBLIC tsunamix_sph tsunamix_common CGAL::CGAL)
+tsunamix_use_dealii(tsunamix_geometry)
+
+# coupling/: the two-way coupled solver (SWE + SPH), on the solvers' coupling
+# faces; the overlap's polygon from geometry/. deal.II's flags as in app/ before.
+file(GLOB TSUNAMIX_COUPLING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/coupling/*.cc)
+if(TSUNAMIX_COUPLING_SOURCES AND TARGET tsunamix_swe)
+  add_library(tsunamix_coupling STATIC ${TSUNAMIX_COUPLING_SOURCES})
+  target_link_libraries(tsunamix_coupling PUBLIC tsunamix_geometry tsunamix_swe tsunamix_sph
+    tsunamix_common)
+  tsunamix_use_dealii(tsunamix_coupling)
+endif()
+
 # app/: command line, deal.II ParameterHandler, run driver, output directory.
-file(GLOB TSUNAMIX_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc
-  ${CMAKE_SOURCE_DIR}/coupling/*.cc)
+file(GLOB TSUNAMIX_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)
 list(REMOVE_ITEM TSUNAMIX_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cc)
 add_library(tsunamix_app STATIC ${TSUNAMIX_APP_SOURCES})
-target_link_libraries(tsunamix_app PUBLIC tsunamix_sph tsunamix_common CLI11::CLI11 CGAL::CGAL)
-if(TARGET tsunamix_swe)
-  target_link_libraries(tsunamix_app PUBLIC tsunamix_swe)
+target_link_libraries(tsunamix_app PUBLIC tsunamix_geometry tsunamix_sph tsunamix_common
+  CLI11::CLI11 CGAL::CGAL)
+if(TARGET tsunamix_coupling)
+  target_link_libraries(tsunamix_app PUBLIC tsunamix_coupling tsunamix_swe)
   target_compile_definitions(tsunamix_app PUBLIC TSUNAMIX_HAVE_SWE=1)
 endif()
 tsunamix_use_dealii(tsunamix_app)

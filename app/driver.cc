@@ -19,15 +19,17 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/parameters.h"
-#include "app/structure_geometry.h"
 #include "common/binary_io.h"
 #include "common/errors.h"
 #include "common/solver.h"
+#include "coupling/overlap.h"
+#include "geometry/structure_geometry.h"
 #include "sph/sph_solver.h"
 
 #if defined(TSUNAMIX_HAVE_SWE) && __has_include("swe/swe_solver.h")
@@ -346,24 +348,36 @@ namespace tsunamix
       solver.load_checkpoint(payload);
     }
 
-    std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int n_ranks)
+    /// Coupled mode: the overlap, read and checked once per run (the size
+    /// estimate and the solver take it); empty in the other modes.
+    std::optional<coupling::Overlap> run_overlap(const RunParameters &prm)
+    {
+#ifdef TSUNAMIX_SWE_AVAILABLE
+      if (prm.mode == "coupled")
+        return coupling::Overlap::from(prm);
+#endif
+      return std::nullopt;
+    }
+
+    std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int n_ranks,
+                                        const std::optional<coupling::Overlap> &overlap)
     {
       if (prm.periodic_channel.enabled && n_ranks > 1)
         throw InputError(prm.case_file + ": Periodic channel/Enabled = true: periodic x needs "
                          "1 MPI rank (this run has " + std::to_string(n_ranks) +
                          "); run without mpirun, with threads (SPH/Threads)");
       if (prm.mode == "sph")
-        return sph::make_solver(prm, MPI_COMM_WORLD, make_structure_sites(prm)); // any ranks
+        return sph::make_solver(prm, MPI_COMM_WORLD, geometry::make_structure_sites(prm)); // any ranks
       if (prm.mode == "swe")
         {
 #ifdef TSUNAMIX_SWE_AVAILABLE
-          return swe::make_solver(prm, MPI_COMM_WORLD, make_structure_footprint(prm));
+          return swe::make_solver(prm, MPI_COMM_WORLD, geometry::make_structure_footprint(prm));
 #else
           throw InputError("Mode = swe: this build has no shallow-water solver yet");
 #endif
         }
 #ifdef TSUNAMIX_SWE_AVAILABLE
-      return coupling::make_solver(prm, MPI_COMM_WORLD, make_structure_sites);
+      return coupling::make_solver(prm, MPI_COMM_WORLD, *overlap, geometry::make_structure_sites);
 #else
       throw InputError("Mode = coupled: this build has no shallow-water solver "
                        "(configure with TSUNAMIX_WITH_SWE=ON)");
@@ -411,7 +425,8 @@ namespace tsunamix
       return 0; // unknown: no check
     }
 
-    SizeEstimate estimate_size(const RunParameters &prm_in)
+    SizeEstimate estimate_size(const RunParameters &prm_in,
+                               const std::optional<coupling::Overlap> &overlap)
     {
       SizeEstimate e;
       RunParameters prm = prm_in;
@@ -419,7 +434,7 @@ namespace tsunamix
       if (prm.mode == "coupled")
         {
           // the SPH covers [x_i, Channel length] only, the SWE [-L, x_R]
-          const auto p_sph = coupling::sph_parameters(prm_in);
+          const auto p_sph = coupling::sph_parameters(prm_in, *overlap);
           prm.dam_break.reservoir_length = std::max(0.0, p_sph.dam_break.reservoir_length);
         }
 #endif
@@ -1163,7 +1178,8 @@ namespace tsunamix
     const bool           resuming = setup.resuming;
     // What the machine cannot hold is bad input, refused before anything is
     // allocated (a slip of the finger: Reservoir length = 1e6).
-    const SizeEstimate size = estimate_size(prm);
+    const auto         overlap = run_overlap(prm);
+    const SizeEstimate size    = estimate_size(prm, overlap);
     if (!(size.bytes_per_node < 1e18) ||
         (size.available > 0 && size.bytes_per_node > 0.9 * size.available))
       throw InputError("the run would need " + size.describe() +
@@ -1171,7 +1187,7 @@ namespace tsunamix
                        "domain, or run on more nodes)");
     // The solver first: an input error it finds (boundary type, mesh file, ...)
     // must leave no output directory behind.
-    auto solver = make_solver(prm, n_ranks);
+    auto solver = make_solver(prm, n_ranks, overlap);
     if (!resuming)
       create_output_directory(setup, opt, root);
 

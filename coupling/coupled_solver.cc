@@ -9,18 +9,14 @@
 
 #include "common/binary_io.h"
 #include "common/errors.h"
-#include "coupling/overlap.h"
-#include "sph/sph_solver.h"
-#include "swe/swe_solver.h"
 
 namespace tsunamix::coupling
 {
   using binary::get;
   using binary::put;
 
-  RunParameters swe_parameters(const RunParameters &prm)
+  RunParameters swe_parameters(const RunParameters &prm, const Overlap &o)
   {
-    const Overlap o = Overlap::from(prm);
     RunParameters s = prm;
     s.mode          = "swe";
     s.dimension     = prm.dimension - 1;
@@ -31,9 +27,8 @@ namespace tsunamix::coupling
     return s;
   }
 
-  RunParameters sph_parameters(const RunParameters &prm)
+  RunParameters sph_parameters(const RunParameters &prm, const Overlap &o)
   {
-    const Overlap o = Overlap::from(prm);
     RunParameters p = prm;
     p.mode          = "sph";
     // the SPH's "reservoir" starts at its inlet x_i (a negative length puts
@@ -52,21 +47,47 @@ namespace tsunamix::coupling
   {
     constexpr std::uint32_t coupled_magic = 0x54435031; // "TCP1"
 
+    /// One duplicate of the world communicator per solver, freed after the
+    /// solvers are gone (unless MPI is finalized by then).
+    class SolverComms
+    {
+    public:
+      explicit SolverComms(MPI_Comm world)
+      {
+        MPI_Comm_dup(world, &swe);
+        MPI_Comm_dup(world, &sph);
+      }
+      ~SolverComms()
+      {
+        int finalized = 0;
+        MPI_Finalized(&finalized);
+        if (!finalized)
+          {
+            MPI_Comm_free(&swe);
+            MPI_Comm_free(&sph);
+          }
+      }
+      SolverComms(const SolverComms &)            = delete;
+      SolverComms &operator=(const SolverComms &) = delete;
+
+      MPI_Comm swe = MPI_COMM_NULL, sph = MPI_COMM_NULL;
+    };
+
     class CoupledSolver final : public Solver
     {
     public:
-      CoupledSolver(const RunParameters &p, MPI_Comm world, const StructureSiteMaker &sites)
+      /// The schedule around @p swe_solver and @p sph_solver (on the
+      /// communicators @p c holds, if any).
+      CoupledSolver(const RunParameters &p, const Overlap &o, std::unique_ptr<SolverComms> c,
+                    std::unique_ptr<swe::CouplableSolver> swe_solver,
+                    std::unique_ptr<sph::CouplableSolver> sph_solver)
         : prm(p)
-        , overlap(Overlap::from(p))
+        , overlap(o)
         , rho0(p.sph.reference_density)
+        , comms(std::move(c))
+        , swe(std::move(swe_solver))
+        , sph(std::move(sph_solver))
       {
-        MPI_Comm_dup(world, &swe_comm);
-        MPI_Comm_dup(world, &sph_comm);
-        swe_prm = swe_parameters(p);
-        sph_prm = sph_parameters(p);
-        swe     = swe::make_solver(swe_prm, swe_comm);
-        sph     = sph::make_solver(sph_prm, sph_comm,
-                                   sites ? sites(sph_prm) : sph::StructureSites{});
         // a structure inside the overlap would stand in the inlet buffer or
         // the SWE's sampling station: downstream of x_R plus the support
         const double reach = overlap.x_swe + 2.0 * p.sph.smoothing_length_ratio *
@@ -82,23 +103,12 @@ namespace tsunamix::coupling
                              "of the overlap and its kernel support, x >= " +
                              std::to_string(reach) + " m (Coupling/Interface position + "
                              "Overlap width + 2 l)");
-        swe_face = dynamic_cast<swe::PrescribedStateBoundary *>(swe.get());
-        sph_face = dynamic_cast<sph::CouplingFace *>(sph.get());
-        if (!swe_face || !sph_face)
-          throw std::logic_error("coupling: the solvers lack their coupling faces");
       }
 
       ~CoupledSolver() override
       {
         swe.reset();
         sph.reset();
-        int finalized = 0;
-        MPI_Finalized(&finalized);
-        if (!finalized)
-          {
-            MPI_Comm_free(&swe_comm);
-            MPI_Comm_free(&sph_comm);
-          }
       }
 
       void prepare() override
@@ -109,7 +119,7 @@ namespace tsunamix::coupling
         level_a = swe_state_at_inlet();
         level_b = level_a;
         t_a = t_b = 0.0;
-        exterior = sph_face->take_station_means()[0];
+        exterior = sph->take_station_means()[0];
         initial = ledger_masses();
       }
 
@@ -147,7 +157,7 @@ namespace tsunamix::coupling
         //    with Coupling/Exchange filter time: the SWE's exterior state for
         //    the next step
         {
-          const auto   mean = sph_face->take_station_means()[0];
+          const auto   mean = sph->take_station_means()[0];
           const double T_f  = prm.coupling.exchange_filter_time;
           if (T_f > 0.0)
             {
@@ -331,15 +341,15 @@ namespace tsunamix::coupling
       /// Hook the solvers to each other (after prepare or load).
       void connect()
       {
-        swe_face->set_exterior_state(swe::downstream_boundary_id,
-                                     [this](double, double, double) {
-                                       const double h = exterior[0];
-                                       const double u = h > 0.5 * prm.sph.particle_spacing ?
-                                                          exterior[1] / h :
-                                                          0.0;
-                                       return std::array<double, 3>{h, u, 0.0};
-                                     });
-        sph_face->set_inflow_source([this](const double time) {
+        swe->set_exterior_state(swe::downstream_boundary_id,
+                                [this](double, double, double) {
+                                  const double h = exterior[0];
+                                  const double u = h > 0.5 * prm.sph.particle_spacing ?
+                                                     exterior[1] / h :
+                                                     0.0;
+                                  return std::array<double, 3>{h, u, 0.0};
+                                });
+        sph->set_inflow_source([this](const double time) {
           const double span = t_b - t_a;
           const double w = span > 0 ? std::clamp((time - t_a) / span, 0.0, 1.0) : 1.0;
           return std::array<double, 2>{level_a[0] + w * (level_b[0] - level_a[0]),
@@ -347,7 +357,7 @@ namespace tsunamix::coupling
         }, prm.coupling.inlet_condition == "state"          ? sph::CouplingFace::InletImposes::state :
            prm.coupling.inlet_condition == "characteristic" ? sph::CouplingFace::InletImposes::characteristic :
                                                               sph::CouplingFace::InletImposes::discharge);
-        sph_face->set_coupling_stations({overlap.x_swe});
+        sph->set_coupling_stations({overlap.x_swe});
       }
 
       /// (h, U) of the SWE at the inlet plane (centre line). Collective (SWE).
@@ -376,7 +386,7 @@ namespace tsunamix::coupling
 
       double swe_cell_size() const
       {
-        // the generated SWE mesh is uniform between its ends
+        // the generated SWE mesh is uniform between its ends (make_solver refuses a Gmsh one)
         const double L = prm.dam_break.reservoir_length, Lr = overlap.x_swe;
         if (Lr <= 0)
           return (L + Lr) / std::max(1L, std::lround((L + Lr) / prm.swe.cell_size));
@@ -396,24 +406,23 @@ namespace tsunamix::coupling
         const auto   sw  = swe->mass_balance();
         const auto   sp  = sph->mass_balance();
         const double upstream =
-          swe_face->weighted_volume([&](double x, double) { return overlap.swe_weight(x, dxs); });
+          swe->weighted_volume([&](double x, double) { return overlap.swe_weight(x, dxs); });
         m.swe               = rho0 * sw.current;
         m.sph               = sp.current;
         m.counted           = rho0 * upstream + sp.current;
-        m.external_in       = -rho0 * swe_face->boundary_outflow(swe::upstream_boundary_id);
+        m.external_in       = -rho0 * swe->boundary_outflow(swe::upstream_boundary_id);
         m.external_out      = sp.outflow;
-        m.swe_interface_out = rho0 * swe_face->boundary_outflow(swe::downstream_boundary_id);
+        m.swe_interface_out = rho0 * swe->boundary_outflow(swe::downstream_boundary_id);
         m.sph_inlet_in      = sp.inflow;
         return m;
       }
 
-      RunParameters prm, swe_prm, sph_prm;
-      Overlap       overlap;
-      double        rho0;
-      MPI_Comm      swe_comm = MPI_COMM_NULL, sph_comm = MPI_COMM_NULL;
-      std::unique_ptr<Solver> swe, sph;
-      swe::PrescribedStateBoundary *swe_face = nullptr;
-      sph::CouplingFace            *sph_face = nullptr;
+      RunParameters                         prm;
+      Overlap                               overlap;
+      double                                rho0;
+      std::unique_ptr<SolverComms>          comms; ///< null around fakes (unit tests)
+      std::unique_ptr<swe::CouplableSolver> swe;
+      std::unique_ptr<sph::CouplableSolver> sph;
 
       double                t = 0, t_a = 0, t_b = 0;
       std::array<double, 2> level_a{}, level_b{}; ///< SWE (h, U) at x_i at t_a, t_b
@@ -425,12 +434,36 @@ namespace tsunamix::coupling
   } // namespace
 
   std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm world,
-                                      const StructureSiteMaker &sites)
+                                      const Overlap &overlap, const StructureSiteMaker &sites)
   {
     if (prm.dimension != 2 && prm.dimension != 3)
       throw InputError("Dimension = " + std::to_string(prm.dimension) +
                        ": coupled mode allows 2 (SPH x-z plane + 1D SWE) or 3 (3D SPH + 2D "
                        "plan-view SWE)");
-    return std::make_unique<CoupledSolver>(prm, world, sites);
+    // the SWE's interface boundary is the generated mesh's end x = x_R, and
+    // the ledger splits its lumped volumes at x_i by the generated uniform
+    // cell size (swe_cell_size): a Gmsh mesh has neither
+    if (!prm.swe.mesh_file.empty())
+      throw InputError(prm.case_file + ": SWE/Mesh file = '" + prm.swe.mesh_file +
+                       "': Mode = coupled needs the generated SWE mesh (its interface "
+                       "boundary at x_R and the mass ledger assume it); leave SWE/Mesh file "
+                       "empty, or run Mode = swe");
+    auto                comms   = std::make_unique<SolverComms>(world);
+    const RunParameters swe_prm = swe_parameters(prm, overlap);
+    const RunParameters sph_prm = sph_parameters(prm, overlap);
+    auto                swe     = swe::make_solver(swe_prm, comms->swe);
+    auto                sph     = sph::make_solver(sph_prm, comms->sph,
+                                                   sites ? sites(sph_prm) : sph::StructureSites{});
+    return std::make_unique<CoupledSolver>(prm, overlap, std::move(comms), std::move(swe),
+                                           std::move(sph));
+  }
+
+
+  std::unique_ptr<Solver> couple(const RunParameters &prm, const Overlap &overlap,
+                                 std::unique_ptr<swe::CouplableSolver> swe,
+                                 std::unique_ptr<sph::CouplableSolver> sph)
+  {
+    return std::make_unique<CoupledSolver>(prm, overlap, nullptr, std::move(swe),
+                                           std::move(sph));
   }
 } // namespace tsunamix::coupling

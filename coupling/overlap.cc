@@ -1,32 +1,16 @@
 #include "coupling/overlap.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_2.h>
-
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "common/errors.h"
+#include "geometry/polygon.h"
 
 namespace tsunamix::coupling
 {
   namespace
   {
-    using Kernel  = CGAL::Exact_predicates_inexact_constructions_kernel;
-    using Point   = Kernel::Point_2;
-    using Polygon = CGAL::Polygon_2<Kernel>;
-
-    Polygon to_cgal(const std::vector<std::array<double, 2>> &p)
-    {
-      Polygon poly;
-      for (const auto &v : p)
-        poly.push_back(Point(v[0], v[1]));
-      return poly;
-    }
-
     std::string str(const double v)
     {
       std::ostringstream o;
@@ -34,59 +18,6 @@ namespace tsunamix::coupling
       return o.str();
     }
   } // namespace
-
-
-  std::vector<std::array<double, 2>> read_polygon(const std::string &file,
-                                                  const std::string &parameter)
-  {
-    const std::string where = "parameter " + parameter + " = '" + file + "': ";
-    if (!std::filesystem::is_regular_file(file))
-      throw InputError(where + "file not found");
-    std::ifstream in(file);
-    if (!in)
-      throw InputError(where + "cannot be read");
-    std::vector<std::array<double, 2>> p;
-    std::string                        line;
-    int                                n = 0;
-    while (std::getline(in, line))
-      {
-        ++n;
-        const auto hash = line.find('#');
-        if (hash != std::string::npos)
-          line.erase(hash);
-        std::replace(line.begin(), line.end(), ',', ' ');
-        std::istringstream l(line);
-        double             x, y;
-        if (!(l >> x))
-          continue; // blank
-        std::string rest;
-        if (!(l >> y) || (l >> rest) || !std::isfinite(x) || !std::isfinite(y))
-          throw InputError(where + "line " + std::to_string(n) +
-                           " is not 'x y' (two finite numbers, m)");
-        p.push_back({x, y});
-      }
-    if (p.size() < 4 || p.front() != p.back())
-      throw InputError(where + "the polygon is open: its last vertex must repeat the first (" +
-                       std::to_string(p.size()) + " vertices read)");
-    p.pop_back();
-    return p;
-  }
-
-
-  std::string polygon_fault(const std::vector<std::array<double, 2>> &polygon)
-  {
-    if (polygon.size() < 3)
-      return "fewer than 3 vertices";
-    for (std::size_t k = 0; k < polygon.size(); ++k)
-      if (polygon[k] == polygon[(k + 1) % polygon.size()])
-        return "vertex " + std::to_string(k + 1) + " repeats the next one";
-    const Polygon poly = to_cgal(polygon);
-    if (!poly.is_simple())
-      return "the polygon intersects itself";
-    if (poly.area() == 0)
-      return "the polygon has zero area";
-    return {};
-  }
 
 
   Overlap Overlap::from(const RunParameters &prm)
@@ -107,14 +38,17 @@ namespace tsunamix::coupling
       }
     else
       {
-        o.polygon = read_polygon(c.overlap_polygon_file, "Coupling/Overlap polygon file");
+        o.polygon = geometry::read_polygon(c.overlap_polygon_file,
+                                           "parameter Coupling/Overlap polygon file = '" +
+                                             c.overlap_polygon_file + "': ",
+                                           "x y");
         o.source  = c.overlap_polygon_file;
       }
     const std::string what = c.overlap_polygon_file.empty() ?
                                "parameters Coupling/Interface position and Overlap width" :
                                "parameter Coupling/Overlap polygon file = '" +
                                  c.overlap_polygon_file + "'";
-    if (const auto fault = polygon_fault(o.polygon); !fault.empty())
+    if (const auto fault = geometry::polygon_fault(o.polygon); !fault.empty())
       throw InputError(what + ": " + fault);
     double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
     for (const auto &v : o.polygon)
@@ -128,7 +62,7 @@ namespace tsunamix::coupling
     o.x_swe   = xmax;
     // The SPH inlet is a plane x = const and the SWE's interface a mesh
     // boundary x = const: the overlap must be the strip between them.
-    const double area = std::abs(to_cgal(o.polygon).area());
+    const double area = std::abs(geometry::signed_area(o.polygon));
     if (std::abs(area - (xmax - xmin) * (ymax - ymin)) > 1e-9 * area)
       throw InputError(what + ": the overlap must be a rectangle [x_i, x_R] x [0, W] across the "
                               "channel (the SPH inlet is a plane x = x_i, the SWE interface the "
@@ -161,21 +95,6 @@ namespace tsunamix::coupling
                        " m must be a multiple of SPH/Particle spacing = " + str(dx) +
                        " m (so the dam at x = 0 lies between lattice columns)");
     return o;
-  }
-
-
-  int Overlap::side(const double x, const double y) const
-  {
-    const Polygon poly = to_cgal(polygon);
-    switch (poly.bounded_side(Point(x, y)))
-      {
-        case CGAL::ON_BOUNDED_SIDE:
-          return 1;
-        case CGAL::ON_BOUNDARY:
-          return 0;
-        default:
-          return -1;
-      }
   }
 
 

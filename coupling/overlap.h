@@ -8,8 +8,9 @@
  * It decides where the SPH inlet plane (x_i = the polygon's smallest x) and
  * the SWE's interface boundary (x_R = its largest x) are, which SWE nodes
  * and particles lie in the overlap, and how the overlap's water is counted
- * once in the mass ledger. CGAL (Polygon_2, exact predicates) lives in
- * overlap.cc only.
+ * once in the mass ledger. Computed once per run (Overlap::from) and
+ * handed to whoever needs it; the polygon is read and checked by the
+ * geometry library (geometry/polygon.h, CGAL).
  */
 #include <array>
 #include <string>
@@ -34,22 +35,10 @@ namespace tsunamix::coupling
     /// support plus the inlet buffer, or off the particle lattice.
     static Overlap from(const RunParameters &prm);
 
-    /// CGAL bounded side of (x, y): +1 inside, 0 on the boundary, -1 outside.
-    int side(double x, double y) const;
-
     /// Share of the lumped control volume [x - dx/2, x + dx/2] of an SWE
     /// node at @p x (cell size @p dx) that lies upstream of the overlap:
     /// the part of the SWE's water the ledger counts (the overlap's water
     /// is the SPH's).
     double swe_weight(double x, double dx) const;
   };
-
-  /// Read a closed polygon "x y" per line ('#' comments); throws InputError
-  /// naming @p parameter and the file.
-  std::vector<std::array<double, 2>> read_polygon(const std::string &file,
-                                                  const std::string &parameter);
-
-  /// CGAL checks of a polygon: at least 3 distinct vertices, simple (no
-  /// self-intersection), non-zero area. Returns an empty string or the fault.
-  std::string polygon_fault(const std::vector<std::array<double, 2>> &polygon);
 } // namespace tsunamix::coupling

@@ -26,7 +26,7 @@ namespace tsunamix::sph
   using binary::put_vector;
 
   template <int dim>
-  class SphSolver : public Solver, public CouplingFace, public ExtraParticlesFace
+  class SphSolver : public CouplableSolver, public ExtraParticlesFace
   {
   public:
     explicit SphSolver(const RunParameters &p, MPI_Comm comm, StructureSites s)
@@ -1025,8 +1025,8 @@ namespace tsunamix::sph
     std::size_t         n_fluid_initial = 0, n_wall = 0;
   };
 
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm,
-                                      StructureSites structures)
+  std::unique_ptr<CouplableSolver> make_solver(const RunParameters &prm, MPI_Comm comm,
+                                               StructureSites structures)
   {
     if (prm.dimension == 2)
       return std::make_unique<SphSolver<2>>(prm, comm, std::move(structures));

@@ -18,14 +18,9 @@
 
 namespace tsunamix::sph
 {
-  /// The SPH solver on @p comm (all ranks of it take part in every call),
-  /// with the lattice sites of the structures (app/structure_geometry.h).
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm = MPI_COMM_WORLD,
-                                      StructureSites structures = {});
-
   /**
    * What the two-way coupling (coupling/) needs of the SPH besides the
-   * Solver face; the SPH solver implements it (dynamic_cast).
+   * Solver face; the SPH solver implements it (CouplableSolver).
    */
   class CouplingFace
   {
@@ -56,6 +51,18 @@ namespace tsunamix::sph
     /// Empty means (no step taken) give the current section.
     virtual std::vector<std::array<double, 2>> take_station_means() = 0;
   };
+
+  /// The SPH solver's two faces in one type: the coupling drives it
+  /// through both without a cast.
+  class CouplableSolver : public Solver, public CouplingFace
+  {
+  };
+
+  /// The SPH solver on @p comm (all ranks of it take part in every call),
+  /// with the lattice sites of the structures (geometry/structure_geometry.h).
+  std::unique_ptr<CouplableSolver> make_solver(const RunParameters &prm,
+                                               MPI_Comm comm = MPI_COMM_WORLD,
+                                               StructureSites structures = {});
 
   /**
    * Test hook (tests/unit/test_sph_probes.cc), implemented by the SPH

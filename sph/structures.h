@@ -2,7 +2,7 @@
 /**
  * @file structures.h
  * Coastal structures as the SPH sees them: plain arrays of lattice sites,
- * no geometry library. app/structure_geometry.cc (CGAL) turns the polygons
+ * no geometry library. geometry/structure_geometry.cc (CGAL) turns the polygons
  * or surfaces of subsection Structures into these sites; the dam-break
  * geometry (dam_break_geometry.h) makes the wall sites wall particles with
  * body = structure index and leaves every fluid site inside a structure

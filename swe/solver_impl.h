@@ -30,7 +30,7 @@ namespace tsunamix::swe
   void check_parameters(const RunParameters &prm);
 
   template <int dim>
-  class SweSolver final : public Solver, public PrescribedStateBoundary
+  class SweSolver final : public CouplableSolver
   {
   public:
     SweSolver(const RunParameters &prm, MPI_Comm comm, SolidFootprint solid = {});

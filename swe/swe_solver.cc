@@ -799,8 +799,8 @@ namespace tsunamix::swe
   }
 
 
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm,
-                                      SolidFootprint solid)
+  std::unique_ptr<CouplableSolver> make_solver(const RunParameters &prm, MPI_Comm comm,
+                                               SolidFootprint solid)
   {
     check_parameters(prm);
     if (solid && prm.dimension != 2)

@@ -24,7 +24,7 @@ namespace tsunamix::swe
    * structure's base: the structure is a hole whose faces are walls (no
    * flux) with boundary id structure_boundary_id(k), and its load is the
    * depth-integrated pressure on them (docs/swe.md §4). The driver builds it
-   * from the CGAL geometry (app/structure_geometry.h), so this library needs
+   * from the CGAL geometry (geometry/structure_geometry.h), so this library needs
    * no CGAL.
    */
   struct SolidFootprint
@@ -38,16 +38,6 @@ namespace tsunamix::swe
 
   /// Boundary id of the wall faces of structure @p k's hole (2D SWE).
   constexpr int structure_boundary_id(const int k) { return 10 + k; }
-
-  /**
-   * The SWE solver for @p prm (Mode = swe, Dimension = 1 or 2) on @p comm.
-   * Checks the SWE parameters and throws InputError naming the parameter
-   * (unknown boundary type, bad cell size, negative depth, ...). Every
-   * member of the returned Solver is collective over @p comm, including
-   * save_checkpoint (rank 0's stream receives the whole state).
-   */
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, MPI_Comm comm,
-                                      SolidFootprint solid = {});
 
   /// Boundary ids of the generated meshes (and physical curves of a Gmsh
   /// mesh): 1 = upstream end x = -L, 2 = downstream end, 0 = side walls.
@@ -73,4 +63,20 @@ namespace tsunamix::swe
     /// sum_i m_i h_i w(x_i, y_i) over the nodes, exact sum. Collective.
     virtual double weighted_volume(const std::function<double(double, double)> &w) const = 0;
   };
+
+  /// The SWE solver's two faces in one type: the coupling drives it
+  /// through both without a cast.
+  class CouplableSolver : public Solver, public PrescribedStateBoundary
+  {
+  };
+
+  /**
+   * The SWE solver for @p prm (Mode = swe, Dimension = 1 or 2) on @p comm.
+   * Checks the SWE parameters and throws InputError naming the parameter
+   * (unknown boundary type, bad cell size, negative depth, ...). Every
+   * member of the returned Solver is collective over @p comm, including
+   * save_checkpoint (rank 0's stream receives the whole state).
+   */
+  std::unique_ptr<CouplableSolver> make_solver(const RunParameters &prm, MPI_Comm comm,
+                                               SolidFootprint solid = {});
 } // namespace tsunamix::swe

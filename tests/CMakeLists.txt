@@ -6,8 +6,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cc)
-if(NOT TARGET tsunamix_swe)
-  list(FILTER UNIT_SOURCES EXCLUDE REGEX "/test_swe[^/]*\\.cc$")
+if(NOT TARGET tsunamix_coupling)
+  list(FILTER UNIT_SOURCES EXCLUDE REGEX "/test_(swe|coupling)[^/]*\\.cc$")
 endif()
 add_executable(unit_tests ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE tsunamix_app GTest::gtest GTest::gmock)
@@ -17,6 +17,10 @@ target_compile_definitions(unit_tests PRIVATE
 tsunamix_use_dealii(unit_tests)
 gtest_discover_tests(unit_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_WAIT_POLICY=PASSIVE")
+
+# no library includes a layer above it (app -> coupling -> geometry -> sph, swe -> common)
+add_test(NAME layers.includes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(layers.includes PROPERTIES LABELS quick TIMEOUT 60)
 
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${CLI_TESTS})

@@ -9,13 +9,22 @@
 #    celerity and the SPH plateau (re-reflection) within the bounds given below;
 #  - coupled against SPH-only at the same spacing, dry and wet dam break with a
 #    reservoir whose back-wall reflection returns within the run: gauge RMS
-#    < 5 % of d0, sustained arrivals within 2 %.
+#    < 5 % of d0, sustained arrivals within 2 %;
+#  - a Gmsh SWE mesh (SWE/Mesh file) is refused: exit 2.
 set -u
 source "$(dirname "$0")/../tools/cli_common.sh"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
 py=/usr/bin/python3
 checks="$src/tests/tools/coupled_checks.py"
 case="$src/cases/multiscale/test1_dry_d040.prm"
+
+# a Gmsh SWE mesh is refused (the interface boundary and the ledger assume the
+# generated mesh): exit 2 naming SWE/Mesh file and the mode, no output left
+"$exe" run "$case" -o gmsh -s "SWE/Mesh file=$w/channel.msh" > gmsh.log 2>&1; rc=$?
+if [ $rc -eq 2 ] && grep -q "SWE/Mesh file" gmsh.log && grep -q "Mode = coupled" gmsh.log && [ ! -e gmsh ]; then
+  echo "ok   coupled mode refuses SWE/Mesh file (exit 2)"
+else fail "SWE/Mesh file in coupled mode: exit $rc, $(tail -2 gmsh.log)"; fi
+
 run() { local dir=$1; shift; "$exe" run "$case" -o "$dir" -s "Output/Field interval=0" "$@" > "$dir.log" 2>&1 ||
   fail "$dir: exit $? $(tail -2 "$dir.log")"; }
 

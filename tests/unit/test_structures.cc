@@ -1,4 +1,4 @@
-// Structures: lattice sites from the geometry (app/structure_geometry.cc) and
+// Structures: lattice sites from the geometry (geometry/structure_geometry.cc) and
 // their particles in the dam-break geometry (sph/dam_break_geometry.cc).
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/structure_geometry.h"
+#include "geometry/structure_geometry.h"
 #include "common/errors.h"
 #include "common/run_parameters.h"
 #include "sph/dam_break_geometry.h"
@@ -43,7 +43,7 @@ TEST(Structures, SquareSitesWallLayersAndNormals)
   // 0.2 m square = 20 x 20 sites; 5 wall layers (ceil(2 x 2.1)): the inner
   // 10 x 10 stay empty; the surface layer has 4 x 18 edge sites with an
   // axis normal pointing out and 4 corner sites with none
-  const auto S = make_structure_sites(tank_with_square(0.2, -0.1, 0.05));
+  const auto S = geometry::make_structure_sites(tank_with_square(0.2, -0.1, 0.05));
   ASSERT_EQ(S.n_structures(), 1u);
   EXPECT_EQ(S.sites.size(), 400u);
   std::size_t n_wall = 0, n_normal = 0, n_corner = 0;
@@ -76,7 +76,7 @@ TEST(Structures, SquareSitesWallLayersAndNormals)
 TEST(Structures, GeometryHasStructureWallsAndNoFluidInside)
 {
   const auto p = tank_with_square(0.2, -0.1, 0.05);
-  const auto S = make_structure_sites(p);
+  const auto S = geometry::make_structure_sites(p);
   const sph::TaitEOS eos(1000, 20, 7);
   const auto plain = sph::make_dam_break_geometry<2>(p.dam_break, p.sph, eos);
   const auto G     = sph::make_dam_break_geometry<2>(p.dam_break, p.sph, eos, {}, S);
@@ -101,10 +101,10 @@ TEST(Structures, GeometryHasStructureWallsAndNoFluidInside)
 
 TEST(Structures, BadPlacementIsInputError)
 {
-  EXPECT_THROW(make_structure_sites(tank_with_square(0.1, -0.05, -0.01)), InputError); // bed
-  EXPECT_THROW(make_structure_sites(tank_with_square(0.1, 0.25, 0.1)), InputError);  // end wall
-  EXPECT_THROW(make_structure_sites(tank_with_square(0.1, 1.0, 0.1)), InputError);   // outside
-  EXPECT_NO_THROW(make_structure_sites(tank_with_square(0.1, -0.05, 0.0)));          // on the bed
+  EXPECT_THROW(geometry::make_structure_sites(tank_with_square(0.1, -0.05, -0.01)), InputError); // bed
+  EXPECT_THROW(geometry::make_structure_sites(tank_with_square(0.1, 0.25, 0.1)), InputError);  // end wall
+  EXPECT_THROW(geometry::make_structure_sites(tank_with_square(0.1, 1.0, 0.1)), InputError);   // outside
+  EXPECT_NO_THROW(geometry::make_structure_sites(tank_with_square(0.1, -0.05, 0.0)));          // on the bed
 }
 
 TEST(Structures, CubeInOffObjStlGivesTheSameSites)
@@ -152,7 +152,7 @@ TEST(Structures, CubeInOffObjStlGivesTheSameSites)
   for (const char *ext : {".off", ".obj", ".stl"})
     {
       p.structures.files = {(dir / (std::string("tsunamix_cube") + ext)).string()};
-      const auto S       = make_structure_sites(p);
+      const auto S       = geometry::make_structure_sites(p);
       std::vector<std::array<long, 3>> idx;
       std::size_t                      n_normal = 0;
       for (const auto &s : S.sites)

@@ -2,17 +2,17 @@
 /**
  * @file structure_geometry.h
  * Subsection Structures -> the lattice sites the SPH makes into structure
- * wall particles (sph/structures.h). CGAL (Polygon_2 with exact
- * predicates: inside test, simplicity; squared distances to the edges)
- * lives in structure_geometry.cc only; the SPH library sees plain arrays.
+ * wall particles (sph/structures.h), and into the 2D SWE's footprint of
+ * them. CGAL (Polygon_2 with exact predicates: inside test, simplicity;
+ * squared distances to the edges; surface meshes) lives in the geometry sources
+ * only; the SPH and SWE libraries see plain arrays and a callback.
  */
-#include <functional>
 
 #include "common/run_parameters.h"
 #include "sph/structures.h"
 #include "swe/swe_solver.h"
 
-namespace tsunamix
+namespace tsunamix::geometry
 {
   /**
    * Read, place (Structures/Offsets) and check every structure and classify
@@ -38,4 +38,4 @@ namespace tsunamix
    * Empty without structures.
    */
   swe::SolidFootprint make_structure_footprint(const RunParameters &prm);
-} // namespace tsunamix
+} // namespace tsunamix::geometry
