@@ -296,7 +296,8 @@ namespace tsunamix
     const bool           resuming = setup.resuming;
     // What the machine cannot hold is bad input, refused before anything is
     // allocated (a slip of the finger: Reservoir length = 1e6).
-    const app::SizeEstimate size = app::estimate_size(prm);
+    const auto              overlap = app::run_overlap(prm);
+    const app::SizeEstimate size    = app::estimate_size(prm, overlap);
     if (!(size.bytes_per_node < 1e18) ||
         (size.available > 0 && size.bytes_per_node > 0.9 * size.available))
       throw InputError("the run would need " + size.describe() +
@@ -304,7 +305,7 @@ namespace tsunamix
                        "domain, or run on more nodes)");
     // The solver first: an input error it finds (boundary type, mesh file, ...)
     // must leave no output directory behind.
-    auto solver = app::make_solver(prm, n_ranks);
+    auto solver = app::make_solver(prm, n_ranks, overlap);
     if (!resuming)
       create_output_directory(setup, opt, root);
 

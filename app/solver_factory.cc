@@ -7,8 +7,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "app/structure_geometry.h"
 #include "common/errors.h"
+#include "geometry/structure_geometry.h"
 #include "sph/size_estimate.h"
 #include "sph/sph_solver.h"
 
@@ -73,7 +73,18 @@ namespace tsunamix::app
     return s.str();
   }
 
-  SizeEstimate estimate_size(const RunParameters &prm)
+  std::optional<coupling::Overlap> run_overlap(const RunParameters &prm)
+  {
+#ifdef TSUNAMIX_SWE_AVAILABLE
+    if (prm.mode == "coupled")
+      return coupling::Overlap::from(prm);
+#endif
+    (void)prm;
+    return std::nullopt;
+  }
+
+  SizeEstimate estimate_size(const RunParameters &prm,
+                             const std::optional<coupling::Overlap> &overlap)
   {
     SizeEstimate  e;
     RunParameters prm_sph = prm;
@@ -81,7 +92,7 @@ namespace tsunamix::app
     if (prm.mode == "coupled")
       {
         // the SPH covers [x_i, Channel length] only, the SWE [-L, x_R]
-        const auto p_sph = coupling::sph_parameters(prm);
+        const auto p_sph = coupling::sph_parameters(prm, *overlap);
         prm_sph.dam_break.reservoir_length = std::max(0.0, p_sph.dam_break.reservoir_length);
       }
 #endif
@@ -101,24 +112,25 @@ namespace tsunamix::app
     return e;
   }
 
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int n_ranks)
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, const int n_ranks,
+                                      const std::optional<coupling::Overlap> &overlap)
   {
     if (prm.periodic_channel.enabled && n_ranks > 1)
       throw InputError(prm.case_file + ": Periodic channel/Enabled = true: periodic x needs "
                        "1 MPI rank (this run has " + std::to_string(n_ranks) +
                        "); run without mpirun, with threads (SPH/Threads)");
     if (prm.mode == "sph")
-      return sph::make_solver(prm, MPI_COMM_WORLD, make_structure_sites(prm)); // any ranks
+      return sph::make_solver(prm, MPI_COMM_WORLD, geometry::make_structure_sites(prm)); // any ranks
     if (prm.mode == "swe")
       {
 #ifdef TSUNAMIX_SWE_AVAILABLE
-        return swe::make_solver(prm, MPI_COMM_WORLD, make_structure_footprint(prm));
+        return swe::make_solver(prm, MPI_COMM_WORLD, geometry::make_structure_footprint(prm));
 #else
         throw InputError("Mode = swe: this build has no shallow-water solver yet");
 #endif
       }
 #ifdef TSUNAMIX_SWE_AVAILABLE
-    return coupling::make_solver(prm, MPI_COMM_WORLD, make_structure_sites);
+    return coupling::make_solver(prm, MPI_COMM_WORLD, *overlap, geometry::make_structure_sites);
 #else
     throw InputError("Mode = coupled: this build has no shallow-water solver "
                      "(configure with TSUNAMIX_WITH_SWE=ON)");

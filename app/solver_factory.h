@@ -6,10 +6,12 @@
  * allocated.
  */
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "common/run_parameters.h"
 #include "common/solver.h"
+#include "coupling/overlap.h"
 
 namespace tsunamix::app
 {
@@ -24,10 +26,16 @@ namespace tsunamix::app
     std::string describe() const;
   };
 
+  /// Coupled mode: the overlap, read and checked once per run (the size
+  /// estimate and the solver take it); empty in the other modes.
+  std::optional<coupling::Overlap> run_overlap(const RunParameters &prm);
+
   /// The estimate of each solver of the mode, summed. Collective on MPI_COMM_WORLD.
-  SizeEstimate estimate_size(const RunParameters &prm);
+  SizeEstimate estimate_size(const RunParameters &prm,
+                             const std::optional<coupling::Overlap> &overlap);
 
   /// The solver of @p prm's mode on MPI_COMM_WORLD (@p n_ranks ranks);
   /// InputError where this build or this rank count cannot run it.
-  std::unique_ptr<Solver> make_solver(const RunParameters &prm, int n_ranks);
+  std::unique_ptr<Solver> make_solver(const RunParameters &prm, int n_ranks,
+                                      const std::optional<coupling::Overlap> &overlap);
 } // namespace tsunamix::app

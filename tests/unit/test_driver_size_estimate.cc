@@ -58,18 +58,18 @@ TEST(DriverSizeEstimate, EachModeCountsItsSolvers)
 {
   RunParameters p = small_tank();
   p.mode          = "sph";
-  const auto sph  = app::estimate_size(p);
+  const auto sph  = app::estimate_size(p, std::nullopt);
   EXPECT_NEAR(sph.particles, 188.0, 1e-9);
   EXPECT_EQ(sph.cells, 0.0);
   p.mode            = "swe";
   p.dimension       = 1;
   p.swe.cell_size   = 0.05;
-  const auto swe    = app::estimate_size(p);
+  const auto swe    = app::estimate_size(p, std::nullopt);
   EXPECT_EQ(swe.particles, 0.0);
   EXPECT_NEAR(swe.cells, 60.0, 1e-9); // 3 m / 0.05 m
   EXPECT_NEAR(swe.bytes_per_node, 60.0 * 3000, 1e-6);
   p.dimension = 2; // 2D: 0.5 / 0.05 = 10 across
-  EXPECT_NEAR(app::estimate_size(p).cells, 600.0, 1e-9);
+  EXPECT_NEAR(app::estimate_size(p, std::nullopt).cells, 600.0, 1e-9);
 
   app::SizeEstimate d;
   d.particles      = 1234.5;
