@@ -2,8 +2,8 @@
 /**
  * @file sph_solver.h
  * The SPH solver behind the common Solver face: dam-break set-up, the SPH
- * system, probes (gauge depth, front, velocity profiles), field output and
- * checkpoints. The factory is the only thing the driver needs.
+ * system, its probes (sph/probes.h), field output and checkpoints. The
+ * factory is the only thing the driver needs.
  */
 #include <mpi.h>
 
@@ -57,26 +57,4 @@ namespace tsunamix::sph
     virtual std::vector<std::array<double, 2>> take_station_means() = 0;
   };
 
-  /**
-   * Test hook (tests/unit/test_sph_probes.cc), implemented by the SPH
-   * solver (dynamic_cast): extra fluid particles at rest, added to the
-   * dam-break set-up by the next prepare(), e.g. an isolated particle or a
-   * small drop on the dry bed ahead of the front.
-   */
-  class ExtraParticlesFace
-  {
-  public:
-    virtual ~ExtraParticlesFace() = default;
-    /// Positions (x, z) in 2D, (x, y, z) in 3D (the third entry unused in 2D), m.
-    virtual void add_initial_fluid(const std::vector<std::array<double, 3>> &positions) = 0;
-  };
-
-  /**
-   * Depth probe (documented in docs/theory.md, "Probes"): the free surface
-   * above (x, y) is the highest z where the kernel-interpolated colour
-   * function C(z) = sum_j V_j W(|r - r_j|), summed over fluid and wall
-   * particles, reaches 1/2; found by scanning down from above the highest
-   * nearby particle in steps of dx/8 and interpolating linearly. On a
-   * lattice of n layers this gives n dx, the lattice's own depth.
-   */
 } // namespace tsunamix::sph

@@ -4,13 +4,18 @@
 // and leave the gauges behind the front and the front itself as they are
 // without them.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "common/run_parameters.h"
-#include "sph/sph_solver.h"
+#include "sph/dam_break_geometry.h"
+#include "sph/probes.h"
+#include "sph/sph_system.h"
 
 using namespace tsunamix;
 
@@ -37,28 +42,48 @@ namespace
     std::vector<double>              front;
   };
 
+  /// The tiny dam break of the SPH solver's prepare() with @p extra fluid
+  /// particles at rest added to its lattice, built here so that no test hook
+  /// is needed in the solver.
+  std::unique_ptr<sph::SphSystem<2>> dam_break_with(const RunParameters                      &prm,
+                                                   const std::vector<std::array<double, 3>> &extra)
+  {
+    const double dx     = prm.sph.particle_spacing;
+    auto         system = std::make_unique<sph::SphSystem<2>>(prm.sph, dx);
+    auto         G      = sph::make_dam_break_geometry<2>(prm.dam_break, prm.sph, system->eos(),
+                                                          sph::OpenEnds::from(prm));
+    system->box_low    = G.box_low;
+    system->box_high   = G.box_high;
+    system->outflow_x  = G.outflow_x;
+    system->boundaries = G.boundaries;
+    const double rho0  = system->eos().rho0;
+    for (const auto &e : extra)
+      G.particles.add({e[0], e[1]}, rho0, rho0 * std::pow(dx, 2), sph::fluid);
+    system->initialise(std::move(G.particles));
+    return system;
+  }
+
   Samples run(const std::vector<std::array<double, 3>> &extra, const std::vector<double> &xs)
   {
-    const RunParameters prm    = tiny_dam_break();
-    auto                solver = sph::make_solver(prm);
-    auto *face = dynamic_cast<sph::ExtraParticlesFace *>(solver.get());
-    EXPECT_NE(face, nullptr);
-    face->add_initial_fluid(extra);
-    solver->prepare();
-    Samples s;
-    double  next = 0.0;
-    while (solver->time() < 0.2 - 1e-12)
+    const RunParameters prm = tiny_dam_break();
+    omp_set_num_threads(prm.sph.threads);
+    const auto               system = dam_break_with(prm, extra);
+    const sph::Probes<2>     probes(*system, sph::ProbeSettings::from(prm));
+    Samples                  s;
+    double                   t = 0.0, next = 0.0;
+    while (t < 0.2 - 1e-12)
       {
-        if (solver->time() >= next - 1e-12)
+        if (t >= next - 1e-12)
           {
-            s.h.push_back(solver->depths(xs));
-            s.front.push_back(solver->front_position());
+            s.h.push_back(probes.depths(xs));
+            s.front.push_back(probes.front_position());
             next += 0.01;
           }
-        double dt = solver->stable_time_step();
-        if (solver->time() + dt > next)
-          dt = next - solver->time();
-        solver->advance(dt);
+        double dt = system->stable_time_step();
+        if (t + dt > next)
+          dt = next - t;
+        system->step(dt);
+        t += dt;
       }
     return s;
   }
