@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/errors.h"
+#include "sph/fluid_pass.h"
 #include "sph/gravity.h"
 #include "sph/pair_physics.h"
 #include "sph/stage_timer.h"
@@ -486,85 +487,87 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::fluid_pass()
   {
-    // 0: no wall law; 1: log-law; 2: log-law with the mixing-length outer layer
-    const int wm = prm.wall_condition != WallCondition::log_law ? 0 :
-                   prm.mixing_length_outer_layer                ? 2 :
-                                                                  1;
-    if (!dual())
-      wm == 0 ? fluid_pass_impl<0, 0>() : wm == 1 ? fluid_pass_impl<1, 0>() : fluid_pass_impl<2, 0>();
-    else if (slow_now)
-      wm == 0 ? fluid_pass_impl<0, 1>() : wm == 1 ? fluid_pass_impl<1, 1>() : fluid_pass_impl<2, 1>();
-    else // the acoustic sub-step holds the eddy viscosity: no outer-layer variant
-      wm == 0 ? fluid_pass_impl<0, 2>() : fluid_pass_impl<1, 2>();
+    fluid_pass::dispatch(prm.wall_condition == WallCondition::log_law,
+                         prm.mixing_length_outer_layer, dual(), slow_now,
+                         [this](auto wall, auto step) {
+                           fluid_pass_impl<decltype(wall), decltype(step)>();
+                         });
   }
 
   template <int dim>
-  template <int wall_model, int mode>
-  void SphSystem<dim>::fluid_pass_impl()
+  template <class Wall, class Step>
+  fluid_pass::Inputs<dim> SphSystem<dim>::fluid_pass_inputs()
   {
-    constexpr bool log_law = wall_model >= 1;
-    // the outer layer's distances and mixing length, on the steps that
-    // refresh the eddy viscosity
-    constexpr bool outer = wall_model == 2 && mode != 2;
-    const double t_start = omp_get_wtime();
+    constexpr bool log_law = Wall::log_law;
+    constexpr bool outer   = Wall::mixing_length && Step::slow_terms;
     prepare_pair_data();
-    const std::size_t n       = owned;
-    const int         vert    = dim - 1;
-    const double      g       = gravity_components(prm).normal;
-    const double      gx      = gravity_components(prm).along;
-    const double      inv_l   = W.inv_l;
-    const double      alpha_g = W.alpha_g;
-    const double      nu_k    = prm.kinematic_viscosity;
-    const double      cs_l    = prm.smagorinsky_constant * prm.smagorinsky_filter_ratio * W.l;
-    const double      cs_l2   = cs_l * cs_l;
-    const double      eta2_   = eta2;
+    const int               vert = dim - 1;
+    fluid_pass::Inputs<dim> in;
+    in.g       = gravity_components(prm).normal;
+    in.gx      = gravity_components(prm).along;
+    in.inv_l   = W.inv_l;
+    in.alpha_g = W.alpha_g;
+    in.nu_k    = prm.kinematic_viscosity;
+    in.cs_l    = prm.smagorinsky_constant * prm.smagorinsky_filter_ratio * W.l;
+    in.cs_l2   = in.cs_l * in.cs_l;
+    in.eta2    = eta2;
     // delta-SPH (Fourtakas et al. 2019): D_i = delta l c0 sum_j psi_ij . grad W V_j with the
     // hydrostatic part of rho_j - rho_i removed (linearised Tait: rho0 g dz / c0^2).
-    const double delta_term =
+    in.delta_term =
       prm.density_diffusion ? 2.0 * prm.density_diffusion_delta * W.l * prm.speed_of_sound : 0.0;
-    const double hydro = eos_.rho0 * g / (prm.speed_of_sound * prm.speed_of_sound);
+    in.hydro = eos_.rho0 * in.g / (prm.speed_of_sound * prm.speed_of_sound);
     nu_next.resize(P.size());
 
-    const double *const X  = P.x[0].data();
-    const double *const Y  = P.x[1].data();
-    const double *const Z  = P.x[vert].data();
-    const double *const VX = P.v[0].data();
-    const double *const VY = P.v[1].data(); // 2D: only read under dim == 3
-    const double *const VZ = P.v[vert].data();
-    const double *const RHO = P.rho.data();
-    const double *const PR  = pr.data();
-    const double *const M   = m_eff.data();
-    const double *const VOL = vol.data();
-    const double *const NU  = nu_eff.data();
-    const double *const FL  = is_fluid.data();
-    const std::uint32_t *const NB = list.neighbours.data();
-    // log-law walls: the wall force shares (wall_pass) and the wall distance
-    // n_j . r_ij + OFF_j (OFF = -dx/2 for surface walls, 1e30 otherwise)
-    // that caps the Smagorinsky length at kappa (y + k_s / 30)
-    const double *const TX  = log_law ? traction[0].data() : nullptr;
-    const double *const TY  = log_law ? traction[1].data() : nullptr;
-    const double *const TZ  = log_law ? traction[vert].data() : nullptr;
-    const double *const NXW = P.normal[0].data();
-    const double *const NYW = P.normal[1].data();
-    const double *const NZW = P.normal[vert].data();
-    const double *const OFF = wall_offset.data();
-    const double        ks30 = prm.equivalent_sand_roughness / 30.0;
-    const double        kappa = wall_law::kappa;
-    // mixing-length outer layer (W6): the neighbours' distances to the wall
-    // and to the free surface at the last evaluation (1e30 for non-fluid)
-    const double *const DWI = outer ? dist_in[0].data() : nullptr;
-    const double *const DSI = outer ? dist_in[1].data() : nullptr;
-    const double        wake_pi = prm.wake_strength * M_PI;
-    const double        surface_count = surface_neighbour_count;
+    in.X       = P.x[0].data();
+    in.Y       = P.x[1].data();
+    in.Z       = P.x[vert].data();
+    in.VX      = P.v[0].data();
+    in.VY      = P.v[1].data(); // 2D: only read under dim == 3
+    in.VZ      = P.v[vert].data();
+    in.RHO     = P.rho.data();
+    in.PR      = pr.data();
+    in.M       = m_eff.data();
+    in.VOL     = vol.data();
+    in.NU      = nu_eff.data();
+    in.FL      = is_fluid.data();
+    in.offsets = list.offsets.data();
+    in.NB      = list.neighbours.data();
+    in.TX      = log_law ? traction[0].data() : nullptr;
+    in.TY      = log_law ? traction[1].data() : nullptr;
+    in.TZ      = log_law ? traction[vert].data() : nullptr;
+    in.NXW     = P.normal[0].data();
+    in.NYW     = P.normal[1].data();
+    in.NZW     = P.normal[vert].data();
+    in.OFF     = wall_offset.data();
+    in.ks30    = prm.equivalent_sand_roughness / 30.0;
+    in.DWI     = outer ? dist_in[0].data() : nullptr;
+    in.DSI     = outer ? dist_in[1].data() : nullptr;
+    in.wake_pi = prm.wake_strength * M_PI;
+    in.surface_count = surface_neighbour_count;
+    in.dx            = dx;
     if constexpr (outer)
       for (auto &d : dist_next)
         d.resize(P.size());
+    return in;
+  }
+
+  template <int dim>
+  template <class Wall, class Step>
+  void SphSystem<dim>::fluid_pass_impl()
+  {
+    // the outer layer's distances and mixing length, on the steps that
+    // refresh the eddy viscosity
+    constexpr bool                    outer   = Wall::mixing_length && Step::slow_terms;
+    const double                      t_start = omp_get_wtime();
+    const fluid_pass::Inputs<dim>     in      = fluid_pass_inputs<Wall, Step>();
+    const fluid_pass::Outputs         out{nu_next.data(), outer ? dist_next[0].data() : nullptr,
+                                  outer ? dist_next[1].data() : nullptr};
+    const fluid_pass::DriftBound<dim> nm{next_motion.moves, next_motion.h, next_motion.c, dt_cap,
+                                         next_motion.from_half ? &P.v_half : &P.v};
+    const std::size_t                 n = owned;
 
     double             vmax = 0, amax = 0, numax = 0, reach = 0;
     unsigned long long n_int = 0, n_upd = 0;
-    const NextMotion   nm    = next_motion;
-    const double       dtc   = dt_cap;
-    const auto        &VB    = nm.from_half ? P.v_half : P.v;
     int                bad   = 0;
     // buffer particles move at the speed the boundary state gives them (the
     // same on every rank); step() checks collectively if it rose above this
@@ -574,279 +577,29 @@ namespace tsunamix::sph
     if (births_near_plane)
       reach = std::numeric_limits<double>::infinity();
     births_near_plane = 0;
-    struct PairSums
-    {
-      double ax, ay, az, drho, inside, nf, tx, ty, tz, yw, dwn, dsn;
-      double gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz;
-      double avx, avy, avz; ///< mode 1: the viscous part, apart from ax, ay, az
-    };
-    // mode 2 (an acoustic sub-step of dual time stepping) leaves out the slow
-    // terms: viscosity, velocity gradient, wall-law traction
-    constexpr bool slow = mode != 2;
-    // the pair sums of fluid particle i; with_wall: also the log-law wall
-    // terms (only for particles with a wall in their list, near_wall)
-    auto pair_sums = [&](const std::size_t i, auto with_wall) -> PairSums {
-        const double xi = X[i], yi = Y[i], zi = Z[i];
-        // in 2D VY aliases VZ (v[1] is the vertical): y terms only in 3D
-        const double vxi = VX[i], vyi = dim == 3 ? VY[i] : 0.0, vzi = VZ[i];
-        const double rhoi = RHO[i], pr_i = PR[i], nui = NU[i];
-        double ax = 0, ay = 0, az = 0, drho = 0, inside = 0, nf = 0;
-        double tx = 0, ty = 0, tz = 0, yw = 1e30, dwn = 1e30, dsn = 1e30;
-        double gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
-        double avx = 0, avy = 0, avz = 0;
-        const std::uint64_t k0 = list.offsets[i], k1 = list.offsets[i + 1];
-#pragma omp simd reduction(+ : ax, ay, az, drho, inside, nf, gxx, gxy, gxz, gyx, gyy, gyz, gzx, \
-                             gzy, gzz, tx, ty, tz, avx, avy, avz) reduction(min : yw, dwn, dsn)
-        for (std::uint64_t k = k0; k < k1; ++k)
-          {
-            const std::uint32_t j  = NB[k];
-            const double        rx = xi - X[j];
-            const double        rz = zi - Z[j];
-            const double        ry = dim == 3 ? yi - Y[j] : 0.0;
-            const double        r2 = rx * rx + ry * ry + rz * rz;
-            const double        q  = std::sqrt(r2) * inv_l;
-            // grad_i W_ij = F r_ij, eq. (2); F = 0 beyond the support 2 l
-            const double F   = pair::gradient_factor(q, alpha_g);
-            const double in  = pair::in_support(q);
-            const double fj  = FL[j];
-            const double mj  = M[j];
-            const double Vj  = VOL[j];
-            const double vx  = vxi - VX[j];
-            const double vz  = vzi - VZ[j];
-            const double vy  = dim == 3 ? vyi - VY[j] : 0.0;
-            const double reg = r2 / (r2 + eta2_);
-            // eq. (3): pressure term and laminar + eddy viscous term (walls take the fluid's nu)
-            const double fp  = pair::pressure_factor(mj, pr_i, PR[j], F);
-            const double mv  = pair::viscous_mass(mj, fj, log_law);
-            if constexpr (mode == 0)
-              {
-                const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
-                const double fv  = pair::viscous_factor(mv, nui, nuj, rhoi, RHO[j], F, reg);
-                ax += fp * rx + fv * vx;
-                az += fp * rz + fv * vz;
-                if constexpr (dim == 3)
-                  ay += fp * ry + fv * vy;
-              }
-            else
-              {
-                ax += fp * rx;
-                az += fp * rz;
-                if constexpr (dim == 3)
-                  ay += fp * ry;
-                if constexpr (mode == 1)
-                  {
-                    const double nuj = pair::neighbour_viscosity(nui, NU[j], fj);
-                    const double fv  = pair::viscous_factor(mv, nui, nuj, rhoi, RHO[j], F, reg);
-                    avx += fv * vx;
-                    avz += fv * vz;
-                    if constexpr (dim == 3)
-                      avy += fv * vy;
-                  }
-              }
-            // eq. (4): against the wall's own (zero) velocity for wall neighbours
-            const double cx = vxi - fj * VX[j], cz = vzi - fj * VZ[j];
-            double       cr = cx * rx + cz * rz;
-            if constexpr (dim == 3)
-              cr += (vyi - fj * VY[j]) * ry;
-            // delta-SPH between fluid particles only
-            const double drho_t = RHO[j] - rhoi - hydro * (zi - Z[j]);
-            drho += pair::continuity(mj, F, cr, fj, delta_term, Vj, drho_t, reg);
-            // resolved velocity gradient sum_j V_j (v_j - v_i) (x) grad_i W_ij from fluid
-            // neighbours only (see the note in docs/theory.md: the mirrored no-slip ghost
-            // velocity would put the wall jump u/dx into |S|)
-            inside += in * (mj > 0.0 ? 1.0 : 0.0);
-            nf += in * fj;
-            if constexpr (!slow)
-              continue;
-            if constexpr (outer)
-              {
-                // the distances along the pair graph, relaxed once per evaluation
-                const double r = std::sqrt(r2);
-                dwn            = std::min(dwn, DWI[j] + r);
-                dsn            = std::min(dsn, DSI[j] + r);
-              }
-            const double s = -fj * Vj * F;
-            gxx += s * vx * rx;
-            gxz += s * vx * rz;
-            gzx += s * vz * rx;
-            gzz += s * vz * rz;
-            if constexpr (dim == 3)
-              {
-                gxy += s * vx * ry;
-                gyx += s * vy * rx;
-                gyy += s * vy * ry;
-                gyz += s * vy * rz;
-                gzy += s * vz * ry;
-              }
-            if constexpr (decltype(with_wall)::value)
-              {
-                // the wall force's share (F = 0 beyond the support)
-                tx += F * TX[j];
-                tz += F * TZ[j];
-                double dn = NXW[j] * rx + NZW[j] * rz;
-                if constexpr (dim == 3)
-                  {
-                    ty += F * TY[j];
-                    dn += NYW[j] * ry;
-                  }
-                yw = std::min(yw, dn + OFF[j]);
-              }
-          }
-      return {ax, ay, az, drho, inside, nf, tx, ty, tz, yw, dwn, dsn,
-              gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz, avx, avy, avz};
-    };
 #pragma omp parallel for schedule(static) reduction(max : vmax, amax, numax, reach) \
   reduction(+ : n_int, n_upd) reduction(| : bad)
     for (std::size_t i = 0; i < n; ++i)
       {
         if (P.kind[i] != fluid)
           {
-            nu_next[i] = 0;
-            if constexpr (outer)
-              dist_next[0][i] = dist_next[1][i] = 1e30;
-            if constexpr (mode == 1)
-              for (int d = 0; d < dim; ++d)
-                P.a_slow[d][i] = 0; // a buffer particle turned fluid starts without
-            if (is_buffer(P.kind[i]))
-              {
-                // moves with the boundary state, which changes slowly: bound
-                // the next drift by twice the present speed
-                double d2 = 0, v2 = 0;
-                for (int d = 0; d < dim; ++d)
-                  {
-                    const double dd = P.x[d][i] - P.x_build[d][i];
-                    d2 += dd * dd;
-                    v2 += P.v[d][i] * P.v[d][i];
-                  }
-                const double speed = std::max(2.0 * std::sqrt(v2), buffer_bound);
-                reach = std::max(reach, std::sqrt(d2) + (nm.moves ? dtc * speed : 0.0));
-                vmax = std::max(vmax, v2);
-              }
+            fluid_pass::update_other<dim, Wall, Step>(P, out, nm, buffer_bound, i, reach, vmax);
             continue;
           }
-        const PairSums S_ = log_law && near_wall[i] ? pair_sums(i, std::true_type{}) :
-                                                      pair_sums(i, std::false_type{});
-        const double   vxi = VX[i], vyi = dim == 3 ? VY[i] : 0.0, vzi = VZ[i];
-        double ax = S_.ax, ay = S_.ay, az = S_.az;
-        const double drho = S_.drho, inside = S_.inside, nf = S_.nf;
-        const double tx = S_.tx, ty = S_.ty, tz = S_.tz, yw = S_.yw;
-        const double gxx = S_.gxx, gxy = S_.gxy, gxz = S_.gxz, gyx = S_.gyx, gyy = S_.gyy,
-                     gyz = S_.gyz, gzx = S_.gzx, gzy = S_.gzy, gzz = S_.gzz;
-        (void)tx, (void)ty, (void)tz, (void)yw;
-        // the log-law wall force's share T_w / m (wall_pass)
-        const auto add_traction = [&](double &x, double &y, double &z) {
-          if constexpr (log_law)
-            {
-              const double inv_m = 1.0 / P.mass[i];
-              x += tx * inv_m;
-              z += tz * inv_m;
-              if constexpr (dim == 3)
-                y += ty * inv_m;
-            }
-          (void)x, (void)y, (void)z;
-        };
-        if constexpr (mode == 0)
-          add_traction(ax, ay, az);
-        else
-          {
-            // dual: the slow part afresh (mode 1) or held (mode 2)
-            double sx, sy = 0, sz;
-            if constexpr (mode == 1)
-              {
-                sx = S_.avx, sz = S_.avz;
-                if constexpr (dim == 3)
-                  sy = S_.avy;
-                add_traction(sx, sy, sz);
-                P.a_slow[0][i]    = sx;
-                P.a_slow[vert][i] = sz;
-                if constexpr (dim == 3)
-                  P.a_slow[1][i] = sy;
-              }
-            else
-              {
-                sx = P.a_slow[0][i];
-                sz = P.a_slow[vert][i];
-                if constexpr (dim == 3)
-                  sy = P.a_slow[1][i];
-              }
-            ax += sx;
-            az += sz;
-            if constexpr (dim == 3)
-              ay += sy;
-          }
-        az -= g;
-        ax += gx;
-
-        P.a[0][i]    = ax;
-        P.a[vert][i] = az;
-        if constexpr (dim == 3)
-          P.a[1][i] = ay;
-        P.drho[i]               = drho;
-        P.n_fluid_neighbours[i] = static_cast<std::uint16_t>(std::min(nf, 65535.0));
-        // eq. (6): nu_LES = (Cs l)^2 |S|, |S| = sqrt(2 S:S), S = (G + G^T)/2
-        double nu_les = P.nu_les[i]; // mode 2: held
-        if constexpr (slow)
-          {
-            double ss = gxx * gxx + gzz * gzz + 0.5 * (gxz + gzx) * (gxz + gzx);
-            if constexpr (dim == 3)
-              ss += gyy * gyy + 0.5 * (gxy + gyx) * (gxy + gyx) +
-                    0.5 * (gyz + gzy) * (gyz + gzy);
-            double lm2 = cs_l2;
-            if constexpr (log_law)
-              {
-                const double lm = std::min(cs_l, kappa * (std::max(yw, 0.0) + ks30));
-                lm2             = lm * lm;
-              }
-            nu_les = pair::smagorinsky(lm2, ss);
-            if constexpr (outer)
-              {
-                // W6: the wall distance from the nearest surface wall in the
-                // list or through a fluid neighbour; the surface distance
-                // dx/2 for a particle with a deficient support (the free
-                // surface), else through a fluid neighbour
-                const double dw = std::min(S_.dwn, std::max(yw, 0.0));
-                const double ds = inside < surface_count ? 0.5 * dx : S_.dsn;
-                dist_next[0][i] = dw;
-                dist_next[1][i] = ds;
-                if (dw < 1e29 && ds < 1e29)
-                  {
-                    const double eta = dw / (dw + ds);
-                    const double lo  = kappa * (dw + ks30) * std::sqrt(1.0 - eta) /
-                                      (1.0 + wake_pi * eta * std::sin(M_PI * eta));
-                    double w2 = (gxz - gzx) * (gxz - gzx);
-                    if constexpr (dim == 3)
-                      w2 += (gzy - gyz) * (gzy - gyz) + (gyx - gxy) * (gyx - gxy);
-                    nu_les = std::max(nu_les, lo * lo * std::sqrt(w2));
-                  }
-              }
-            nu_next[i] = nu_les;
-          }
-        (void)gxx, (void)gxy, (void)gxz, (void)gyx, (void)gyy, (void)gyz, (void)gzx, (void)gzy,
-          (void)gzz;
-        const double a2 = ax * ax + ay * ay + az * az;
-        // how far from its build position this particle can be after the next drift
-        {
-          double d2 = 0, vn2 = 0;
-          const double acc[3] = {ax, dim == 3 ? ay : az, az};
-          for (int d = 0; d < dim; ++d)
-            {
-              const double dd = P.x[d][i] - P.x_build[d][i];
-              const double vn = VB[d][i] + nm.h * acc[d];
-              d2 += dd * dd;
-              vn2 += vn * vn;
-            }
-          const double r = std::sqrt(d2) +
-                           (nm.moves ? dtc * (std::sqrt(vn2) + nm.c * dtc * std::sqrt(a2)) : 0.0);
-          reach = std::max(reach, r);
-        }
-        vmax            = std::max(vmax, vxi * vxi + vyi * vyi + vzi * vzi);
-        amax            = std::max(amax, a2);
-        numax           = std::max(numax, nu_k + nu_les);
-        n_int += static_cast<unsigned long long>(inside);
+        const fluid_pass::PairSums S =
+          Wall::log_law && near_wall[i] ? fluid_pass::pair_sums<dim, Wall, Step, true>(in, i) :
+                                          fluid_pass::pair_sums<dim, Wall, Step, false>(in, i);
+        const fluid_pass::ParticleBounds b =
+          fluid_pass::update_fluid<dim, Wall, Step>(P, in, out, nm, S, i);
+        reach = std::max(reach, b.reach);
+        vmax  = std::max(vmax, b.v2);
+        amax  = std::max(amax, b.a2);
+        numax = std::max(numax, b.nu);
+        n_int += static_cast<unsigned long long>(b.inside);
         ++n_upd;
-        bad |= !(std::isfinite(a2) && std::isfinite(drho));
+        bad |= b.bad;
       }
-    if constexpr (slow)
+    if constexpr (Step::slow_terms)
       P.nu_les.swap(nu_next);
     if constexpr (outer)
       {
@@ -854,16 +607,21 @@ namespace tsunamix::sph
         P.surface_distance.swap(dist_next[1]);
       }
     times.fluid += omp_get_wtime() - t_start;
+    reduce_fluid_pass({vmax, amax, numax, double(bad), reach, double(escaped), double(n_int),
+                       double(n_upd)});
+  }
+
+  template <int dim>
+  void SphSystem<dim>::reduce_fluid_pass(std::array<double, 8> all)
+  {
     // global maxima for the time step (exact: the same on any rank count)
     // and global sums of the counters and of the outflow
     // one reduction: entries [0, 6) by max, [6, 8) by sum
-    double all[8] = {vmax, amax, numax, double(bad), reach, double(escaped), double(n_int),
-                     double(n_upd)};
     {
       Timer t{times.exchange};
-      MPI_Allreduce(MPI_IN_PLACE, all, 1, block8(), max6_sum2(), comm);
+      MPI_Allreduce(MPI_IN_PLACE, all.data(), 1, block8(), max6_sum2(), comm);
     }
-    const double *maxima = all, *sums = all + 6;
+    const double *maxima = all.data(), *sums = all.data() + 6;
     v_max  = std::sqrt(maxima[0]);
     a_max  = std::sqrt(maxima[1]);
     nu_max = maxima[2];

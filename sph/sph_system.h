@@ -54,6 +54,12 @@
 
 namespace tsunamix::sph
 {
+  namespace fluid_pass
+  {
+    template <int dim>
+    struct Inputs;
+  }
+
   /// Wall-clock seconds per stage, accumulated.
   struct StageTimes
   {
@@ -210,15 +216,19 @@ namespace tsunamix::sph
     /// because of w (pressure, viscous and log-law traction terms, exactly
     /// the fluid pass's); summed per structure into structure_sum.
     void structure_pass();
+    /// The fluid pass of this run's variant (fluid_pass::dispatch()).
     void fluid_pass();
-    /// mode 0: every term, fused (verlet, symplectic Euler); 1: dual, an
-    /// advection step: every term, the viscous and wall-law part kept in
-    /// P.a_slow; 2: dual, an acoustic sub-step: pressure, continuity and
-    /// density diffusion afresh, P.a_slow held
-    /// wall_model 0: no wall law; 1: log-law; 2: log-law with the
-    /// mixing-length outer layer (W6)
-    template <int wall_model, int mode>
+    /// The fluid pass for the wall model @p Wall and the step @p Step
+    /// (policy types of fluid_pass.h): the loop over the owned particles.
+    template <class Wall, class Step>
     void fluid_pass_impl();
+    /// The pair factors (prepare_pair_data()) and the pass's constants.
+    template <class Wall, class Step>
+    fluid_pass::Inputs<dim> fluid_pass_inputs();
+    /// The pass's one global reduction: @p all holds this rank's maxima of
+    /// |v|^2, |a|^2, nu, the flags (bad, escaped), the displacement bound,
+    /// and its sums of the pair and particle counts.
+    void reduce_fluid_pass(std::array<double, 8> all);
     void prepare_pair_data();
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
     /// Buffer motion and the fluid <-> buffer transitions after a drift by @p dt.
