@@ -132,7 +132,7 @@ namespace tsunamix::sph
               continue;
             const double xj = P.x[0][j];
             // periodic x: one body by construction (the images lie beyond it)
-            const bool in_body = system.periodic_x.on || body.contains(xj);
+            const bool in_body = system.periodic_x().on || body.contains(xj);
             if (P.kind[j] == fluid && !(probe_candidate(j) && in_body))
               continue;
             const auto   it = std::lower_bound(xs.begin(), xs.end(), xj - supp);

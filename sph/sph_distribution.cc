@@ -158,7 +158,7 @@ namespace tsunamix::sph
       halo.append_ghosts(P);
       wall_halo = halo.subset(P.kind, [](const std::uint8_t k) { return k == wall; });
     }
-    append_periodic_images(); // after the ghosts (sph_periodic.cc)
+    periodic.append(P, owned, W.support + skin); // after the ghosts
     Timer t{times.neighbour_search};
     list.build(P, owned, R);
     // log-law walls: which owned particles have a surface wall particle in
@@ -283,7 +283,7 @@ namespace tsunamix::sph
     for (std::size_t i = owned; i < P.size(); ++i)
       if (P.kind[i] == fluid && P.x[0][i] > outflow_x)
         P.kind[i] = gone;
-    refresh_periodic_images(false);
+    periodic.refresh(P);
   }
 
 

@@ -48,7 +48,7 @@ namespace tsunamix::sph
       system.box_high  = G.box_high;
       system.outflow_x = G.outflow_x;
       system.boundaries = G.boundaries;
-      system.periodic_x = {G.periodic, G.period_x0, G.period_x1};
+      system.set_periodic_x({G.periodic, G.period_x0, G.period_x1});
       system.set_structures(structures.reference);
       n_fluid_initial  = G.particles.count(fluid);
       n_wall           = G.particles.count(wall);
@@ -463,7 +463,7 @@ namespace tsunamix::sph
       system.box_high   = G.box_high;
       system.outflow_x  = G.outflow_x;
       system.boundaries = G.boundaries;
-      system.periodic_x = {G.periodic, G.period_x0, G.period_x1};
+      system.set_periodic_x({G.periodic, G.period_x0, G.period_x1});
       system.set_structures(structures.reference);
       std::uint64_t nb = 0;
       get(in, nb);

@@ -92,7 +92,8 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::initialise(ParticleSet<dim> all, const bool at_build_positions)
   {
-    check_periodic();
+    periodic.check(size, W.support + skin,
+                   !boundaries.empty() || outflow_x < std::numeric_limits<double>::infinity());
     // every rank starts from a contiguous slice; the rebuild moves the
     // particles to their Zoltan parts
     const std::size_t n = all.size(), b = n * rank / size, e = n * (rank + 1) / size;
@@ -165,7 +166,7 @@ namespace tsunamix::sph
         if (keep.size() != owned)
           P.permute(keep);
         owned = P.size();
-        wrap_periodic(); // sph_periodic.cc
+        periodic.wrap(P, owned);
         for (int d = 0; d < dim; ++d)
           P.x_build[d] = P.x[d];
       }
@@ -263,7 +264,9 @@ namespace tsunamix::sph
             f.push_back(traction[d].data());
         wall_halo.update(f);
       }
-    refresh_periodic_images(true); // p, rho, v of the wall images (sph_periodic.cc)
+    // p, rho, v of the wall images, and the wall law's traction unless held (wall_pass)
+    periodic.refresh_walls(
+      P, prm.wall_condition == WallCondition::log_law && slow_now ? &traction : nullptr);
     fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
     if (!structure_reference.empty())
       {
@@ -276,10 +279,7 @@ namespace tsunamix::sph
         adv_step  = advection_limit();
         ++advection_steps;
       }
-    if (periodic_x.on)
-      // the probes' water criterion reads the images' fluid-neighbour counts
-      for (std::size_t k = 0; k < image_source.size(); ++k)
-        P.n_fluid_neighbours[images_begin + k] = P.n_fluid_neighbours[image_source[k]];
+    periodic.copy_neighbour_counts(P);
   }
 
   // Adami, Hu & Adams (2012), eqs. (27)-(28): the wall particle takes the

@@ -24,7 +24,7 @@
  *      gradient that gives the Smagorinsky viscosity eqs. (6)-(7) used by the
  *      next evaluation; one reduction: global max of |v|, |a|, nu for the
  *      time step, of the flags and of the displacement bound, sum of counters
- * With periodic x the images (sph_periodic.cc) follow the ghosts: added at
+ * With periodic x the images (periodic_images.h) follow the ghosts: added at
  * every rebuild, refreshed with halo exchange 1 and, for the walls, after the
  * wall pass.
  * One evaluation per time step with the leapfrog, two with symplectic Euler
@@ -50,6 +50,7 @@
 #include "sph/neighbour_list.h"
 #include "sph/open_boundary.h"
 #include "sph/particles.h"
+#include "sph/periodic_images.h"
 #include "sph/structures.h"
 
 namespace tsunamix::sph
@@ -122,21 +123,17 @@ namespace tsunamix::sph
     /// Fluid particles outside this box are "escaping" -> NumericalFailure.
     Vec<dim> box_low, box_high;
 
-    /// Periodic x with period [x0, x1) (sph_periodic.cc, docs/theory.md
+    /// Periodic x with period [x0, x1) (periodic_images.h, docs/theory.md
     /// "Periodic x"): set before initialise(). At every rebuild a particle
     /// beyond an end re-enters at the other (x and x_build shifted
     /// together), and the particles within 2 l + skin of either end get
     /// images shifted by -+(x1 - x0), appended after the ghosts and refreshed
     /// with them. 1 MPI rank only (initialise() throws InputError otherwise);
     /// needs x1 - x0 >= 2 (2 l + skin) and no open boundary.
-    struct PeriodicX
-    {
-      bool   on = false;
-      double x0 = 0, x1 = 0; ///< m
-      double length() const { return x1 - x0; }
-    } periodic_x;
+    void             set_periodic_x(const PeriodicX &period) { periodic.set_period(period); }
+    const PeriodicX &periodic_x() const { return periodic.period(); }
     /// Image particles [begin, P.size()) (empty without periodic x).
-    std::size_t periodic_images_begin() const { return images_begin; }
+    std::size_t periodic_images_begin() const { return periodic.begin(); }
 
     /// kg (2D: kg/m) that left through outflow_x, all ranks (exact sum). Collective.
     double outflow_mass() const { return outflow.global(comm).value(); }
@@ -167,8 +164,6 @@ namespace tsunamix::sph
     std::size_t n_ghosts() const { return P.size() - owned; }
     int         n_neighbour_ranks() const { return halo.n_neighbours(); }
 
-    double max_speed() const { return v_max; }
-
     /// Time integrator = dual (docs/theory.md, "Dual time stepping"): the
     /// advection steps made so far (evaluations of the viscous, eddy-viscosity
     /// and wall-law terms), and the acoustic steps (every step).
@@ -198,17 +193,7 @@ namespace tsunamix::sph
     void load(std::istream &in);
 
   private:
-    // periodic x (sph_periodic.cc)
-    void check_periodic() const;
-    void wrap_periodic();
-    void append_periodic_images();
-    /// Copy the sources' state to the images: x, v, rho, nu_LES (halo
-    /// exchange 1), or p, rho, v of the wall images only (@p walls).
-    void refresh_periodic_images(bool walls);
-    std::size_t                images_begin = 0;
-    std::vector<std::uint32_t> image_source; ///< index of the particle each image copies
-    std::vector<double>        image_shift;  ///< x(image) - x(source), m
-    std::vector<std::uint32_t> wall_images;  ///< images of walls, offsets from images_begin
+    PeriodicImages<dim> periodic; ///< periodic x: the wrap and the images
 
     void wall_pass();
     /// After the fluid pass: the force on every owned structure wall

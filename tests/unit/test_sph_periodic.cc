@@ -37,7 +37,7 @@ namespace
     S->box_low    = G.box_low;
     S->box_high   = G.box_high;
     S->outflow_x  = G.outflow_x;
-    S->periodic_x = {G.periodic, G.period_x0, G.period_x1};
+    S->set_periodic_x({G.periodic, G.period_x0, G.period_x1});
     S->initialise(std::move(G.particles));
     return S;
   }

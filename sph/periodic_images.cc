@@ -1,54 +1,38 @@
-/**
- * @file sph_periodic.cc
- * SphSystem, periodic x (docs/theory.md, "Periodic x"): the wrap of the
- * particles that left [x0, x1) at every pair-list rebuild and the periodic
- * images, copies of the particles within the list radius 2 l + skin of
- * either end, shifted by the period, after the halo ghosts. The passes are in
- * sph_system.cc, which calls wrap_periodic() (rebuild) and
- * refresh_periodic_images() (after the wall pass); sph_distribution.cc adds
- * the images before the list build and refreshes them with the ghosts.
- *
- * Why the wrap waits for the rebuild: a particle's pair list holds the
- * neighbours it had where it was built. Moved by -L between rebuilds, it
- * would meet them L away. Until the rebuild a particle beyond x1 (at most
- * skin/2, the rebuild criterion) still pairs correctly with its old
- * neighbours and, through its image beyond x0, with the particles near x0;
- * after it, its build position and its lists are on the other side.
- */
+#include "sph/periodic_images.h"
+
 #include <omp.h>
 
-#include <algorithm>
 #include <string>
 
 #include "common/errors.h"
-#include "sph/sph_system.h"
 
 namespace tsunamix::sph
 {
   template <int dim>
-  void SphSystem<dim>::check_periodic() const
+  void PeriodicImages<dim>::check(const int n_ranks, const double radius,
+                                  const bool open_ends) const
   {
-    if (!periodic_x.on)
+    if (!period_.on)
       return;
-    if (size > 1)
+    if (n_ranks > 1)
       throw InputError("Periodic channel/Enabled = true: periodic x needs 1 MPI rank (this run "
-                       "has " + std::to_string(size) + "); run without mpirun, threads only");
-    const double R = W.support + skin;
-    if (!(periodic_x.length() >= 2.0 * R))
-      throw InputError("Periodic channel/Length = " + std::to_string(periodic_x.length()) +
+                       "has " + std::to_string(n_ranks) + "); run without mpirun, threads only");
+    const double R = radius;
+    if (!(period_.length() >= 2.0 * R))
+      throw InputError("Periodic channel/Length = " + std::to_string(period_.length()) +
                        " m is shorter than twice the pair-list radius 2 (2 l + skin) = " +
                        std::to_string(2.0 * R) + " m: a particle would meet two copies of "
                        "another one");
-    if (!boundaries.empty() || outflow_x < std::numeric_limits<double>::infinity())
+    if (open_ends)
       throw InputError("periodic x excludes open boundaries and an open channel end");
   }
 
   template <int dim>
-  void SphSystem<dim>::wrap_periodic()
+  void PeriodicImages<dim>::wrap(ParticleSet<dim> &P, const std::size_t owned) const
   {
-    if (!periodic_x.on)
+    if (!period_.on)
       return;
-    const double x0 = periodic_x.x0, x1 = periodic_x.x1, L = periodic_x.length();
+    const double x0 = period_.x0, x1 = period_.x1, L = period_.length();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < owned; ++i)
       {
@@ -65,31 +49,32 @@ namespace tsunamix::sph
   }
 
   template <int dim>
-  void SphSystem<dim>::append_periodic_images()
+  void PeriodicImages<dim>::append(ParticleSet<dim> &P, const std::size_t owned,
+                                   const double radius)
   {
     images_begin = P.size();
     image_source.clear();
     image_shift.clear();
     wall_images.clear();
-    if (!periodic_x.on)
+    if (!period_.on)
       return;
     // Sources: the owned particles whose build position is within the list
     // radius of an end (all of them are in [x0, x1) after the wrap). With
     // L >= 2 R no particle has two images and no image shares a cell with
     // its source, so (cell, global id) orders the lists as before: an image
     // keeps its source's id.
-    const double R = W.support + skin, L = periodic_x.length();
+    const double R = radius, L = period_.length();
     for (std::size_t i = 0; i < owned; ++i)
       {
         if (P.kind[i] == gone)
           continue;
         const double xb = P.x_build[0][i];
-        if (xb < periodic_x.x0 + R)
+        if (xb < period_.x0 + R)
           {
             image_source.push_back(static_cast<std::uint32_t>(i));
             image_shift.push_back(L);
           }
-        if (xb >= periodic_x.x1 - R)
+        if (xb >= period_.x1 - R)
           {
             image_source.push_back(static_cast<std::uint32_t>(i));
             image_shift.push_back(-L);
@@ -111,30 +96,33 @@ namespace tsunamix::sph
   }
 
   template <int dim>
-  void SphSystem<dim>::refresh_periodic_images(const bool walls)
+  void PeriodicImages<dim>::refresh_walls(ParticleSet<dim>                     &P,
+                                          std::array<std::vector<double>, dim> *traction) const
   {
-    if (!periodic_x.on)
+    if (!period_.on)
       return;
     const std::size_t b = images_begin;
-    if (walls)
-      {
-        const std::size_t m             = wall_images.size();
-        const bool        log_law_walls =
-          prm.wall_condition == WallCondition::log_law && slow_now; // else held (wall_pass)
+    const std::size_t m = wall_images.size();
 #pragma omp parallel for schedule(static)
-        for (std::size_t n = 0; n < m; ++n)
-          {
-            const std::size_t k = wall_images[n], i = b + k, s = image_source[k];
-            P.p[i]   = P.p[s];
-            P.rho[i] = P.rho[s];
-            for (int d = 0; d < dim; ++d)
-              P.v[d][i] = P.v[d][s];
-            if (log_law_walls)
-              for (int d = 0; d < dim; ++d)
-                traction[d][i] = traction[d][s];
-          }
-        return;
+    for (std::size_t n = 0; n < m; ++n)
+      {
+        const std::size_t k = wall_images[n], i = b + k, s = image_source[k];
+        P.p[i]   = P.p[s];
+        P.rho[i] = P.rho[s];
+        for (int d = 0; d < dim; ++d)
+          P.v[d][i] = P.v[d][s];
+        if (traction)
+          for (int d = 0; d < dim; ++d)
+            (*traction)[d][i] = (*traction)[d][s];
       }
+  }
+
+  template <int dim>
+  void PeriodicImages<dim>::refresh(ParticleSet<dim> &P) const
+  {
+    if (!period_.on)
+      return;
+    const std::size_t b = images_begin;
     const std::size_t m = image_source.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < m; ++k)
@@ -153,12 +141,15 @@ namespace tsunamix::sph
       }
   }
 
-  template void SphSystem<2>::check_periodic() const;
-  template void SphSystem<3>::check_periodic() const;
-  template void SphSystem<2>::wrap_periodic();
-  template void SphSystem<3>::wrap_periodic();
-  template void SphSystem<2>::append_periodic_images();
-  template void SphSystem<3>::append_periodic_images();
-  template void SphSystem<2>::refresh_periodic_images(bool);
-  template void SphSystem<3>::refresh_periodic_images(bool);
+  template <int dim>
+  void PeriodicImages<dim>::copy_neighbour_counts(ParticleSet<dim> &P) const
+  {
+    if (!period_.on)
+      return;
+    for (std::size_t k = 0; k < image_source.size(); ++k)
+      P.n_fluid_neighbours[images_begin + k] = P.n_fluid_neighbours[image_source[k]];
+  }
+
+  template class PeriodicImages<2>;
+  template class PeriodicImages<3>;
 } // namespace tsunamix::sph
