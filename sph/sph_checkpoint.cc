@@ -71,10 +71,7 @@ namespace tsunamix::sph
     std::array<double, 3> tw = wall_shear_force_;
     MPI_Allreduce(MPI_IN_PLACE, tw.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
     put(o, tw);
-    put(o, std::uint64_t(structure_slow.size()));
-    for (const auto &load : structure_slow)
-      for (const auto &c : load)
-        put(o, c.global(comm).v);
+    structures.save_slow(o, comm);
   }
 
   template <int dim>
@@ -116,17 +113,9 @@ namespace tsunamix::sph
     get(in, advection_steps);
     get(in, acoustic_steps);
     get(in, wall_shear_force_);
-    std::uint64_t n_slow = 0;
-    get(in, n_slow);
-    structure_slow.assign(n_slow, {});
-    for (auto &load : structure_slow)
-      for (auto &c : load)
-        get(in, c.v);
+    structures.load_slow(in, rank == 0);
     if (rank != 0)
-      {
-        wall_shear_force_ = {0.0, 0.0, 0.0};
-        structure_slow.assign(n_slow, {});
-      }
+      wall_shear_force_ = {0.0, 0.0, 0.0};
     if (rank != 0)
       {
         // the global sums stay on rank 0

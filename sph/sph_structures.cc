@@ -12,8 +12,7 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::set_structures(const std::vector<std::array<double, 3>> &reference)
   {
-    structure_reference = reference;
-    structure_sum.assign(reference.size(), {});
+    structures.set_reference(reference);
   }
 
   // One pass over the owned structure wall particles, after the fluid pass:
@@ -29,7 +28,7 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::structure_pass()
   {
-    const std::size_t n_s = structure_reference.size();
+    const std::size_t n_s = structures.size();
     const std::size_t n   = owned;
     const int         vert = dim - 1;
     const double      inv_l = W.inv_l, alpha_g = W.alpha_g, supp2 = W.support_squared;
@@ -118,64 +117,17 @@ namespace tsunamix::sph
                   f[d] -= on_f;
                 }
             }
-          const auto &ref = structure_reference[s];
+          const auto &ref = structures.reference(s);
           add_load(mine[s], f, w, ref);
           if (mode == 1)
             add_load(partial_slow[omp_get_thread_num()][s], fs, w, ref);
         }
     }
-    if (mode != 0)
-      structure_slow.resize(n_s);
-    for (std::size_t s = 0; s < n_s; ++s)
-      {
-        std::array<ExactSum, 6> total{};
-        for (const auto &t : partial)
-          for (int c = 0; c < 6; ++c)
-            total[c] += t[s][c];
-        if (mode == 1)
-          {
-            std::array<ExactSum, 6> slow{};
-            for (const auto &t : partial_slow)
-              for (int c = 0; c < 6; ++c)
-                slow[c] += t[s][c];
-            structure_slow[s] = slow;
-          }
-        if (mode != 0)
-          for (int c = 0; c < 6; ++c)
-            total[c] += structure_slow[s][c];
-        structure_sum[s] = total;
-      }
-  }
-
-  template <int dim>
-  std::vector<StructureLoad> SphSystem<dim>::structure_loads() const
-  {
-    const std::size_t n_s = structure_sum.size();
-    std::vector<StructureLoad> loads(n_s);
-    if (n_s == 0)
-      return loads;
-    // one collective for all: the 128-bit integers of every rank, summed in rank order
-    std::vector<__int128> mine(6 * n_s), all(6 * n_s * size);
-    for (std::size_t s = 0; s < n_s; ++s)
-      for (int c = 0; c < 6; ++c)
-        mine[6 * s + c] = structure_sum[s][c].v;
-    MPI_Allgather(mine.data(), static_cast<int>(mine.size() * sizeof(__int128)), MPI_BYTE,
-                  all.data(), static_cast<int>(mine.size() * sizeof(__int128)), MPI_BYTE, comm);
-    for (std::size_t s = 0; s < n_s; ++s)
-      for (int c = 0; c < 6; ++c)
-        {
-          ExactSum t;
-          for (int r = 0; r < size; ++r)
-            t.v += all[6 * n_s * r + 6 * s + c];
-          (c < 3 ? loads[s].force[c] : loads[s].moment[c - 3]) = t.value();
-        }
-    return loads;
+    structures.store(partial, partial_slow, mode != 0);
   }
 
   template void SphSystem<2>::set_structures(const std::vector<std::array<double, 3>> &);
   template void SphSystem<3>::set_structures(const std::vector<std::array<double, 3>> &);
   template void SphSystem<2>::structure_pass();
   template void SphSystem<3>::structure_pass();
-  template std::vector<StructureLoad> SphSystem<2>::structure_loads() const;
-  template std::vector<StructureLoad> SphSystem<3>::structure_loads() const;
 } // namespace tsunamix::sph

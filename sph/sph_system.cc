@@ -268,7 +268,7 @@ namespace tsunamix::sph
     periodic.refresh_walls(
       P, prm.wall_condition == WallCondition::log_law && slow_now ? &traction : nullptr);
     fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
-    if (!structure_reference.empty())
+    if (!structures.empty())
       {
         Timer t{times.wall};
         structure_pass();

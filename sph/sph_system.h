@@ -51,6 +51,7 @@
 #include "sph/open_boundary.h"
 #include "sph/particles.h"
 #include "sph/periodic_images.h"
+#include "sph/structure_loads.h"
 #include "sph/structures.h"
 
 namespace tsunamix::sph
@@ -178,11 +179,11 @@ namespace tsunamix::sph
     /// structure k; @p reference[k-1] is its moment reference point (x, y, z).
     /// Every evaluation then sums the loads on them (structure_pass()).
     void set_structures(const std::vector<std::array<double, 3>> &reference);
-    std::size_t n_structures() const { return structure_reference.size(); }
+    std::size_t n_structures() const { return structures.size(); }
     /// The load ON each structure BY the water at the last evaluation, summed
     /// over all ranks with ExactSum: bitwise the same on any number of ranks
     /// and threads. Collective.
-    std::vector<StructureLoad> structure_loads() const;
+    std::vector<StructureLoad> structure_loads() const { return structures.global(comm); }
 
     /// Exact state for a bitwise restart on any rank count: the owned
     /// particles of all ranks (with x_build) and the global counters. Collective;
@@ -199,7 +200,7 @@ namespace tsunamix::sph
     /// After the fluid pass: the force on every owned structure wall
     /// particle w is minus the force eq. (3) put on each fluid neighbour f
     /// because of w (pressure, viscous and log-law traction terms, exactly
-    /// the fluid pass's); summed per structure into structure_sum.
+    /// the fluid pass's); summed per structure into structures.
     void structure_pass();
     /// The fluid pass of this run's variant (fluid_pass::dispatch()).
     void fluid_pass();
@@ -289,9 +290,6 @@ namespace tsunamix::sph
     bool   dual() const { return prm.integrator == TimeIntegrator::dual; }
     /// dual: the longest advection step the last evaluation allows
     double advection_limit() const;
-    /// dual: this rank's share of each structure's slow (viscous + wall-law)
-    /// load at the last advection step, held like P.a_slow
-    std::vector<std::array<ExactSum, 6>> structure_slow;
     std::vector<double> nu_next;
     /// log-law walls: -T_w / s_f of every surface wall particle (wall_pass), 0 elsewhere
     std::array<std::vector<double>, dim> traction;
@@ -305,9 +303,7 @@ namespace tsunamix::sph
     std::vector<std::uint8_t>            near_wall; ///< owned: a surface wall in the list
     std::array<double, 3>                wall_shear_force_{};
     std::vector<double> pr, vol, m_eff, nu_eff, is_fluid; ///< per-particle pair factors
-    std::vector<std::array<double, 3>> structure_reference; ///< per structure, m
-    /// this rank's share of each structure's (Fx, Fy, Fz, Mx, My, Mz)
-    std::vector<std::array<ExactSum, 6>> structure_sum;
+    StructureLoads structures; ///< the loads the structure pass sums
     unsigned long long last_fluid_count = 0;
   };
 
