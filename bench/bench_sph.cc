@@ -43,17 +43,17 @@ static void dam_break_steps(benchmark::State &state, const WallCondition wc,
   // Let the collapse start so that the list rebuilds are representative.
   for (int k = 0; k < 50; ++k)
     system.step(system.stable_time_step());
-  const auto i0 = system.interactions;
-  const auto u0 = system.particle_updates;
+  const auto i0 = system.interactions();
+  const auto u0 = system.particle_updates();
   for (auto _ : state)
     system.step(system.stable_time_step());
   state.counters["particles"] = static_cast<double>(n_fluid);
   state.counters["particle_steps_per_s"] =
-    benchmark::Counter(static_cast<double>(system.particle_updates - u0), benchmark::Counter::kIsRate);
+    benchmark::Counter(static_cast<double>(system.particle_updates() - u0), benchmark::Counter::kIsRate);
   state.counters["interactions_per_s"] =
-    benchmark::Counter(static_cast<double>(system.interactions - i0), benchmark::Counter::kIsRate);
+    benchmark::Counter(static_cast<double>(system.interactions() - i0), benchmark::Counter::kIsRate);
   state.counters["neighbours"] =
-    static_cast<double>(system.interactions - i0) / static_cast<double>(system.particle_updates - u0);
+    static_cast<double>(system.interactions() - i0) / static_cast<double>(system.particle_updates() - u0);
 }
 static void BM_DamBreak2D(benchmark::State &state)
 {

@@ -23,18 +23,18 @@ namespace tsunamix::sph
     put(o, outflow.global(comm).v);
     put(o, inflow.global(comm).v);
     put(o, births());
-    put(o, interactions);
-    put(o, particle_updates);
+    put(o, interactions_);
+    put(o, particle_updates_);
     put(o, last_fluid_count);
     put(o, v_max);
     put(o, a_max);
     put(o, nu_max);
-    put(o, times);
+    put(o, times_);
     put(o, rebuild_next);
     put(o, list.n_builds());
-    put(o, repartitions);
-    put(o, migrated);
-    put_vector(o, balance_history);
+    put(o, repartitions_);
+    put(o, migrated_);
+    put_vector(o, balance_history_);
     // the owned particles of every rank, then the pending births, gathered
     // field by field to rank 0
     auto gather = [&](const ParticleSet<dim> &Q, const std::size_t n) {
@@ -81,18 +81,18 @@ namespace tsunamix::sph
     get(in, outflow.v);
     get(in, inflow.v);
     get(in, n_births);
-    get(in, interactions);
-    get(in, particle_updates);
+    get(in, interactions_);
+    get(in, particle_updates_);
     get(in, last_fluid_count);
     get(in, v_max);
     get(in, a_max);
     get(in, nu_max);
-    get(in, times);
+    get(in, times_);
     get(in, rebuild_next);
     unsigned builds = 0;
     get(in, builds);
-    get(in, repartitions);
-    get(in, migrated);
+    get(in, repartitions_);
+    get(in, migrated_);
     std::vector<BalanceRecord> history;
     get_vector(in, history);
     auto read_set = [&](ParticleSet<dim> &Q) {
@@ -119,7 +119,7 @@ namespace tsunamix::sph
     if (rank != 0)
       {
         // the global sums stay on rank 0
-        times = StageTimes{}, outflow = ExactSum{}, inflow = ExactSum{};
+        times_ = StageTimes{}, outflow = ExactSum{}, inflow = ExactSum{};
         n_births = 0;
       }
     // the lists come out as at the last build, so the run goes on bit for bit
@@ -131,7 +131,7 @@ namespace tsunamix::sph
     MPI_Allreduce(MPI_IN_PLACE, &any_near, 1, MPI_INT, MPI_MAX, comm);
     births_near_plane = rank == 0 ? any_near : 0;
     list.set_builds(builds);
-    balance_history = std::move(history);
+    balance_history_ = std::move(history);
   }
 
   template void SphSystem<2>::save(std::ostream &) const;

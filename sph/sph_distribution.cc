@@ -59,7 +59,7 @@ namespace tsunamix::sph
     };
     if (size > 1)
       {
-        Timer            t{times.balance};
+        Timer            t{times_.balance};
         std::vector<int> destination(owned, rank);
         if (repartition)
           {
@@ -91,7 +91,7 @@ namespace tsunamix::sph
                   neighbour_ranks.push_back(r);
               }
             partitioned = true;
-            ++repartitions;
+            ++repartitions_;
           }
         else
           {
@@ -117,20 +117,20 @@ namespace tsunamix::sph
               counts[1] += !std::binary_search(neighbour_ranks.begin(), neighbour_ranks.end(), r);
             }
         MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_DOUBLE, MPI_SUM, comm);
-        migrated += counts[0];
+        migrated_ += counts[0];
         migrate(P, destination, comm, counts[1] > 0 ? nullptr : &neighbour_ranks);
-        ++(counts[1] > 0 ? collective_migrations : neighbour_migrations);
+        ++(counts[1] > 0 ? collective_migrations_ : neighbour_migrations_);
         owned = P.size();
       }
     {
-      Timer t{times.neighbour_search};
+      Timer t{times_.neighbour_search};
       list.sort(P, R, false);
     }
     // ghosts: every owned particle within R of another rank's part
     std::vector<std::vector<std::uint32_t>> send(size);
     if (size > 1)
       {
-        Timer       t{times.balance};
+        Timer       t{times_.balance};
         const auto &[mlo, mhi] = boxes[rank];
         for (std::size_t i = 0; i < owned; ++i)
           {
@@ -153,13 +153,13 @@ namespace tsunamix::sph
           }
       }
     {
-      Timer t{times.exchange};
+      Timer t{times_.exchange};
       halo.setup(std::move(send), comm, size > 1 ? &neighbour_ranks : nullptr);
       halo.append_ghosts(P);
       wall_halo = halo.subset(P.kind, [](const std::uint8_t k) { return k == wall; });
     }
     periodic.append(P, owned, W.support + skin); // after the ghosts
-    Timer t{times.neighbour_search};
+    Timer t{times_.neighbour_search};
     list.build(P, owned, R);
     // log-law walls: which owned particles have a surface wall particle in
     // their list (only those evaluate the wall terms, fluid_pass)
@@ -186,7 +186,7 @@ namespace tsunamix::sph
   template <int dim>
   double SphSystem<dim>::compute_seconds() const
   {
-    return times.fluid + times.wall + times.integrate + times.neighbour_search;
+    return times_.fluid + times_.wall + times_.integrate + times_.neighbour_search;
   }
 
   template <int dim>
@@ -252,7 +252,7 @@ namespace tsunamix::sph
   template <int dim>
   void SphSystem<dim>::exchange_ghosts()
   {
-    Timer                 t{times.exchange};
+    Timer                 t{times_.exchange};
     std::vector<double *> f;
     for (int d = 0; d < dim; ++d)
       f.push_back(P.x[d].data());

@@ -216,8 +216,8 @@ namespace tsunamix::sph
           wall_impulse_time += dt;
         }
       ++counters.steps;
-      counters.particle_steps = static_cast<double>(system.particle_updates);
-      counters.interactions   = static_cast<double>(system.interactions);
+      counters.particle_steps = static_cast<double>(system.particle_updates());
+      counters.interactions   = static_cast<double>(system.interactions());
     }
 
     std::vector<double> depths(const std::vector<double> &xs) const override
@@ -273,7 +273,7 @@ namespace tsunamix::sph
       const double start = omp_get_wtime();
       writer.write<dim>(fields_dir, t, system.particles(), system.n_owned(),
                         system.communicator());
-      system.times.output += omp_get_wtime() - start;
+      system.add_output_seconds(omp_get_wtime() - start);
     }
 
     unsigned long long global_count(const ParticleKind k) const
@@ -303,7 +303,7 @@ namespace tsunamix::sph
     {
       const MPI_Comm comm  = system.communicator();
       const int      ranks = system.n_ranks();
-      auto           T     = system.times;
+      auto           T     = system.times();
       T.probes             = probes.seconds();
       // per stage: the slowest rank's time and the mean over ranks
       constexpr int      n_stages = 8;
@@ -326,7 +326,7 @@ namespace tsunamix::sph
       MPI_Allreduce(&compute, &cmax, 1, MPI_DOUBLE, MPI_MAX, comm);
       MPI_Allreduce(&compute, &csum, 1, MPI_DOUBLE, MPI_SUM, comm);
       // load-imbalance history (pair-count work, max/mean), at most 200 entries
-      const auto    &H = system.balance_history;
+      const auto    &H = system.balance_history();
       double         hmax = 0, hsum = 0, mmax = 0, msum = 0;
       nlohmann::json history = nlohmann::json::array();
       const std::size_t every = std::max<std::size_t>(1, (H.size() + 199) / 200);
@@ -388,8 +388,8 @@ namespace tsunamix::sph
                 {"measured_max", H.empty() ? 1.0 : mmax},
                 {"measured_mean", H.empty() ? 1.0 : msum / H.size()},
                 {"rank_speeds", system.rank_speeds()},
-                {"threshold", system.imbalance_threshold},
-                {"repartitions", system.repartitions},
+                {"threshold", system.imbalance_threshold()},
+                {"repartitions", system.repartitions()},
                 {"compute_time_max_over_mean", csum > 0 ? cmax / (csum / ranks) : 1.0},
                 {"history_build_predicted_measured_repartitioned", history}}},
               {"halo",
@@ -398,7 +398,7 @@ namespace tsunamix::sph
                 {"neighbour_ranks_max", nbrs},
                 {"bytes_sent_total", bytes},
                 {"bytes_per_step", bytes / steps},
-                {"migrated_particles", system.migrated}}}};
+                {"migrated_particles", system.migrated()}}}};
     }
 
     void save_checkpoint(std::ostream &o) const override

@@ -68,7 +68,7 @@ namespace tsunamix::sph
     , skin(parameters.neighbour_skin_ratio * W.support)
     , comm(c)
   {
-    imbalance_threshold = parameters.imbalance_threshold;
+    imbalance_threshold_ = parameters.imbalance_threshold;
     dt_cap              = parameters.cfl_number * W.l / parameters.speed_of_sound;
     box_low.fill(-std::numeric_limits<double>::infinity());
     box_high.fill(std::numeric_limits<double>::infinity());
@@ -174,7 +174,7 @@ namespace tsunamix::sph
     distribute_and_list(size > 1 && !partitioned, work_weights());
     double imb = size > 1 ? predicted_imbalance() : 1.0;
     bool   rep = false;
-    if (size > 1 && imb > imbalance_threshold)
+    if (size > 1 && imb > imbalance_threshold_)
       {
         // the water (or the machine) moved the load: new Zoltan cuts from the
         // new lists' weights, part sizes in proportion to the ranks' speeds
@@ -185,7 +185,7 @@ namespace tsunamix::sph
         imb = predicted_imbalance();
         rep = true;
       }
-    balance_history.push_back({double(list.n_builds()), imb, measured_imbalance, rep ? 1.0 : 0.0});
+    balance_history_.push_back({double(list.n_builds()), imb, measured_imbalance, rep ? 1.0 : 0.0});
     compute_mark = compute_seconds();
     absorb_overlapped_fluid();
   }
@@ -199,12 +199,12 @@ namespace tsunamix::sph
         // the last step was longer than the bound assumed: ask every rank
         int flags[2];
         {
-          Timer t{times.neighbour_search};
+          Timer t{times_.neighbour_search};
           flags[0] = need || list.moved_beyond(P, owned, skin);
           flags[1] = escaped;
         }
         {
-          Timer t{times.exchange};
+          Timer t{times_.exchange};
           MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, comm);
         }
         if (flags[1])
@@ -214,7 +214,7 @@ namespace tsunamix::sph
       }
     else if (!need)
       {
-        Timer t{times.neighbour_search};
+        Timer t{times_.neighbour_search};
         if (list.moved_beyond(P, owned, skin))
           throw std::logic_error("SPH: a particle moved beyond the pair-list skin although "
                                  "the displacement bound said it could not (a bug)");
@@ -224,7 +224,7 @@ namespace tsunamix::sph
         // an escaped particle must not reach the cell grid: check first
         int e = escaped;
         {
-          Timer t{times.exchange};
+          Timer t{times_.exchange};
           MPI_Allreduce(MPI_IN_PLACE, &e, 1, MPI_INT, MPI_MAX, comm);
         }
         if (e)
@@ -245,7 +245,7 @@ namespace tsunamix::sph
       slow_now = !(adv_clock < std::min(adv_step, advection_limit()) * (1.0 - 1e-12));
     rebuild_if_needed();
     {
-      Timer             t{times.wall};
+      Timer             t{times_.wall};
       const std::size_t n = P.size(); // owned and ghosts
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i)
@@ -255,7 +255,7 @@ namespace tsunamix::sph
     }
     if (size > 1)
       {
-        Timer                 t{times.exchange};
+        Timer                 t{times_.exchange};
         std::vector<double *> f{P.p.data(), P.rho.data()};
         for (int d = 0; d < dim; ++d)
           f.push_back(P.v[d].data());
@@ -267,10 +267,10 @@ namespace tsunamix::sph
     // p, rho, v of the wall images, and the wall law's traction unless held (wall_pass)
     periodic.refresh_walls(
       P, prm.wall_condition == WallCondition::log_law && slow_now ? &traction : nullptr);
-    fluid_pass(); // times itself: compute in times.fluid, reductions in times.exchange
+    fluid_pass(); // times itself: compute in times_.fluid, reductions in times_.exchange
     if (!structures.empty())
       {
-        Timer t{times.wall};
+        Timer t{times_.wall};
         structure_pass();
       }
     if (dual() && slow_now)
@@ -606,7 +606,7 @@ namespace tsunamix::sph
         P.wall_distance.swap(dist_next[0]);
         P.surface_distance.swap(dist_next[1]);
       }
-    times.fluid += omp_get_wtime() - t_start;
+    times_.fluid += omp_get_wtime() - t_start;
     reduce_fluid_pass({vmax, amax, numax, double(bad), reach, double(escaped), double(n_int),
                        double(n_upd)});
   }
@@ -618,14 +618,14 @@ namespace tsunamix::sph
     // and global sums of the counters and of the outflow
     // one reduction: entries [0, 6) by max, [6, 8) by sum
     {
-      Timer t{times.exchange};
+      Timer t{times_.exchange};
       MPI_Allreduce(MPI_IN_PLACE, all.data(), 1, block8(), max6_sum2(), comm);
     }
     const double *maxima = all.data(), *sums = all.data() + 6;
     v_max  = std::sqrt(maxima[0]);
     a_max  = std::sqrt(maxima[1]);
     nu_max = maxima[2];
-    interactions += static_cast<unsigned long long>(sums[0]);
+    interactions_ += static_cast<unsigned long long>(sums[0]);
     last_fluid_count = static_cast<unsigned long long>(sums[1]);
     rebuild_next = !(maxima[4] <= 0.5 * skin); // NaN: rebuild (and fail below)
     if (maxima[5] > 0)
@@ -704,7 +704,7 @@ namespace tsunamix::sph
     if (prm.integrator == TimeIntegrator::symplectic_euler)
       {
         {
-          Timer t{times.integrate};
+          Timer t{times_.integrate};
 #pragma omp parallel for schedule(static)
           for (std::size_t i = 0; i < n; ++i)
             if (P.kind[i] == fluid)
@@ -721,7 +721,7 @@ namespace tsunamix::sph
         next_motion = {false, false, 0.0, 0.0}; // no drift before the second evaluation
         evaluate();
         {
-          Timer        t{times.integrate};
+          Timer        t{times_.integrate};
           const auto   nn = owned;
 #pragma omp parallel for schedule(static)
           for (std::size_t i = 0; i < nn; ++i)
@@ -736,7 +736,7 @@ namespace tsunamix::sph
         // Kick-drift-kick leapfrog. The dissipative terms need v at the new
         // positions: they see the prediction v^n + dt a^n.
         {
-          Timer t{times.integrate};
+          Timer t{times_.integrate};
           const double h = 0.5 * dt;
 #pragma omp parallel for schedule(static)
           for (std::size_t i = 0; i < n; ++i)
@@ -756,7 +756,7 @@ namespace tsunamix::sph
         next_motion = {true, true, 0.5 * dt, 0.5}; // v after the second kick, then kick + drift
         evaluate();
         {
-          Timer        t{times.integrate};
+          Timer        t{times_.integrate};
           const double h  = 0.5 * dt;
           const auto   nn = owned; // the evaluation may have compacted or migrated
 #pragma omp parallel for schedule(static)
@@ -769,7 +769,7 @@ namespace tsunamix::sph
               }
         }
       }
-    particle_updates += last_fluid_count;
+    particle_updates_ += last_fluid_count;
   }
 
 

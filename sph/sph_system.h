@@ -140,12 +140,18 @@ namespace tsunamix::sph
     double outflow_mass() const { return outflow.global(comm).value(); }
     /// Fluid mass of all ranks (exact sum, see exact_sum.h). Collective.
     double fluid_mass() const;
-    unsigned long long interactions = 0; ///< pairs within 2 l evaluated, total over ranks
-    unsigned long long particle_updates = 0;
-    StageTimes times; ///< this rank's
+    /// Pairs within 2 l evaluated, total over ranks.
+    unsigned long long interactions() const { return interactions_; }
+    /// Fluid particle updates, total over ranks.
+    unsigned long long particle_updates() const { return particle_updates_; }
+    /// This rank's wall-clock seconds per stage.
+    const StageTimes &times() const { return times_; }
+    /// Output is timed by its writer (SphSolver).
+    void add_output_seconds(const double s) { times_.output += s; }
 
     /// Repartition when max/mean of the per-rank work passes this.
-    double imbalance_threshold = 1.05;
+    double imbalance_threshold() const { return imbalance_threshold_; }
+    void   set_imbalance_threshold(const double t) { imbalance_threshold_ = t; }
     /// Load balance at every pair-list rebuild: build number; predicted
     /// max/mean of the per-rank time for the coming interval (work / measured
     /// speed, after any repartition); measured max/mean of the per-rank
@@ -156,11 +162,13 @@ namespace tsunamix::sph
     };
     /// Relative speed of every rank (mean 1), measured from work / compute time.
     const std::vector<double> &rank_speeds() const { return speed; }
-    std::vector<BalanceRecord> balance_history;
-    unsigned                   repartitions = 0;
-    double                     migrated     = 0; ///< particles that changed rank, total
+    const std::vector<BalanceRecord> &balance_history() const { return balance_history_; }
+    unsigned                          repartitions() const { return repartitions_; }
+    /// Particles that changed rank, total.
+    double migrated() const { return migrated_; }
     /// Migrations done point-to-point among neighbouring parts / by MPI_Alltoallv.
-    unsigned neighbour_migrations = 0, collective_migrations = 0;
+    unsigned neighbour_migrations() const { return neighbour_migrations_; }
+    unsigned collective_migrations() const { return collective_migrations_; }
     double halo_bytes() const { return halo.bytes_sent + wall_halo.bytes_sent; }
     std::size_t n_ghosts() const { return P.size() - owned; }
     int         n_neighbour_ranks() const { return halo.n_neighbours(); }
@@ -234,6 +242,14 @@ namespace tsunamix::sph
     double compute_seconds() const;
     double predicted_imbalance() const;
     void   measure_speeds();
+
+    unsigned long long         interactions_ = 0, particle_updates_ = 0;
+    StageTimes                 times_;
+    double                     imbalance_threshold_ = 1.05;
+    std::vector<BalanceRecord> balance_history_;
+    unsigned                   repartitions_ = 0;
+    double                     migrated_     = 0;
+    unsigned                   neighbour_migrations_ = 0, collective_migrations_ = 0;
 
     SphParameters       prm;
     double              dx;

@@ -126,7 +126,7 @@ TEST(SphParallel, SameTrajectoryOnAnyRankCount)
   EXPECT_EQ(dx_max, 0.0);
   EXPECT_EQ(dv_max, 0.0);
   EXPECT_EQ(drho_max, 0.0);
-  EXPECT_EQ(S->interactions, R->interactions);
+  EXPECT_EQ(S->interactions(), R->interactions());
 }
 
 TEST(SphParallel, HaloListsMatchSingleRankLists)
@@ -212,7 +212,7 @@ TEST(SphParallel, StreamCrossesEveryPart)
         v = 5.0;
       const std::size_t n = all.size();
       SphSystem<2>      S(prm, dx, MPI_COMM_WORLD);
-      S.imbalance_threshold = threshold;
+      S.set_imbalance_threshold(threshold);
       S.box_low             = {-1.0, -1.0};
       S.box_high            = {3.0, 1.0};
       S.initialise(all);
@@ -236,20 +236,20 @@ TEST(SphParallel, StreamCrossesEveryPart)
         }
       std::printf("[ migration ] threshold %g: %zu particles, %.0f migrations, %u partitions, "
                   "%u/%u exchanges point-to-point/collective, final imbalance %.3f\n",
-                  threshold, n, S.migrated, S.repartitions, S.neighbour_migrations,
-                  S.collective_migrations, S.balance_history.back().imbalance);
+                  threshold, n, S.migrated(), S.repartitions(), S.neighbour_migrations(),
+                  S.collective_migrations(), S.balance_history().back().imbalance);
       if (P > 1 && threshold > 100)
         {
           // part r holds ~n/P of the jet at the start; all but the last part's
           // particles pass every cut to their right: sum_r (P-1-r) n/P
-          EXPECT_GE(S.migrated, 0.9 * n * (P - 1) / 2.0);
-          EXPECT_EQ(S.repartitions, 1u);
+          EXPECT_GE(S.migrated(), 0.9 * n * (P - 1) / 2.0);
+          EXPECT_EQ(S.repartitions(), 1u);
           // between repartitions particles only move to neighbouring parts:
           // point-to-point, no O(P) collective
-          EXPECT_GT(S.neighbour_migrations, 10u);
-          EXPECT_LE(S.collective_migrations, 1u);
+          EXPECT_GT(S.neighbour_migrations(), 10u);
+          EXPECT_LE(S.collective_migrations(), 1u);
         }
       if (P > 1 && threshold < 100)
-        EXPECT_GE(S.repartitions, 2u);
+        EXPECT_GE(S.repartitions(), 2u);
     }
 }
