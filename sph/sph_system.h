@@ -24,7 +24,7 @@
  *      gradient that gives the Smagorinsky viscosity eqs. (6)-(7) used by the
  *      next evaluation; one reduction: global max of |v|, |a|, nu for the
  *      time step, of the flags and of the displacement bound, sum of counters
- * With periodic x the images (sph_periodic.cc) follow the ghosts: added at
+ * With periodic x the images (periodic_images.h) follow the ghosts: added at
  * every rebuild, refreshed with halo exchange 1 and, for the walls, after the
  * wall pass.
  * One evaluation per time step with the leapfrog, two with symplectic Euler
@@ -50,10 +50,18 @@
 #include "sph/neighbour_list.h"
 #include "sph/open_boundary.h"
 #include "sph/particles.h"
+#include "sph/periodic_images.h"
+#include "sph/structure_loads.h"
 #include "sph/structures.h"
 
 namespace tsunamix::sph
 {
+  namespace fluid_pass
+  {
+    template <int dim>
+    struct Inputs;
+  }
+
   /// Wall-clock seconds per stage, accumulated.
   struct StageTimes
   {
@@ -116,32 +124,34 @@ namespace tsunamix::sph
     /// Fluid particles outside this box are "escaping" -> NumericalFailure.
     Vec<dim> box_low, box_high;
 
-    /// Periodic x with period [x0, x1) (sph_periodic.cc, docs/theory.md
+    /// Periodic x with period [x0, x1) (periodic_images.h, docs/theory.md
     /// "Periodic x"): set before initialise(). At every rebuild a particle
     /// beyond an end re-enters at the other (x and x_build shifted
     /// together), and the particles within 2 l + skin of either end get
     /// images shifted by -+(x1 - x0), appended after the ghosts and refreshed
     /// with them. 1 MPI rank only (initialise() throws InputError otherwise);
     /// needs x1 - x0 >= 2 (2 l + skin) and no open boundary.
-    struct PeriodicX
-    {
-      bool   on = false;
-      double x0 = 0, x1 = 0; ///< m
-      double length() const { return x1 - x0; }
-    } periodic_x;
+    void             set_periodic_x(const PeriodicX &period) { periodic.set_period(period); }
+    const PeriodicX &periodic_x() const { return periodic.period(); }
     /// Image particles [begin, P.size()) (empty without periodic x).
-    std::size_t periodic_images_begin() const { return images_begin; }
+    std::size_t periodic_images_begin() const { return periodic.begin(); }
 
     /// kg (2D: kg/m) that left through outflow_x, all ranks (exact sum). Collective.
     double outflow_mass() const { return outflow.global(comm).value(); }
     /// Fluid mass of all ranks (exact sum, see exact_sum.h). Collective.
     double fluid_mass() const;
-    unsigned long long interactions = 0; ///< pairs within 2 l evaluated, total over ranks
-    unsigned long long particle_updates = 0;
-    StageTimes times; ///< this rank's
+    /// Pairs within 2 l evaluated, total over ranks.
+    unsigned long long interactions() const { return interactions_; }
+    /// Fluid particle updates, total over ranks.
+    unsigned long long particle_updates() const { return particle_updates_; }
+    /// This rank's wall-clock seconds per stage.
+    const StageTimes &times() const { return times_; }
+    /// Output is timed by its writer (SphSolver).
+    void add_output_seconds(const double s) { times_.output += s; }
 
     /// Repartition when max/mean of the per-rank work passes this.
-    double imbalance_threshold = 1.05;
+    double imbalance_threshold() const { return imbalance_threshold_; }
+    void   set_imbalance_threshold(const double t) { imbalance_threshold_ = t; }
     /// Load balance at every pair-list rebuild: build number; predicted
     /// max/mean of the per-rank time for the coming interval (work / measured
     /// speed, after any repartition); measured max/mean of the per-rank
@@ -152,16 +162,16 @@ namespace tsunamix::sph
     };
     /// Relative speed of every rank (mean 1), measured from work / compute time.
     const std::vector<double> &rank_speeds() const { return speed; }
-    std::vector<BalanceRecord> balance_history;
-    unsigned                   repartitions = 0;
-    double                     migrated     = 0; ///< particles that changed rank, total
+    const std::vector<BalanceRecord> &balance_history() const { return balance_history_; }
+    unsigned                          repartitions() const { return repartitions_; }
+    /// Particles that changed rank, total.
+    double migrated() const { return migrated_; }
     /// Migrations done point-to-point among neighbouring parts / by MPI_Alltoallv.
-    unsigned neighbour_migrations = 0, collective_migrations = 0;
+    unsigned neighbour_migrations() const { return neighbour_migrations_; }
+    unsigned collective_migrations() const { return collective_migrations_; }
     double halo_bytes() const { return halo.bytes_sent + wall_halo.bytes_sent; }
     std::size_t n_ghosts() const { return P.size() - owned; }
     int         n_neighbour_ranks() const { return halo.n_neighbours(); }
-
-    double max_speed() const { return v_max; }
 
     /// Time integrator = dual (docs/theory.md, "Dual time stepping"): the
     /// advection steps made so far (evaluations of the viscous, eddy-viscosity
@@ -177,11 +187,11 @@ namespace tsunamix::sph
     /// structure k; @p reference[k-1] is its moment reference point (x, y, z).
     /// Every evaluation then sums the loads on them (structure_pass()).
     void set_structures(const std::vector<std::array<double, 3>> &reference);
-    std::size_t n_structures() const { return structure_reference.size(); }
+    std::size_t n_structures() const { return structures.size(); }
     /// The load ON each structure BY the water at the last evaluation, summed
     /// over all ranks with ExactSum: bitwise the same on any number of ranks
     /// and threads. Collective.
-    std::vector<StructureLoad> structure_loads() const;
+    std::vector<StructureLoad> structure_loads() const { return structures.global(comm); }
 
     /// Exact state for a bitwise restart on any rank count: the owned
     /// particles of all ranks (with x_build) and the global counters. Collective;
@@ -192,33 +202,27 @@ namespace tsunamix::sph
     void load(std::istream &in);
 
   private:
-    // periodic x (sph_periodic.cc)
-    void check_periodic() const;
-    void wrap_periodic();
-    void append_periodic_images();
-    /// Copy the sources' state to the images: x, v, rho, nu_LES (halo
-    /// exchange 1), or p, rho, v of the wall images only (@p walls).
-    void refresh_periodic_images(bool walls);
-    std::size_t                images_begin = 0;
-    std::vector<std::uint32_t> image_source; ///< index of the particle each image copies
-    std::vector<double>        image_shift;  ///< x(image) - x(source), m
-    std::vector<std::uint32_t> wall_images;  ///< images of walls, offsets from images_begin
+    PeriodicImages<dim> periodic; ///< periodic x: the wrap and the images
 
     void wall_pass();
     /// After the fluid pass: the force on every owned structure wall
     /// particle w is minus the force eq. (3) put on each fluid neighbour f
     /// because of w (pressure, viscous and log-law traction terms, exactly
-    /// the fluid pass's); summed per structure into structure_sum.
+    /// the fluid pass's); summed per structure into structures.
     void structure_pass();
+    /// The fluid pass of this run's variant (fluid_pass::dispatch()).
     void fluid_pass();
-    /// mode 0: every term, fused (verlet, symplectic Euler); 1: dual, an
-    /// advection step: every term, the viscous and wall-law part kept in
-    /// P.a_slow; 2: dual, an acoustic sub-step: pressure, continuity and
-    /// density diffusion afresh, P.a_slow held
-    /// wall_model 0: no wall law; 1: log-law; 2: log-law with the
-    /// mixing-length outer layer (W6)
-    template <int wall_model, int mode>
+    /// The fluid pass for the wall model @p Wall and the step @p Step
+    /// (policy types of fluid_pass.h): the loop over the owned particles.
+    template <class Wall, class Step>
     void fluid_pass_impl();
+    /// The pair factors (prepare_pair_data()) and the pass's constants.
+    template <class Wall, class Step>
+    fluid_pass::Inputs<dim> fluid_pass_inputs();
+    /// The pass's one global reduction: @p all holds this rank's maxima of
+    /// |v|^2, |a|^2, nu, the flags (bad, escaped), the displacement bound,
+    /// and its sums of the pair and particle counts.
+    void reduce_fluid_pass(std::array<double, 8> all);
     void prepare_pair_data();
     void drift(double dt, const std::array<std::vector<double>, dim> &velocity);
     /// Buffer motion and the fluid <-> buffer transitions after a drift by @p dt.
@@ -238,6 +242,14 @@ namespace tsunamix::sph
     double compute_seconds() const;
     double predicted_imbalance() const;
     void   measure_speeds();
+
+    unsigned long long         interactions_ = 0, particle_updates_ = 0;
+    StageTimes                 times_;
+    double                     imbalance_threshold_ = 1.05;
+    std::vector<BalanceRecord> balance_history_;
+    unsigned                   repartitions_ = 0;
+    double                     migrated_     = 0;
+    unsigned                   neighbour_migrations_ = 0, collective_migrations_ = 0;
 
     SphParameters       prm;
     double              dx;
@@ -294,9 +306,6 @@ namespace tsunamix::sph
     bool   dual() const { return prm.integrator == TimeIntegrator::dual; }
     /// dual: the longest advection step the last evaluation allows
     double advection_limit() const;
-    /// dual: this rank's share of each structure's slow (viscous + wall-law)
-    /// load at the last advection step, held like P.a_slow
-    std::vector<std::array<ExactSum, 6>> structure_slow;
     std::vector<double> nu_next;
     /// log-law walls: -T_w / s_f of every surface wall particle (wall_pass), 0 elsewhere
     std::array<std::vector<double>, dim> traction;
@@ -310,9 +319,7 @@ namespace tsunamix::sph
     std::vector<std::uint8_t>            near_wall; ///< owned: a surface wall in the list
     std::array<double, 3>                wall_shear_force_{};
     std::vector<double> pr, vol, m_eff, nu_eff, is_fluid; ///< per-particle pair factors
-    std::vector<std::array<double, 3>> structure_reference; ///< per structure, m
-    /// this rank's share of each structure's (Fx, Fy, Fz, Mx, My, Mz)
-    std::vector<std::array<ExactSum, 6>> structure_sum;
+    StructureLoads structures; ///< the loads the structure pass sums
     unsigned long long last_fluid_count = 0;
   };
 
