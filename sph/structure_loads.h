@@ -12,7 +12,7 @@
 #include <iosfwd>
 #include <vector>
 
-#include "sph/exact_sum.h"
+#include "common/exact_sum.h"
 #include "sph/structures.h"
 
 namespace tsunamix::sph
