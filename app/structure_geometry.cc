@@ -171,7 +171,7 @@ namespace tsunamix
       const auto         &S  = prm.structures;
       const auto         &db = prm.dam_break;
       const double        L = db.reservoir_length, Lc = db.channel_length, Wc = db.channel_width;
-      const bool          closed_end = db.channel_end == "wall";
+      const bool          closed_end = db.channel_end == ChannelEnd::wall;
       std::vector<Mesh>   meshes;
       for (std::size_t k = 0; k < S.files.size(); ++k)
         {
@@ -330,7 +330,7 @@ namespace tsunamix
     const double L    = db.reservoir_length, Lc = db.channel_length;
     const double thick = wall_thickness(prm.sph);
     const double tol   = 1e-9 * dx;
-    const bool   closed_end = db.channel_end == "wall";
+    const bool   closed_end = db.channel_end == ChannelEnd::wall;
 
     std::vector<Placed> placed;
     for (std::size_t k = 0; k < S.files.size(); ++k)

@@ -26,7 +26,9 @@ namespace tsunamix
 {
   namespace analytic
   {
-    /// Gravitational acceleration used unless the caller gives another, m/s^2.
+    /// Gravitational acceleration used unless the caller gives another, m/s^2;
+    /// also the default of SPH/Gravity (SphParameters::gravity), the one
+    /// gravity every solver of a run reads (RunParameters::gravity()).
     constexpr double default_gravity = 9.81;
 
     /// Depth-averaged state of a 1D shallow-water flow.

@@ -8,8 +8,26 @@
 #include <string>
 #include <vector>
 
+#include "common/analytic.h"
+
 namespace tsunamix
 {
+  /// Dam break/Channel end: what closes the channel at x = Channel length.
+  enum class ChannelEnd
+  {
+    open,   ///< free overfall: water leaves and is counted as outflow
+    wall,   ///< closed tank
+    outflow ///< non-reflecting open boundary (SPH outlet buffer, SWE outflow boundary)
+  };
+
+  /// Coupling/Inlet condition: what the SPH inlet takes from the SWE state at x_i.
+  enum class InletCondition
+  {
+    state,         ///< the SWE's depth and discharge both
+    discharge,     ///< q = h u; the depth follows from the SPH's outgoing invariant
+    characteristic ///< the incoming invariant u + 2 sqrt(g h) only
+  };
+
   /// Geometry and initial state of the dam break (CONTRACT §3, "Dam break").
   struct DamBreakParameters
   {
@@ -19,7 +37,7 @@ namespace tsunamix
     double channel_length    = 14.0; ///< m
     double channel_width     = 1.4;  ///< m (3D SPH, 2D SWE)
     bool   open_end          = true; ///< channel end: open or outflow (water leaves) or wall
-    std::string channel_end   = "open"; ///< open (free overfall) | wall | outflow (open boundary)
+    ChannelEnd  channel_end   = ChannelEnd::open;
     std::string reservoir_end = "wall"; ///< wall | inflow (x = -L is an inlet, InflowParameters)
   };
 
@@ -79,11 +97,12 @@ namespace tsunamix
     double particle_spacing       = 0.005; ///< dx, m
     double smoothing_length_ratio = 2.1;   ///< l / dx
     double speed_of_sound         = 125.0; ///< c0, m/s
-    double reference_density      = 1000.0; ///< rho0, kg/m^3
+    double reference_density      = 1000.0; ///< rho0, kg/m^3; also the SWE's (RunParameters::density())
     double kinematic_viscosity    = 1e-6;  ///< nu^K, m^2/s
     double smagorinsky_constant   = 0.17;  ///< Cs, eq. (6)
     double gamma                  = 7.0;   ///< Tait exponent, eq. (5)
-    double gravity                = 9.81;  ///< m/s^2
+    /// g, m/s^2: the run's gravity, also the SWE's (RunParameters::gravity())
+    double gravity                = analytic::default_gravity;
     /// S = tan(theta): gravity is g (sin theta, -cos theta) in the bed's frame
     /// (x along the bed, the last coordinate normal to it), sph/gravity.h
     double bed_slope              = 0.0;
@@ -150,7 +169,7 @@ namespace tsunamix
     double interface_position = 8.0; ///< m: x_i, the SPH inlet plane (2D/1D and 3D/2D)
     double overlap_width      = 0.5; ///< m: the SWE ends at x_i + overlap width
     std::string overlap_polygon_file; ///< closed "x y" polygon (absolute path); empty = strip
-    std::string inlet_condition = "state"; ///< SPH inlet: state (default) | discharge | characteristic
+    InletCondition inlet_condition = InletCondition::state; ///< what the SPH inlet imposes
     /// s: time constant of the first-order low-pass of the SPH's section state at
     /// x_R before it becomes the SWE's exterior state (0 = the step mean as it is)
     double exchange_filter_time = 0.0;
@@ -208,5 +227,12 @@ namespace tsunamix
     OutputParameters   output;
     std::string        case_file;     ///< the .prm path (for messages)
     std::string        effective_prm; ///< the full effective parameter set as text
+
+    /// The run's gravity, m/s^2, and water density, kg/m^3: one value each,
+    /// read by every solver of the run (SPH, SWE, their loads and design
+    /// forces), so that coupled solvers cannot disagree. In the .prm they are
+    /// SPH/Gravity and SPH/Reference density (CONTRACT §3) in every mode.
+    double gravity() const { return sph.gravity; }
+    double density() const { return sph.reference_density; }
   };
 } // namespace tsunamix

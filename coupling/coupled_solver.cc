@@ -25,7 +25,7 @@ namespace tsunamix::coupling
     s.mode          = "swe";
     s.dimension     = prm.dimension - 1;
     s.dam_break.channel_length = o.x_swe;
-    s.dam_break.channel_end    = "outflow";
+    s.dam_break.channel_end    = ChannelEnd::outflow;
     s.swe.right_boundary       = "state";
     s.swe.coupled              = true;
     return s;
@@ -344,9 +344,9 @@ namespace tsunamix::coupling
           const double w = span > 0 ? std::clamp((time - t_a) / span, 0.0, 1.0) : 1.0;
           return std::array<double, 2>{level_a[0] + w * (level_b[0] - level_a[0]),
                                        level_a[1] + w * (level_b[1] - level_a[1])};
-        }, prm.coupling.inlet_condition == "state"          ? sph::CouplingFace::InletImposes::state :
-           prm.coupling.inlet_condition == "characteristic" ? sph::CouplingFace::InletImposes::characteristic :
-                                                              sph::CouplingFace::InletImposes::discharge);
+        }, prm.coupling.inlet_condition == InletCondition::state          ? sph::CouplingFace::InletImposes::state :
+           prm.coupling.inlet_condition == InletCondition::characteristic ? sph::CouplingFace::InletImposes::characteristic :
+                                                                            sph::CouplingFace::InletImposes::discharge);
         sph_face->set_coupling_stations({overlap.x_swe});
       }
 

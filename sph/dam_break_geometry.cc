@@ -21,7 +21,7 @@ namespace tsunamix::sph
   {
     OpenEnds e;
     e.inlet  = p.dam_break.reservoir_end == "inflow";
-    e.outlet = p.dam_break.channel_end == "outflow";
+    e.outlet = p.dam_break.channel_end == ChannelEnd::outflow;
     if (e.inlet)
       {
         InflowData in;
@@ -58,7 +58,7 @@ namespace tsunamix::sph
     /// open ends get buffer zones (open_boundary.h).
     template <int dim>
     DamBreakGeometry<dim> fill(const double L, const double Lc, const double W, const double d0,
-                               const double h0, const std::string &channel_end,
+                               const double h0, const ChannelEnd channel_end,
                                const double water_end, const SphParameters &sph,
                                const TaitEOS &eos, const OpenEnds &ends,
                                const StructureSites &structures)
@@ -74,7 +74,7 @@ namespace tsunamix::sph
         return !solid.empty() && std::binary_search(solid.begin(), solid.end(),
                                                     std::array<long, 3>{i, j, k});
       };
-      const bool            open_end = channel_end == "open";
+      const bool            open_end = channel_end == ChannelEnd::open;
       const double          dx = sph.particle_spacing;
       const double          l  = sph.smoothing_length_ratio * dx;
       const int nl = sph.wall_layers > 0 ? sph.wall_layers : static_cast<int>(std::ceil(2.0 * l / dx));
@@ -250,7 +250,8 @@ namespace tsunamix::sph
                                                 const StructureSites &structures)
   {
     // open_end decides open against wall (older callers set only it)
-    const std::string end = db.channel_end == "outflow" ? "outflow" : db.open_end ? "open" : "wall";
+    const ChannelEnd end = db.channel_end == ChannelEnd::outflow ? ChannelEnd::outflow :
+                           db.open_end ? ChannelEnd::open : ChannelEnd::wall;
     return fill<dim>(db.reservoir_length, db.channel_length, db.channel_width,
                      db.impoundment_depth, db.still_water_depth, end, 0.0, sph, eos, ends,
                      structures);
@@ -264,7 +265,7 @@ namespace tsunamix::sph
   {
     // A tank is a "reservoir" of the water column's length and a closed
     // "channel" for the rest; no still water.
-    return fill<dim>(water_length, length - water_length, width, depth, 0.0, "wall", 0.0, sph,
+    return fill<dim>(water_length, length - water_length, width, depth, 0.0, ChannelEnd::wall, 0.0, sph,
                      eos, OpenEnds{}, structures);
   }
 

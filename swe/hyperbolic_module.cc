@@ -128,8 +128,10 @@ namespace tsunamix::swe
   template <int dim>
   ExteriorState<dim> HyperbolicModule<dim>::exterior_state(const double h_i, const Vec<dim> &v_i,
                                                            const ExteriorState<dim> &data,
-                                                           const Vec<dim> &n, const double h_eps)
+                                                           const Vec<dim> &n,
+                                                           const double h_eps) const
   {
+    const double gravity = settings.gravity;
     const bool   wet_i = h_i > h_eps, wet_d = data.h > h_eps;
     const double un_i = dot(v_i, n), c_i = std::sqrt(gravity * std::max(h_i, 0.0));
     const double un_d = dot(data.v, n), c_d = std::sqrt(gravity * std::max(data.h, 0.0));
@@ -173,7 +175,7 @@ namespace tsunamix::swe
     Exterior x;
     x.state  = exterior_state(h_i, v_i, data, b.normal, settings.dry_depth);
     x.lambda = max_wave_speed(h_i, dot(v_i, b.normal), x.state.h, dot(x.state.v, b.normal),
-                              settings.dry_depth);
+                              settings.dry_depth, settings.gravity);
     return x;
   }
 
@@ -215,7 +217,8 @@ namespace tsunamix::swe
   template <int dim>
   double HyperbolicModule<dim>::compute_viscosity(const StateVectors<dim> &U)
   {
-    const double  h_eps = settings.dry_depth;
+    const double  h_eps   = settings.dry_depth;
+    const double  gravity = settings.gravity;
     const double *h     = U.h.data();
     const double *z     = graph.z.data();
     // canonical pair orientation: by support point (x, then y), the same on
@@ -269,8 +272,8 @@ namespace tsunamix::swe
                 // canonical orientation (the point first in (x, y) order on the
                 // left) makes d_ij == d_ji bitwise on every rank: exact conservation.
                 const double lambda = before(i, j) ?
-                                        max_wave_speed(hs_ij, un_i, hs_ji, un_j, h_eps) :
-                                        max_wave_speed(hs_ji, -un_j, hs_ij, -un_i, h_eps);
+                                        max_wave_speed(hs_ij, un_i, hs_ji, un_j, h_eps, gravity) :
+                                        max_wave_speed(hs_ji, -un_j, hs_ij, -un_i, h_eps, gravity);
                 d_ij = lambda * an;
                 d[k] = d_ij;
                 if (transpose[k] != ~0u)
@@ -333,7 +336,8 @@ namespace tsunamix::swe
     if (tau > stage_tau_max * (1.0 + 1e-12))
       return false;
 
-    const double  h_eps = settings.dry_depth;
+    const double  h_eps   = settings.dry_depth;
+    const double  gravity = settings.gravity;
     const double *h     = U.h.data();
     const double *z     = graph.z.data();
     const bool    high  = settings.second_order;

@@ -14,6 +14,7 @@
  * bound), so the hot loop is compiled at -O3 with vectorisation.
  */
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "swe/graph.h"
@@ -65,6 +66,9 @@ namespace tsunamix::swe
       double friction_factor  = 0.0;  ///< Darcy-Weisbach f
       bool   second_order     = true;
       double smoothness_power = 1.0;  ///< p in alpha_i = (|sum (eta_j-eta_i)| / sum |eta_j-eta_i|)^p
+      /// g, m/s^2: the run's (RunParameters::gravity()); no default, so that
+      /// no second value of it exists (NaN shows a caller that forgot it)
+      double gravity = std::numeric_limits<double>::quiet_NaN();
     };
 
     /// Prescribed boundary data (docs/swe.md §3).
@@ -87,9 +91,9 @@ namespace tsunamix::swe
      * interior and the incoming v.n - 2 sqrt(g h) from the data, the
      * tangential velocity from upstream (docs/swe.md §3).
      */
-    static ExteriorState<dim> exterior_state(double h_i, const Vec<dim> &v_i,
-                                             const ExteriorState<dim> &data, const Vec<dim> &n,
-                                             double h_eps);
+    ExteriorState<dim> exterior_state(double h_i, const Vec<dim> &v_i,
+                                      const ExteriorState<dim> &data, const Vec<dim> &n,
+                                      double h_eps) const;
 
     HyperbolicModule(const Graph<dim> &graph, const Settings &settings);
 

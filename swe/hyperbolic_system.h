@@ -22,8 +22,6 @@
 
 namespace tsunamix::swe
 {
-  constexpr double gravity = 9.81; ///< m/s^2 (same as common/analytic.h)
-
   /// Small vector of @p dim doubles (a momentum, a velocity, a c_ij).
   template <int dim>
   struct Vec
@@ -77,10 +75,11 @@ namespace tsunamix::swe
    *    branch), whose root bounds h* from above. It stays finite as h_Z -> 0
    *    (it tends to the dry-front speed u_O + 2 c_O), where h_rr makes the
    *    shock-speed formula blow up like 1/sqrt(h_Z).
-   * A side below @p h_eps is dry: the exact fan to dry bed is used.
+   * A side below @p h_eps is dry: the exact fan to dry bed is used. @p gravity
+   * is g, m/s^2 (the run's, RunParameters::gravity()).
    */
   inline double max_wave_speed(const double h_L, const double u_L, const double h_R,
-                               const double u_R, const double h_eps)
+                               const double u_R, const double h_eps, const double gravity)
   {
     const bool dry_L = !(h_L > h_eps);
     const bool dry_R = !(h_R > h_eps);
@@ -127,12 +126,12 @@ namespace tsunamix::swe
 
   /**
    * Exact intermediate depth h* of the 1D Riemann problem (Newton on the
-   * depth function, for tests and the exact-solution checks only).
+   * depth function, for tests and the exact-solution checks only); g = @p gravity.
    */
   inline double exact_star_depth(const double h_L, const double u_L, const double h_R,
-                                 const double u_R)
+                                 const double u_R, const double gravity)
   {
-    auto f = [](const double h, const double hz) {
+    auto f = [gravity](const double h, const double hz) {
       if (h <= hz)
         return 2.0 * (std::sqrt(gravity * h) - std::sqrt(gravity * hz));
       return (h - hz) * std::sqrt(0.5 * gravity * (h + hz) / (h * hz));

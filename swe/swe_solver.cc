@@ -233,6 +233,7 @@ namespace tsunamix::swe
     settings.friction_factor  = prm.swe.darcy_friction_factor;
     settings.second_order     = prm.swe.second_order;
     settings.smoothness_power = prm.swe.smoothness_power;
+    settings.gravity          = prm.gravity();
     hyperbolic = std::make_unique<HyperbolicModule<dim>>(g, settings);
 
     auto  &bd = hyperbolic->boundary_data();
@@ -423,7 +424,7 @@ namespace tsunamix::swe
     const auto       &g = offline.graph;
     const std::size_t n = offline.solid.names.size();
     std::vector<sph::ExactSum> sum(n * 6);
-    const double rho = prm.sph.reference_density;
+    const double rho = prm.density(), gravity = prm.gravity();
     if constexpr (dim == 2)
       for (const auto &b : g.boundary)
         {

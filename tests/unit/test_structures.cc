@@ -25,7 +25,7 @@ namespace
     p.dam_break.channel_length    = 0.3;
     p.dam_break.impoundment_depth = 0.3;
     p.dam_break.still_water_depth = 0.3;
-    p.dam_break.channel_end       = "wall";
+    p.dam_break.channel_end       = ChannelEnd::wall;
     p.dam_break.open_end          = false;
     p.sph.particle_spacing        = 0.01;
     const auto file = std::filesystem::temp_directory_path() / "tsunamix_square.xz";

@@ -54,9 +54,10 @@ TEST(SweHyperbolicSystem, WaveSpeedBoundIsAnUpperBound)
     {
       const double hL = std::pow(10.0, logh(gen)), hR = std::pow(10.0, logh(gen));
       const double uL = uu(gen), uR = uu(gen);
-      const double hs = swe::exact_star_depth(hL, uL, hR, uR);
+      const double hs = swe::exact_star_depth(hL, uL, hR, uR, analytic::default_gravity);
       // exact extreme speeds
-      const double cL = std::sqrt(swe::gravity * hL), cR = std::sqrt(swe::gravity * hR);
+      const double cL = std::sqrt(analytic::default_gravity * hL),
+                   cR = std::sqrt(analytic::default_gravity * hR);
       double l1, l2;
       if (hs == 0.0)
         {
@@ -69,7 +70,7 @@ TEST(SweHyperbolicSystem, WaveSpeedBoundIsAnUpperBound)
           l2 = hs > hR ? uR + cR * std::sqrt(hs * (hs + hR) / (2 * hR * hR)) : uR + cR;
         }
       const double exact = std::max(std::max(-l1, 0.0), std::max(l2, 0.0));
-      const double bound = swe::max_wave_speed(hL, uL, hR, uR, 1e-12);
+      const double bound = swe::max_wave_speed(hL, uL, hR, uR, 1e-12, analytic::default_gravity);
       ASSERT_GE(bound, exact * (1 - 1e-10)) << hL << " " << uL << " " << hR << " " << uR;
       // measured against the naive speed max(|u| + c), which is not a bound but sets the scale
       const double naive = std::max(std::abs(uL) + cL, std::abs(uR) + cR);
