@@ -154,14 +154,16 @@ namespace tsunamix
     };
 
     /// In the order they are read and checked (the top level first: the
-    /// structures' lists need the mode and dimension).
+    /// structures' lists need the mode and dimension; the SWE's boundary
+    /// from Inflow before Inflow's own checks, which read its hydrograph
+    /// file, so that a hydrograph the SWE cannot take is named as such).
     const Section sections[] = {
       {bind_global, check_global, true, true, true},
       {bind_dam_break, check_dam_break, true, true, true},
       {bind_periodic_channel, nullptr, true, true, true}, // checked with the SPH
+      {bind_swe, check_swe, false, true, true},
       {bind_open_boundaries, check_open_boundaries, true, true, true},
       {bind_sph, check_sph, true, false, true},
-      {bind_swe, check_swe, false, true, true},
       {bind_coupling, nullptr, false, false, true},
       {bind_structures, nullptr, true, false, true}, // checked as it is read
       {bind_output, check_output, true, true, true},
