@@ -210,7 +210,7 @@ namespace tsunamix
       log.line(s.str());
       log.line(std::string(resuming ? "resuming " : "case ") +
                (resuming ? opt.resume : (opt.case_file.empty() ? "(defaults)" : opt.case_file)) +
-               " | mode " + prm.mode + " | dimension " + std::to_string(prm.dimension) +
+               " | mode " + std::string(mode_name(prm.mode)) + " | dimension " + std::to_string(prm.dimension) +
                " | end time " + std::to_string(prm.end_time) + " s | output " + out_dir.string());
     }
 
@@ -278,7 +278,7 @@ namespace tsunamix
                std::string(prm.structures.names.empty() ? "" : ", forces.csv, design_stations.csv") +
                (prm.structures.probe_names.empty() ? "" : ", pressures.csv") + ")");
       log.line("ParaView:  " + fs::absolute(rec.fields()).string() +
-               (prm.mode == "sph" ? "/particles.xmf" : "/"));
+               (prm.mode == Mode::sph ? "/particles.xmf" : "/"));
       log.line("plots:     python3 scripts/plot_run.py " + out_dir.string());
     }
   } // namespace

@@ -14,6 +14,10 @@ namespace tsunamix::parameters
   {
     const Choices<ChannelEnd> channel_ends = {
       {"open", ChannelEnd::open}, {"wall", ChannelEnd::wall}, {"outflow", ChannelEnd::outflow}};
+    const Choices<Mode>         modes = {
+      {"sph", Mode::sph}, {"swe", Mode::swe}, {"coupled", Mode::coupled}};
+    const Choices<ReservoirEnd> reservoir_ends = {
+      {"wall", ReservoirEnd::wall}, {"inflow", ReservoirEnd::inflow}};
     const Choices<InletCondition> inlet_conditions = {
       {"discharge", InletCondition::discharge},
       {"characteristic", InletCondition::characteristic},
@@ -24,7 +28,7 @@ namespace tsunamix::parameters
 
   void bind_global(Binder &b, RunParameters &p)
   {
-    b(p.mode, "Mode", "sph", Selection("sph|swe|coupled"),
+    b(p.mode, "Mode", "sph", modes,
       "Which solver runs: sph (particles only), swe (shallow water only), "
       "coupled (SWE reservoir/far field + SPH channel).");
     b(p.dimension, "Dimension", "2", Integer(1, 3),
@@ -35,13 +39,13 @@ namespace tsunamix::parameters
 
   void check_global(RunParameters &p, const std::string &where)
   {
-    if (p.mode == "sph")
+    if (p.mode == Mode::sph)
       check(p.dimension == 2 || p.dimension == 3, where, "Dimension",
             "= " + std::to_string(p.dimension) + ": SPH mode allows 2 (x-z plane) or 3");
-    if (p.mode == "swe")
+    if (p.mode == Mode::swe)
       check(p.dimension == 1 || p.dimension == 2, where, "Dimension",
             "= " + std::to_string(p.dimension) + ": SWE mode allows 1 or 2 (plan view)");
-    if (p.mode == "coupled")
+    if (p.mode == Mode::coupled)
       check(p.dimension == 2 || p.dimension == 3, where, "Dimension",
             "= " + std::to_string(p.dimension) + ": coupled mode allows 2 or 3 (the SPH's)");
     check(p.end_time > 0, where, "End time", "must be > 0 s");
@@ -64,7 +68,7 @@ namespace tsunamix::parameters
       "open: free overfall (water leaves, counted as outflow); wall: closed "
       "tank; outflow: non-reflecting open boundary (SPH: outlet buffer, "
       "subsection Outflow; SWE: outflow boundary).");
-    b(db.reservoir_end, "Reservoir end", "wall", Selection("wall|inflow"),
+    b(db.reservoir_end, "Reservoir end", "wall", reservoir_ends,
       "wall: closed reservoir; inflow: x = -L is an inlet driven by "
       "subsection Inflow (SPH: inlet buffer; SWE: state or discharge boundary).");
     b.leave();
@@ -81,12 +85,12 @@ namespace tsunamix::parameters
           where, "Dam break/Reservoir length, Channel length and Channel width",
           "must each be <= 10 000 km");
     check(db.impoundment_depth > 0, where, "Dam break/Impoundment depth", "must be > 0 m");
-    check(db.reservoir_length > 0 || (db.reservoir_end == "inflow" && db.reservoir_length == 0),
+    check(db.reservoir_length > 0 || (db.reservoir_end == ReservoirEnd::inflow && db.reservoir_length == 0),
           where, "Dam break/Reservoir length",
           "must be > 0 m (0 is allowed with Reservoir end = inflow: the inlet is then at x = 0)");
     check(db.still_water_depth <= db.impoundment_depth, where, "Dam break/Still water depth",
           "must not exceed the impoundment depth d0");
-    check(!(p.dimension == 3 || (p.mode == "swe" && p.dimension == 2)) || db.channel_width > 0,
+    check(!(p.dimension == 3 || (p.mode == Mode::swe && p.dimension == 2)) || db.channel_width > 0,
           where, "Dam break/Channel width", "must be > 0 m");
   }
 
@@ -130,7 +134,7 @@ namespace tsunamix::parameters
   void check_open_boundaries(RunParameters &p, const std::string &where)
   {
     const auto &db = p.dam_break;
-    if (db.reservoir_end == "inflow")
+    if (db.reservoir_end == ReservoirEnd::inflow)
       {
         const auto &in = p.inflow;
         check(std::isfinite(in.depth) && in.depth > 0, where, "Inflow/Depth",

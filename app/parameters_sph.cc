@@ -135,7 +135,7 @@ namespace tsunamix::parameters
       check(depth < db.reservoir_length + db.channel_length, where, "SPH/Buffer layers",
             "give a buffer " + std::to_string(depth) + " m deep, wider than the domain (" +
               std::to_string(db.reservoir_length + db.channel_length) + " m)");
-      if (db.reservoir_end == "inflow")
+      if (db.reservoir_end == ReservoirEnd::inflow)
         check(p.inflow.depth >= dx, where, "Inflow/Depth",
               "= " + std::to_string(p.inflow.depth) +
                 " m is less than one particle spacing (" + std::to_string(dx) + " m)");
@@ -147,13 +147,13 @@ namespace tsunamix::parameters
       const auto  &db = p.dam_break;
       const auto  &s  = p.sph;
       const double dx = s.particle_spacing;
-      check(p.mode == "sph", where, "Periodic channel/Enabled",
+      check(p.mode == Mode::sph, where, "Periodic channel/Enabled",
             "= true needs Mode = sph (it is an SPH geometry)");
       check(p.structures.files.empty() && p.structures.probe_names.empty(), where,
             "Periodic channel/Enabled",
             "= true excludes Structures/Files and Pressure probes (the periodic "
             "channel has no structures yet)");
-      check(db.reservoir_end == "wall" && db.channel_end != ChannelEnd::outflow, where,
+      check(db.reservoir_end == ReservoirEnd::wall && db.channel_end != ChannelEnd::outflow, where,
             "Periodic channel/Enabled",
             "= true excludes the open boundaries (Dam break/Reservoir end = inflow, "
             "Channel end = outflow)");
@@ -213,7 +213,7 @@ namespace tsunamix::parameters
     check(s.reference_density <= 1e5, where, "SPH/Reference density",
           "must be <= 100 000 kg/m^3");
     check(s.reference_density > 0, where, "SPH/Reference density", "must be > 0");
-    if (p.mode == "swe")
+    if (p.mode == Mode::swe)
       return; // the rest of the section is not used
     const auto  &db = p.dam_break;
     const double dx = s.particle_spacing;
@@ -232,10 +232,10 @@ namespace tsunamix::parameters
     check(s.force_cfl_number > 0, where, "SPH/Force CFL number", "must be > 0");
     check(s.viscous_cfl_number > 0, where, "SPH/Viscous CFL number", "must be > 0");
     check(s.advection_cfl_number > 0, where, "SPH/Advection CFL number", "must be > 0");
-    if (db.reservoir_end == "inflow" || db.channel_end == ChannelEnd::outflow)
+    if (db.reservoir_end == ReservoirEnd::inflow || db.channel_end == ChannelEnd::outflow)
       check_open_boundary_buffers(p, where);
-    check(s.bed_slope == 0 || p.mode == "sph", where, "SPH/Bed slope",
-          "must be 0 in " + p.mode + " mode (the SWE solver has no tilted gravity)");
+    check(s.bed_slope == 0 || p.mode == Mode::sph, where, "SPH/Bed slope",
+          "must be 0 in " + std::string(mode_name(p.mode)) + " mode (the SWE solver has no tilted gravity)");
     if (p.periodic_channel.enabled)
       check_periodic_channel(p, where);
   }

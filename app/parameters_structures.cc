@@ -95,7 +95,7 @@ namespace tsunamix::parameters
       const auto        files   = dealii::Utilities::split_string_list(lists.files, ',');
       const auto        offsets = dealii::Utilities::split_string_list(lists.offsets, ';');
       // 3D surfaces in 3D, and in the 2D (plan-view) SWE, where each is a hole in the mesh
-      const bool        surfaces = p.dimension == 3 || (p.mode == "swe" && p.dimension == 2);
+      const bool        surfaces = p.dimension == 3 || (p.mode == Mode::swe && p.dimension == 2);
       const std::size_t n_coord  = surfaces ? 3 : 2;
       const std::string coords   = surfaces ? "'x y z'" : "'x z'";
       for (const auto &f : files)
@@ -124,10 +124,10 @@ namespace tsunamix::parameters
         }
       read_probes(S, dealii::Utilities::split_string_list(lists.probes, ';'), n_coord, coords,
                   where);
-      check(S.probe_names.empty() || p.mode != "swe", where, "Structures/Pressure probes",
+      check(S.probe_names.empty() || p.mode != Mode::swe, where, "Structures/Pressure probes",
             "pressure probes are SPH outputs (Mode = sph or coupled); in Mode = swe a "
             "structure is a hole in the 2D mesh and has no probes");
-      check(S.files.empty() || p.mode != "swe" || p.dimension == 2, where, "Structures/Files",
+      check(S.files.empty() || p.mode != Mode::swe || p.dimension == 2, where, "Structures/Files",
             "structures in Mode = swe need Dimension = 2 (a plan-view mesh, in which each "
             "structure is a hole with wall faces; 3D surface files, offsets x y z); this run "
             "has Dimension = " + std::to_string(p.dimension));

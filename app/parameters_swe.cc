@@ -17,7 +17,7 @@ namespace tsunamix::parameters
       check(p.swe.left_boundary == "wall", where, "SWE/Left boundary",
             "= " + p.swe.left_boundary + " conflicts with Dam break/Reservoir end = inflow "
             "(leave it at wall: the Inflow section sets the boundary)");
-      const int    swe_dim = p.mode == "coupled" ? p.dimension - 1 : p.dimension;
+      const int    swe_dim = p.mode == Mode::coupled ? p.dimension - 1 : p.dimension;
       const double width   = swe_dim == 2 ? p.dam_break.channel_width : 1.0;
       if (p.inflow.type == "discharge")
         {
@@ -85,9 +85,9 @@ namespace tsunamix::parameters
 
   void check_swe(RunParameters &p, const std::string &where)
   {
-    if (p.mode != "sph" && p.dam_break.reservoir_end == "inflow")
+    if (p.mode != Mode::sph && p.dam_break.reservoir_end == ReservoirEnd::inflow)
       inflow_to_swe_boundary(p, where);
-    if (p.mode == "swe")
+    if (p.mode == Mode::swe)
       check(p.swe.cell_size > 0, where, "SWE/Cell size", "must be > 0 m");
   }
 } // namespace tsunamix::parameters

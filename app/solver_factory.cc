@@ -53,7 +53,7 @@ namespace tsunamix::app
     {
       const auto  &db      = prm.dam_break;
       const double h       = prm.swe.cell_size;
-      const int    swe_dim = prm.mode == "coupled" ? prm.dimension - 1 : prm.dimension;
+      const int    swe_dim = prm.mode == Mode::coupled ? prm.dimension - 1 : prm.dimension;
       return (db.reservoir_length + db.channel_length) / h *
              (swe_dim == 2 ? std::max(1.0, db.channel_width / h) : 1.0);
     }
@@ -76,7 +76,7 @@ namespace tsunamix::app
   std::optional<coupling::Overlap> run_overlap(const RunParameters &prm)
   {
 #ifdef TSUNAMIX_SWE_AVAILABLE
-    if (prm.mode == "coupled")
+    if (prm.mode == Mode::coupled)
       return coupling::Overlap::from(prm);
 #endif
     (void)prm;
@@ -89,7 +89,7 @@ namespace tsunamix::app
     SizeEstimate  e;
     RunParameters prm_sph = prm;
 #ifdef TSUNAMIX_SWE_AVAILABLE
-    if (prm.mode == "coupled")
+    if (prm.mode == Mode::coupled)
       {
         // the SPH covers [x_i, Channel length] only, the SWE [-L, x_R]
         const auto p_sph = coupling::sph_parameters(prm, *overlap);
@@ -97,13 +97,13 @@ namespace tsunamix::app
       }
 #endif
     const int on_node = ranks_on_this_node();
-    if (prm.mode != "swe")
+    if (prm.mode != Mode::swe)
       {
         const sph::SizeEstimate s = sph::estimate_size(prm_sph, on_node);
         e.particles               = s.particles;
         e.bytes_per_node          = s.bytes_per_node;
       }
-    if (prm.mode != "sph")
+    if (prm.mode != Mode::sph)
       {
         e.cells = swe_cells(prm);
         e.bytes_per_node += e.cells * 3000.0;
@@ -119,9 +119,9 @@ namespace tsunamix::app
       throw InputError(prm.case_file + ": Periodic channel/Enabled = true: periodic x needs "
                        "1 MPI rank (this run has " + std::to_string(n_ranks) +
                        "); run without mpirun, with threads (SPH/Threads)");
-    if (prm.mode == "sph")
+    if (prm.mode == Mode::sph)
       return sph::make_solver(prm, MPI_COMM_WORLD, geometry::make_structure_sites(prm)); // any ranks
-    if (prm.mode == "swe")
+    if (prm.mode == Mode::swe)
       {
 #ifdef TSUNAMIX_SWE_AVAILABLE
         return swe::make_solver(prm, MPI_COMM_WORLD, geometry::make_structure_footprint(prm));

@@ -14,7 +14,7 @@ using nlohmann::json;
 
 namespace tsunamix::app
 {
-  bool plan_view(const RunParameters &prm) { return prm.mode == "swe" && prm.dimension == 2; }
+  bool plan_view(const RunParameters &prm) { return prm.mode == Mode::swe && prm.dimension == 2; }
 
   SeriesPeaks series_peaks(const std::vector<double> &t, const std::vector<double> &v,
                            const double window)

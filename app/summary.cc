@@ -66,7 +66,7 @@ namespace tsunamix::app
     if (stats.contains("coupling"))
       coupling_ledger = stats["coupling"];
     const char *wait = std::getenv("OMP_WAIT_POLICY");
-    return {{"mode", prm.mode},
+    return {{"mode", mode_name(prm.mode)},
             {"dimension", prm.dimension},
             {"mpi_ranks", n_ranks},
             {"threads_per_rank", omp_get_max_threads()},

@@ -65,7 +65,7 @@ int main(int argc, char **argv)
   MPI_Init(&argc, &argv);
   const std::string which = argc > 1 ? argv[1] : "1d";
   RunParameters     p;
-  p.mode                        = "swe";
+  p.mode                        = Mode::swe;
   p.dam_break.reservoir_length  = 5;
   p.dam_break.channel_length    = 5;
   p.dam_break.impoundment_depth = 0.005;

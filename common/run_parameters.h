@@ -20,6 +20,27 @@ namespace tsunamix
     outflow ///< non-reflecting open boundary (SPH outlet buffer, SWE outflow boundary)
   };
 
+  /// Dam break/Reservoir end: what closes the reservoir at x = -L.
+  enum class ReservoirEnd
+  {
+    wall,  ///< closed reservoir
+    inflow ///< an inlet driven by subsection Inflow
+  };
+
+  /// Mode: which solvers run.
+  enum class Mode
+  {
+    sph,    ///< particles only
+    swe,    ///< shallow water only
+    coupled ///< the SWE over the reservoir and far field, the SPH downstream
+  };
+
+  /// The name of @p m in the parameter file and in summary.json.
+  inline const char *mode_name(const Mode m)
+  {
+    return m == Mode::sph ? "sph" : m == Mode::swe ? "swe" : "coupled";
+  }
+
   /// Coupling/Inlet condition: what the SPH inlet takes from the SWE state at x_i.
   enum class InletCondition
   {
@@ -38,7 +59,7 @@ namespace tsunamix
     double channel_width     = 1.4;  ///< m (3D SPH, 2D SWE)
     bool   open_end          = true; ///< channel end: open or outflow (water leaves) or wall
     ChannelEnd  channel_end   = ChannelEnd::open;
-    std::string reservoir_end = "wall"; ///< wall | inflow (x = -L is an inlet, InflowParameters)
+    ReservoirEnd reservoir_end = ReservoirEnd::wall; ///< x = -L: wall or an inlet (InflowParameters)
   };
 
   /// The periodic uniform open channel (SPH only, subsection "Periodic
@@ -212,7 +233,7 @@ namespace tsunamix
 
   struct RunParameters
   {
-    std::string mode      = "sph"; ///< sph | swe | coupled
+    Mode        mode      = Mode::sph;
     int         dimension = 2;
     double      end_time  = 10.0;  ///< s
     DamBreakParameters dam_break;

@@ -18,7 +18,7 @@ namespace tsunamix::coupling
   RunParameters swe_parameters(const RunParameters &prm, const Overlap &o)
   {
     RunParameters s = prm;
-    s.mode          = "swe";
+    s.mode          = Mode::swe;
     s.dimension     = prm.dimension - 1;
     s.dam_break.channel_length = o.x_swe;
     s.dam_break.channel_end    = ChannelEnd::outflow;
@@ -30,11 +30,11 @@ namespace tsunamix::coupling
   RunParameters sph_parameters(const RunParameters &prm, const Overlap &o)
   {
     RunParameters p = prm;
-    p.mode          = "sph";
+    p.mode          = Mode::sph;
     // the SPH's "reservoir" starts at its inlet x_i (a negative length puts
     // the inlet downstream of the dam, in the channel)
     p.dam_break.reservoir_length = -o.x_inlet;
-    p.dam_break.reservoir_end    = "inflow";
+    p.dam_break.reservoir_end    = ReservoirEnd::inflow;
     p.inflow                     = InflowParameters{};
     p.inflow.type                = "state";
     p.inflow.depth   = o.x_inlet < 0 ? prm.dam_break.impoundment_depth :

@@ -20,7 +20,7 @@ namespace tsunamix::sph
   OpenEnds OpenEnds::from(const RunParameters &p)
   {
     OpenEnds e;
-    e.inlet  = p.dam_break.reservoir_end == "inflow";
+    e.inlet  = p.dam_break.reservoir_end == ReservoirEnd::inflow;
     e.outlet = p.dam_break.channel_end == ChannelEnd::outflow;
     if (e.inlet)
       {

@@ -28,7 +28,7 @@ namespace tsunamix::sph
     double fluid = pc.enabled ? pc.length * pc.depth / (dx * dx) :
                                 (db.reservoir_length * db.impoundment_depth +
                                  db.channel_length * db.still_water_depth) / (dx * dx);
-    if (db.reservoir_end == "inflow")
+    if (db.reservoir_end == ReservoirEnd::inflow)
       {
         // what the inlet can bring in over the run, and its buffer
         const double q = std::max(std::abs(prm.inflow.discharge),

@@ -83,7 +83,7 @@ namespace tsunamix::swe
       fail("Dam break/Impoundment depth", "must be > 0 m (a depth cannot be negative)");
     if (!(db.still_water_depth >= 0))
       fail("Dam break/Still water depth", "must be >= 0 m (a depth cannot be negative)");
-    if (!(db.reservoir_length > 0 || (db.reservoir_length == 0 && db.reservoir_end == "inflow")) ||
+    if (!(db.reservoir_length > 0 || (db.reservoir_length == 0 && db.reservoir_end == ReservoirEnd::inflow)) ||
         !(db.channel_length > 0 || s.coupled))
       fail("Dam break/Reservoir length and Channel length",
            "must be > 0 m (Reservoir length = 0 only with Reservoir end = inflow)");

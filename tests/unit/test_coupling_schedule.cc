@@ -235,7 +235,7 @@ namespace
 
     explicit Rig(const double h_s, const double filter_time = 0.0, const int drop_every = 0)
     {
-      prm.mode                           = "coupled";
+      prm.mode                           = Mode::coupled;
       prm.dam_break.reservoir_length     = 4.0;
       prm.swe.cell_size                  = 0.25;
       prm.sph.particle_spacing           = 0.01;
@@ -425,7 +425,7 @@ TEST(CouplingSchedule, StructureInTheOverlapRefused)
 TEST(CouplingSchedule, MeshFileRefused)
 {
   RunParameters prm;
-  prm.mode          = "coupled";
+  prm.mode          = Mode::coupled;
   prm.swe.mesh_file = "channel.msh";
   coupling::Overlap o;
   try

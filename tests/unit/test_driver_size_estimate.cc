@@ -47,7 +47,7 @@ TEST(DriverSizeEstimate, SphLayout3DAndInflow)
   EXPECT_NEAR(e.bytes_per_node, e.particles * (200 + 1700 + 200), 1e-6);
 
   RunParameters q            = small_tank();
-  q.dam_break.reservoir_end  = "inflow";
+  q.dam_break.reservoir_end  = ReservoirEnd::inflow;
   q.inflow.discharge         = 0.1;
   q.end_time                 = 2.0;
   // 0.1 x 2 / 0.01 = 20 brought in, 20 x 1.5 x max(8, 0.2 / 0.1) = 240 in the buffer
@@ -57,11 +57,11 @@ TEST(DriverSizeEstimate, SphLayout3DAndInflow)
 TEST(DriverSizeEstimate, EachModeCountsItsSolvers)
 {
   RunParameters p = small_tank();
-  p.mode          = "sph";
+  p.mode          = Mode::sph;
   const auto sph  = app::estimate_size(p, std::nullopt);
   EXPECT_NEAR(sph.particles, 188.0, 1e-9);
   EXPECT_EQ(sph.cells, 0.0);
-  p.mode            = "swe";
+  p.mode            = Mode::swe;
   p.dimension       = 1;
   p.swe.cell_size   = 0.05;
   const auto swe    = app::estimate_size(p, std::nullopt);

@@ -91,7 +91,7 @@ namespace
   RunParameters dry_dam_break()
   {
     RunParameters p;
-    p.mode                          = "sph";
+    p.mode                          = Mode::sph;
     p.dimension                     = 2;
     p.dam_break.reservoir_length    = 2.5;
     p.dam_break.impoundment_depth   = 0.3;

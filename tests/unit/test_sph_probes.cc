@@ -24,7 +24,7 @@ namespace
   RunParameters tiny_dam_break()
   {
     RunParameters p; // tests/cli/tiny_sph.prm
-    p.mode                        = "sph";
+    p.mode                        = Mode::sph;
     p.dimension                   = 2;
     p.dam_break.reservoir_length  = 0.5;
     p.dam_break.impoundment_depth = 0.1;

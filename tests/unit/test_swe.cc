@@ -19,7 +19,7 @@ namespace
   RunParameters swe_parameters(int dim, double L, double Lc, double d0, double h0, double dx)
   {
     RunParameters p;
-    p.mode                          = "swe";
+    p.mode                          = Mode::swe;
     p.dimension                     = dim;
     p.dam_break.reservoir_length    = L;
     p.dam_break.channel_length      = Lc;
