@@ -277,8 +277,7 @@ namespace tsunamix
                " (gauges.csv, discharge.csv, mass.csv, front.csv, profile.csv, summary.json" +
                std::string(prm.structures.names.empty() ? "" : ", forces.csv, design_stations.csv") +
                (prm.structures.probe_names.empty() ? "" : ", pressures.csv") + ")");
-      log.line("ParaView:  " + fs::absolute(rec.fields()).string() +
-               (prm.mode == Mode::sph ? "/particles.xmf" : "/"));
+      log.line("ParaView:  " + (fs::absolute(rec.fields()) / solver.field_index()).string());
       log.line("plots:     python3 scripts/plot_run.py " + out_dir.string());
     }
   } // namespace

@@ -57,8 +57,8 @@ namespace tsunamix::app
     , root(root)
     , resuming(resuming)
     , thresh(prm.dam_break.still_water_depth + prm.gauges.arrival_threshold)
-    , velocity_on(prm.gauges.velocity_interval > 0 && prm.mode != Mode::swe)
-    , probe_dx(prm.mode == Mode::swe ? prm.swe.cell_size : prm.sph.particle_spacing)
+    , velocity_on(prm.gauges.velocity_interval > 0 && solver.has_vertical_structure())
+    , probe_dx(solver.probe_spacing())
     , sustained_samples(std::max<std::uint64_t>(
         1, static_cast<std::uint64_t>(
              std::llround(sustained_arrival_hold / prm.gauges.output_interval))))

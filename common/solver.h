@@ -69,6 +69,18 @@ namespace tsunamix
       return {};
     }
 
+    /// Whether velocity_profile() can give anything: the solver resolves
+    /// the vertical (SPH), or only depth means (SWE).
+    virtual bool has_vertical_structure() const { return false; }
+
+    /// The length its probes resolve, m: the particle spacing or the cell
+    /// size (the along-channel profile samples no finer).
+    virtual double probe_spacing() const = 0;
+
+    /// The file of fields/ that ParaView opens for the whole series
+    /// (relative to fields/; empty: the folder, one file per part).
+    virtual std::string field_index() const { return ""; }
+
     virtual MassBalance mass_balance() const = 0;
 
     /// Structures (subsection Structures): the load ON each BY the water at

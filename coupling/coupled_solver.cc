@@ -196,6 +196,10 @@ namespace tsunamix::coupling
         return f_sph > overlap.x_inlet ? f_sph : std::min(f_swe, overlap.x_inlet);
       }
 
+      // the gauges' profiles and spacing are the SPH's (the channel's)
+      bool   has_vertical_structure() const override { return true; }
+      double probe_spacing() const override { return sph->probe_spacing(); }
+
       std::vector<std::array<double, 2>> velocity_profile(const double x) const override
       {
         return sph->velocity_profile(x); // collective on the SPH; empty upstream of x_i

@@ -232,6 +232,10 @@ namespace tsunamix::sph
 
     double front_position() const override { return probes.front_position(); }
 
+    bool   has_vertical_structure() const override { return true; }
+    double probe_spacing() const override { return prm.sph.particle_spacing; }
+    std::string field_index() const override { return "particles.xmf"; }
+
     std::vector<std::array<double, 2>> velocity_profile(const double x) const override
     {
       return probes.velocity_profile(x);

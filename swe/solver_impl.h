@@ -54,6 +54,7 @@ namespace tsunamix::swe
     MassBalance mass_balance() const override;
     void   write_fields(const std::string &fields_dir) override;
     nlohmann::json sizes() const override;
+    double         probe_spacing() const override { return prm.swe.cell_size; }
     const WorkCounters &work() const override { return counters; }
     nlohmann::json statistics() const override;
     void save_checkpoint(std::ostream &out) const override;

@@ -89,6 +89,7 @@ namespace
     }
     void                write_fields(const std::string &) override {}
     nlohmann::json      sizes() const override { return {{"cells", nodes.size()}}; }
+    double              probe_spacing() const override { return 0.05; }
     const WorkCounters &work() const override { return counters; }
     void                save_checkpoint(std::ostream &out) const override
     {
@@ -176,6 +177,7 @@ namespace
     MassBalance         mass_balance() const override { return balance; }
     void                write_fields(const std::string &) override {}
     nlohmann::json      sizes() const override { return {{"particles", 1}}; }
+    double              probe_spacing() const override { return 0.02; }
     const WorkCounters &work() const override { return counters; }
     std::vector<std::array<double, 6>> structure_boxes() const override { return boxes; }
     void save_checkpoint(std::ostream &out) const override

@@ -49,6 +49,10 @@ namespace tsunamix::driver_test
       return q;
     }
     double front_position() const override { return 2.0 * t; }
+    double spacing = 0.1; ///< what probe_spacing() reports, m
+    bool   vertical = true;
+    double probe_spacing() const override { return spacing; }
+    bool   has_vertical_structure() const override { return vertical; }
     MassBalance mass_balance() const override { return {1.0, 1.0 - t, t, 0.0}; }
     std::vector<std::array<double, 6>> structure_loads() const override { return loads; }
     std::vector<std::array<double, 6>> structure_boxes() const override { return boxes; }
