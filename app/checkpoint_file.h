@@ -23,11 +23,11 @@ namespace tsunamix
 
 namespace tsunamix::app
 {
-  /// One gauge's arrival bookkeeping (CONTRACT §4, arrival_times).
+  /// One gauge's arrival bookkeeping (docs/user_guide.md, Output directory, arrival_times).
   struct GaugeState
   {
     bool   arrived = false;
-    double arrival = std::numeric_limits<double>::quiet_NaN(); ///< first crossing (CONTRACT)
+    double arrival = std::numeric_limits<double>::quiet_NaN(); ///< first crossing (the seed's definition, docs/user_guide.md)
     double h_prev  = 0, t_prev = 0;
     /// the current run of samples above the threshold: its interpolated
     /// start and its length in samples (0: below)

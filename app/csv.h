@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file csv.h
- * The run's CSV files (CONTRACT §4): a writer that a resumed run truncates
+ * The run's CSV files (docs/user_guide.md, Output directory): a writer that a resumed run truncates
  * back to its checkpointed size, and a reader of whole columns for the
  * post-processing at the end of a run.
  */

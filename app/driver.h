@@ -2,7 +2,7 @@
 /**
  * @file driver.h
  * The run driver: one time loop for every mode. It owns the output
- * directory (CONTRACT §4), progress and signals, and orchestrates the
+ * directory (docs/user_guide.md, Output directory), progress and signals, and orchestrates the
  * units that do the rest: the solver factory and size estimate
  * (solver_factory.h), the recordings (recorder.h: gauges, arrival times,
  * front, profile, velocity profiles, checkpoints through

@@ -1,4 +1,4 @@
-// tsunamix: command line entry point (CONTRACT §2).
+// tsunamix: command line entry point (docs/user_guide.md, The executable).
 #include <CLI/CLI.hpp>
 #include <mpi.h>
 

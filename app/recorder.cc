@@ -152,7 +152,7 @@ namespace tsunamix::app
   {
     if (forces_csv.is_open())
       {
-        // 2D: Fx, Fz; 3D: Fx, Fy, Fz, Mx, My, Mz (CONTRACT §4)
+        // 2D: Fx, Fz; 3D: Fx, Fy, Fz, Mx, My, Mz (docs/user_guide.md, Output directory)
         std::vector<double> v;
         for (const auto &L : loads)
           for (int c = 0; c < 6; ++c)

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file recorder.h
- * What a run records (CONTRACT §4) from the solver's face: the CSV files,
+ * What a run records (docs/user_guide.md, Output directory) from the solver's face: the CSV files,
  * the arrival times, the profile, the field snapshots and the checkpoints.
  */
 #include <array>

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file summary.h
- * summary.json (CONTRACT §4): the run's end state, arrivals, mass ledger,
+ * summary.json (docs/user_guide.md, Output directory): the run's end state, arrivals, mass ledger,
  * sizes and throughput, from the solver's face and the driver's state.
  */
 #include <nlohmann/json.hpp>

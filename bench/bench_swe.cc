@@ -1,5 +1,5 @@
 // SWE throughput: DoF-stage updates per second for the 1D and 2D dam break
-// (issue 3 performance anchor), with the error at that resolution.
+// (the shallow-water performance anchor, docs/performance.md), with the error at that resolution.
 //
 //   mpirun -np 2 build/bench/bench_swe [1d|2d|channel] [cells]
 //

@@ -5,7 +5,7 @@
  * used to verify the SPH and shallow-water solvers and to build the
  * validation plots.
  *
- * Geometry (CONTRACT §3): the dam (gate) is at x = 0, the reservoir of depth
+ * Geometry (docs/user_guide.md, Parameters): the dam (gate) is at x = 0, the reservoir of depth
  * d0 occupies x < 0, the channel x > 0 holds still water of depth h0 (0 for
  * a dry bed); horizontal bed; the dam is removed instantaneously at t = 0.
  * Units are SI; g is a parameter everywhere (default 9.81 m/s^2).
@@ -131,7 +131,7 @@ namespace tsunamix
 
     /**
      * Stoker (1957) ideal wet-bed dam break (h0 > 0), seed eq. (11) and the
-     * relations of shared/reference/analytic.md:
+     * relations of docs/analytic.md §8:
      *   U^2 = g h2 (h2 + h0) / (2 h0)      (Bélanger, = seed eq. 11)
      *   u2  = U (1 - h0/h2)                 (mass across the bore)
      *   u2 + 2 sqrt(g h2) = 2 sqrt(g d0)    (Riemann invariant through the fan)

@@ -1,5 +1,5 @@
 #pragma once
-/// @file errors.h  The three failure classes of CONTRACT §2 and their exit codes.
+/// @file errors.h  The three failure classes and their exit codes (docs/user_guide.md, The executable).
 #include <stdexcept>
 #include <string>
 

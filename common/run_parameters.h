@@ -49,7 +49,7 @@ namespace tsunamix
     characteristic ///< the incoming invariant u + 2 sqrt(g h) only
   };
 
-  /// Geometry and initial state of the dam break (CONTRACT §3, "Dam break").
+  /// Geometry and initial state of the dam break (docs/user_guide.md, Parameters).
   struct DamBreakParameters
   {
     double reservoir_length  = 50.0; ///< L, m: reservoir occupies -L <= x <= 0
@@ -74,7 +74,7 @@ namespace tsunamix
     double initial_velocity = 0.0; ///< m/s, uniform along x at t = 0
   };
 
-  /// The upstream inlet (CONTRACT §3, "Inflow"), SPH and SWE alike.
+  /// The upstream inlet (docs/user_guide.md, Open boundaries), SPH and SWE alike.
   struct InflowParameters
   {
     std::string type = "state"; ///< state: impose depth and velocity | discharge: impose q
@@ -112,7 +112,7 @@ namespace tsunamix
     dual
   };
 
-  /// SPH model (CONTRACT §3, "SPH"); defaults are the seed's Table 1.
+  /// SPH model (docs/user_guide.md, Parameters); defaults are the seed's Table 1.
   struct SphParameters
   {
     double particle_spacing       = 0.005; ///< dx, m
@@ -158,7 +158,7 @@ namespace tsunamix
     double wake_strength             = 0.2; ///< Coles' Pi of the log-wake law (W6)
   };
 
-  /// Shallow-water solver (CONTRACT §3, "SWE").
+  /// Shallow-water solver (docs/swe.md).
   struct SweParameters
   {
     double cell_size             = 0.05; ///< m
@@ -172,7 +172,7 @@ namespace tsunamix
     std::string inflow_hydrograph;         ///< "t0:Q0, t1:Q1, ..." m^3/s (per unit width in 1D)
     std::string mesh_file;                 ///< Gmsh file for 2D; empty = channel of width W
     std::string bathymetry = "flat";       ///< flat | bump
-    // --- added by the SWE solver (issue 3), docs/swe.md ---
+    // --- the SWE solver's (docs/swe.md) ---
     double bump_height     = 0.1;  ///< m, bump crest above the flat bed (Bathymetry = bump)
     double bump_center     = -1.0; ///< m, x of the crest
     double bump_half_width = 1.0;  ///< m: z = H max(0, 1 - ((x - xc)/w)^2)
@@ -196,7 +196,7 @@ namespace tsunamix
     double exchange_filter_time = 0.0;
   };
 
-  /// Coastal structures (CONTRACT §3, "Structures"), SPH mode.
+  /// Coastal structures (docs/user_guide.md, Structures), SPH mode.
   struct StructureParameters
   {
     std::vector<std::string> files;   ///< absolute paths (resolved against the case file)
@@ -252,7 +252,7 @@ namespace tsunamix
     /// The run's gravity, m/s^2, and water density, kg/m^3: one value each,
     /// read by every solver of the run (SPH, SWE, their loads and design
     /// forces), so that coupled solvers cannot disagree. In the .prm they are
-    /// SPH/Gravity and SPH/Reference density (CONTRACT §3) in every mode.
+    /// SPH/Gravity and SPH/Reference density (docs/user_guide.md, Parameters) in every mode.
     double gravity() const { return sph.gravity; }
     double density() const { return sph.reference_density; }
   };

@@ -4,7 +4,7 @@
  * The one face every solver (SPH, SWE) shows to the run driver and to the
  * coupling: prepare, stable time step, advance, probes, output, checkpoint.
  * SPH-only and SWE-only runs are the same driver with one solver and no
- * partner (STYLE.md §3).
+ * partner.
  */
 #include <array>
 #include <iosfwd>

@@ -5,7 +5,7 @@
  * Zoltan (recursive coordinate bisection on weighted particle positions),
  * halo queries on the kept cuts, and particle migration.
  *
- * This is the load-balancing layer of MPI-parallel SPH (issue 5): a
+ * This is the load-balancing layer of MPI-parallel SPH (docs/theory.md, Parallel SPH): a
  * partition that balances the weights, the boxes of the parts for halo
  * selection (which ranks must see a particle within a distance h), and the
  * exchange that moves every particle to its new owner, and the halo: which

@@ -2,7 +2,7 @@
 /**
  * @file pair_physics.h
  * The SPH model of the seed paper as small inline functions of one particle
- * pair (i, j) or one particle: no loops, no MPI, no storage (STYLE.md §2).
+ * pair (i, j) or one particle: no loops, no MPI, no storage.
  * SphSystem's passes own the loops, the threading and the exchanges and call
  * these; docs/theory.md gives the equations. Every function keeps the exact
  * operation order of the formula it names, so the passes are bitwise the

@@ -22,7 +22,7 @@
 
 namespace tsunamix::swe
 {
-  /// Boundary conditions of CONTRACT / issue 3 (docs/swe.md §3).
+  /// Boundary conditions (docs/swe.md §3).
   enum class BoundaryKind : int
   {
     wall    = 0, ///< reflecting (slip) wall: q . n = 0

@@ -10,7 +10,7 @@
  * Darcy-Weisbach friction update.
  *
  * Everything is a small inlined function of one state or one pair: no loops
- * over the mesh, no MPI, no deal.II (STYLE.md §2). docs/swe.md gives the
+ * over the mesh, no MPI, no deal.II. docs/swe.md gives the
  * equations; numbers in comments refer to its sections.
  *
  *   d_t h + div q = 0

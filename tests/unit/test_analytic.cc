@@ -1,5 +1,5 @@
 // Unit tests of common/analytic: the reference numbers of
-// shared/reference/analytic.md, conservation, continuity and limits.
+// docs/analytic.md §8, conservation, continuity and limits.
 #include "common/analytic.h"
 
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ namespace
     return sum;
   }
 
-  /// One row of the two tables of shared/reference/analytic.md (h0 = 0.05 m wet).
+  /// One row of the two tables of docs/analytic.md §8 (h0 = 0.05 m wet).
   struct TableRow
   {
     double d0;

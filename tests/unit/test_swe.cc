@@ -1,4 +1,4 @@
-// SWE solver: unit, regression and verification tests (issue 3, docs/swe.md §6).
+// SWE solver: unit, regression and verification tests (docs/swe.md §6).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -173,7 +173,7 @@ TEST(SweWellBalanced, LakeAtRestWithDryIsland2D) { lake_at_rest<2>(1000); }
 TEST(SweVerification, RitterConvergence)
 {
   // [-5, 5] m, dam at 0, d0 = 0.005 m, dry downstream, t = 6 s (the anchor
-  // problem of issue 3, shifted so the dam is at x = 0)
+  // problem of docs/swe.md §6, shifted so the dam is at x = 0)
   const double             d0 = 0.005, T = 6.0;
   analytic::Ritter         ritter(d0);
   std::vector<ConvergenceRow> rows;
