@@ -1,5 +1,6 @@
 #pragma once
 /// @file errors.h  The three failure classes and their exit codes (docs/user_guide.md, The executable).
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,14 @@ namespace tsunamix
   {
     using std::runtime_error::runtime_error;
   };
+
+  /// @p v as a message shows it (the stream's default: 0.4, 1e-06).
+  inline std::string number_text(const double v)
+  {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  }
 
   constexpr int exit_input_error       = 2;
   constexpr int exit_numerical_failure = 3;

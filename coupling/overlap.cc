@@ -11,12 +11,7 @@ namespace tsunamix::coupling
 {
   namespace
   {
-    std::string str(const double v)
-    {
-      std::ostringstream o;
-      o << v;
-      return o.str();
-    }
+    std::string str(const double v) { return number_text(v); }
   } // namespace
 
 

@@ -24,12 +24,7 @@ namespace tsunamix::geometry
 {
   namespace
   {
-    std::string str(const double v)
-    {
-      std::ostringstream o;
-      o << v;
-      return o.str();
-    }
+    std::string str(const double v) { return number_text(v); }
 
     /// What an error message starts with: the structure, its file, the parameter.
     std::string where(const StructureParameters &S, const std::size_t k)
