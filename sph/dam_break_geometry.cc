@@ -53,27 +53,32 @@ namespace tsunamix::sph
 
   namespace
   {
-    /// Generic lattice filler: cells (i[, j], k) of size dx, centre at
-    /// (x0 + (i + 1/2) dx, ...). Solid cells become walls; water cells fluid;
-    /// open ends get buffer zones (open_boundary.h).
-    template <int dim>
-    DamBreakGeometry<dim> fill(const double L, const double Lc, const double W, const double d0,
-                               const double h0, const ChannelEnd channel_end,
-                               const double water_end, const SphParameters &sph,
-                               const TaitEOS &eos, const OpenEnds &ends,
-                               const StructureSites &structures)
+    /// fill's sizes: the lattice in cells, the wall height in cells, gravity
+    /// and the particle volume.
+    struct LatticeSizes
     {
-      DamBreakGeometry<dim> G;
-      // lattice sites inside a structure (sorted by index): no fluid there
-      std::vector<std::array<long, 3>> solid;
-      solid.reserve(structures.sites.size());
-      for (const auto &s : structures.sites)
-        solid.push_back(s.index);
-      std::sort(solid.begin(), solid.end());
-      auto in_structure = [&](const long i, const long j, const long k) {
-        return !solid.empty() && std::binary_search(solid.begin(), solid.end(),
-                                                    std::array<long, 3>{i, j, k});
-      };
+      bool   open_end;
+      double dx;
+      int    nl, nb;
+      long   nL, nC, nW, nd, nh, nw_water_end, ntop, n_levels;
+      double g, Vp;
+    };
+
+    /// An inlet buffer site: slot (j, k) of generation (column) i.
+    template <int dim>
+    struct InletSlot
+    {
+      Vec<dim>      x;
+      std::uint64_t slot, generation;
+    };
+
+    /// fill's set-up: the lattice's sizes (sets G's wall layers and wall top).
+    template <int dim>
+    LatticeSizes lattice_sizes(DamBreakGeometry<dim> &G, const double L, const double Lc,
+                               const double W, const double d0, const double h0,
+                               const ChannelEnd channel_end, const double water_end,
+                               const SphParameters &sph, const OpenEnds &ends)
+    {
       const bool            open_end = channel_end == ChannelEnd::open;
       const double          dx = sph.particle_spacing;
       const double          l  = sph.smoothing_length_ratio * dx;
@@ -93,16 +98,44 @@ namespace tsunamix::sph
         ends.inlet ? std::max(ntop, static_cast<long>(std::ceil(1.5 * ends.max_inlet_depth / dx))) : 0;
       const double g  = gravity_components(sph).normal;
       const double Vp = std::pow(dx, dim);
+      return {open_end, dx, nl, nb, nL, nC, nW, nd, nh, nw_water_end, ntop, n_levels, g, Vp};
+    }
+
+    /// The lattice pass: walls (with their normals), fluid and outlet-buffer
+    /// particles into G, inlet-buffer sites into inlet_slots.
+    template <int dim>
+    void fill_lattice(DamBreakGeometry<dim> &G, std::vector<InletSlot<dim>> &inlet_slots,
+                      const LatticeSizes &sz, const double L, const TaitEOS &eos,
+                      const OpenEnds &ends, const StructureSites &structures)
+    {
+      // lattice sites inside a structure (sorted by index): no fluid there
+      std::vector<std::array<long, 3>> solid;
+      solid.reserve(structures.sites.size());
+      for (const auto &s : structures.sites)
+        solid.push_back(s.index);
+      std::sort(solid.begin(), solid.end());
+      auto in_structure = [&](const long i, const long j, const long k) {
+        return !solid.empty() && std::binary_search(solid.begin(), solid.end(),
+                                                    std::array<long, 3>{i, j, k});
+      };
+      const bool   open_end     = sz.open_end;
+      const double dx           = sz.dx;
+      const int    nl           = sz.nl;
+      const int    nb           = sz.nb;
+      const long   nL           = sz.nL;
+      const long   nC           = sz.nC;
+      const long   nW           = sz.nW;
+      const long   nd           = sz.nd;
+      const long   nh           = sz.nh;
+      const long   nw_water_end = sz.nw_water_end;
+      const long   ntop         = sz.ntop;
+      const long   n_levels     = sz.n_levels;
+      const double g            = sz.g;
+      const double Vp           = sz.Vp;
 
       const long i_begin = ends.inlet ? -nb : -nl;
       const long i_end = nL + nC + (ends.outlet ? nb : nl); // exclusive
       const long j_lo = dim == 3 ? -nl : 0, j_hi = dim == 3 ? nW + nl : 1;
-      struct Slot
-      {
-        Vec<dim>      x;
-        std::uint64_t slot, generation;
-      };
-      std::vector<Slot> inlet_slots;
       for (long i = i_begin; i < i_end; ++i)
         for (long j = j_lo; j < j_hi; ++j)
           for (long k = -nl; k < std::max(ntop, n_levels); ++k)
@@ -171,6 +204,21 @@ namespace tsunamix::sph
                   G.particles.add(x, rho, rho * Vp, fluid);
                 }
             }
+    }
+
+    /// Structure-wall particles (after the lattice), then the domain box
+    /// and the outflow plane.
+    template <int dim>
+    void add_structure_walls_and_box(DamBreakGeometry<dim> &G, const LatticeSizes &sz,
+                                     const double L, const double Lc, const double W,
+                                     const TaitEOS &eos, const OpenEnds &ends,
+                                     const StructureSites &structures)
+    {
+      const bool   open_end = sz.open_end;
+      const double dx       = sz.dx;
+      const int    nl       = sz.nl;
+      const int    nb       = sz.nb;
+      const double Vp       = sz.Vp;
       // structure walls: after the lattice, before the inlet slots (whose ids
       // come last: the inlet numbers its births from there)
       for (const auto &s : structures.sites)
@@ -202,7 +250,22 @@ namespace tsunamix::sph
           G.box_high[1] = W + thick;
         }
       G.outflow_x = open_end ? Lc : std::numeric_limits<double>::infinity();
+    }
 
+    /// The open ends: the inlet (its slots' particles, ids after all others)
+    /// and the outlet.
+    template <int dim>
+    void add_open_boundaries(DamBreakGeometry<dim> &G, const LatticeSizes &sz,
+                             const std::vector<InletSlot<dim>> &inlet_slots, const double L,
+                             const double Lc, const TaitEOS &eos, const OpenEnds &ends)
+    {
+      const double dx       = sz.dx;
+      const int    nb       = sz.nb;
+      const long   nW       = sz.nW;
+      const long   nh       = sz.nh;
+      const long   n_levels = sz.n_levels;
+      const double g        = sz.g;
+      const double Vp       = sz.Vp;
       if (ends.inlet)
         {
           OpenBoundary b;
@@ -239,6 +302,25 @@ namespace tsunamix::sph
           b.dry_fluid = nh == 0;
           G.boundaries.push_back(b);
         }
+    }
+
+    /// Generic lattice filler: cells (i[, j], k) of size dx, centre at
+    /// (x0 + (i + 1/2) dx, ...). Solid cells become walls; water cells fluid;
+    /// open ends get buffer zones (open_boundary.h).
+    template <int dim>
+    DamBreakGeometry<dim> fill(const double L, const double Lc, const double W, const double d0,
+                               const double h0, const ChannelEnd channel_end,
+                               const double water_end, const SphParameters &sph,
+                               const TaitEOS &eos, const OpenEnds &ends,
+                               const StructureSites &structures)
+    {
+      DamBreakGeometry<dim>       G;
+      const LatticeSizes          sz =
+        lattice_sizes(G, L, Lc, W, d0, h0, channel_end, water_end, sph, ends);
+      std::vector<InletSlot<dim>> inlet_slots;
+      fill_lattice(G, inlet_slots, sz, L, eos, ends, structures);
+      add_structure_walls_and_box(G, sz, L, Lc, W, eos, ends, structures);
+      add_open_boundaries(G, sz, inlet_slots, L, Lc, eos, ends);
       return G;
     }
   } // namespace
