@@ -336,7 +336,6 @@ namespace tsunamix::swe
     if (tau > stage_tau_max * (1.0 + 1e-12))
       return false;
 
-    const double  h_eps   = settings.dry_depth;
     const double  gravity = settings.gravity;
     const double *h     = U.h.data();
     const double *z     = graph.z.data();
@@ -429,6 +428,22 @@ namespace tsunamix::swe
         sum_neg[i]   = p_neg;
       }
 
+    add_boundary_terms(U, V, tau);
+    if (high)
+      compute_limiter();
+    limited_update(U, V, tau);
+    return true;
+  }
+
+
+  template <int dim>
+  void HyperbolicModule<dim>::add_boundary_terms(const StateVectors<dim> &U, StateVectors<dim> &V,
+                                                 const double tau)
+  {
+    const double  h_eps   = settings.dry_depth;
+    const double  gravity = settings.gravity;
+    const double *h       = U.h.data();
+
     // ---- boundary terms: the lumped natural flux -f(U_i) . N_i, eq. (2.6);
     //      on "state" boundaries the local Lax-Friedrichs flux against the
     //      exterior state (weak, conservative), eq. (3.2) ---------------------
@@ -466,22 +481,34 @@ namespace tsunamix::swe
           q_low[c][i] -= factor * (q_i[c] * vN + 0.5 * gravity * h_i * h_i * b.N[c]);
         V.ledger.flux[kb] = U.ledger.flux[kb] + tau * qN;
       }
+  }
 
+
+  template <int dim>
+  void HyperbolicModule<dim>::compute_limiter()
+  {
     // ---- limiter: Zalesak-form convex limiting of the depth, eq. (2.8) -------
-    if (high)
+    for (unsigned i = 0; i < graph.n_owned; ++i)
       {
-        for (unsigned i = 0; i < graph.n_owned; ++i)
-          {
-            const double hl   = h_low[i];
-            const double hmax = std::max(bound_max[i], hl);
-            const double hmin = std::min(bound_min[i], hl);
-            const double room_up = hmax - hl, room_down = hmin - hl;
-            r_plus[i]  = sum_pos[i] > room_up ? room_up / sum_pos[i] : 1.0;
-            r_minus[i] = sum_neg[i] < room_down ? room_down / sum_neg[i] : 1.0;
-          }
-        double *arrays[2] = {r_plus.data(), r_minus.data()};
-        const_cast<GhostExchange &>(graph.exchange).exchange(arrays, 2);
+        const double hl   = h_low[i];
+        const double hmax = std::max(bound_max[i], hl);
+        const double hmin = std::min(bound_min[i], hl);
+        const double room_up = hmax - hl, room_down = hmin - hl;
+        r_plus[i]  = sum_pos[i] > room_up ? room_up / sum_pos[i] : 1.0;
+        r_minus[i] = sum_neg[i] < room_down ? room_down / sum_neg[i] : 1.0;
       }
+    double *arrays[2] = {r_plus.data(), r_minus.data()};
+    const_cast<GhostExchange &>(graph.exchange).exchange(arrays, 2);
+  }
+
+
+  template <int dim>
+  void HyperbolicModule<dim>::limited_update(const StateVectors<dim> &U, StateVectors<dim> &V,
+                                             const double tau)
+  {
+    const double  h_eps = settings.dry_depth;
+    const double *h     = U.h.data();
+    const bool    high  = settings.second_order;
 
     // ---- pass C: limited update, friction, wet/dry cutoff -------------------
     const double f = settings.friction_factor;
@@ -525,7 +552,6 @@ namespace tsunamix::swe
         for (int c = 0; c < dim; ++c)
           V.q[c][i] = q_new[c];
       }
-    return true;
   }
 
 

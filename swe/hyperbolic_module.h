@@ -128,6 +128,12 @@ namespace tsunamix::swe
     /// One limited forward-Euler step U -> V (owned part of V); returns false if tau > tau_max.
     bool euler_step(const StateVectors<dim> &U, StateVectors<dim> &V, double tau,
                     bool reuse_viscosity, double t_stage);
+    /// euler_step's parts after pass B: the boundary terms into h_low, q_low
+    /// and V's ledger; the limiter factors r_plus, r_minus (second order); pass C,
+    /// the limited update into V with friction and the wet/dry cutoff.
+    void add_boundary_terms(const StateVectors<dim> &U, StateVectors<dim> &V, double tau);
+    void compute_limiter();
+    void limited_update(const StateVectors<dim> &U, StateVectors<dim> &V, double tau);
 
     /// The exterior state of boundary node @p k (kind state) against depth
     /// @p h_i and the cached velocity there, and the wave-speed bound between them.
