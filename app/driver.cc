@@ -217,7 +217,7 @@ namespace tsunamix
         {
           // a gauge off the bed's extent reads 0: say so (the seed's default
           // positions lie mostly outside a coastal domain)
-          const auto bed = coastal::Bed::read(prm.bathymetry.file, prm.dimension);
+          const auto bed = coastal::Bed::read(prm);
           for (std::size_t k = 0; k < prm.gauges.names.size(); ++k)
             {
               const double x = prm.gauges.positions[k];

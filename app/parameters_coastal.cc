@@ -24,7 +24,8 @@ namespace tsunamix::parameters
     b(p.geometry, "Geometry", "dam break", geometries,
       "dam break: the reservoir and channel of subsection Dam break; "
       "bathymetry: the domain and the bed of Bathymetry/File, the sea of "
-      "subsection Waves (so far: Mode = swe, Dimension 1 or 2).");
+      "subsection Waves (so far Mode = swe, Dimension 1 or 2, and Mode = sph, "
+      "Dimension 2 or 3).");
     b.enter("Bathymetry");
     b(p.bathymetry.file, "File", "", Anything(),
       "Geometry = bathymetry: the bed, relative to the case file. 1D SWE: "
@@ -32,7 +33,9 @@ namespace tsunamix::parameters
       "its extent [x_first, x_last], the sea at x_first. 2D SWE: a "
       "georeferenced raster GDAL reads (GeoTIFF, ESRI ASCII grid, netCDF; z "
       "up, m, not rotated); the domain is its extent, the sea at x minimum, "
-      "walls along y.");
+      "walls along y. SPH: the same CSV in 2D (x-z) and raster in 3D; the bed "
+      "becomes wall particles, walls close both ends up to SPH/Wall height "
+      "ratio times the deepest still depth.");
     b.resolve_recorded(p.bathymetry.file, "File");
     b.leave();
 
@@ -71,19 +74,42 @@ namespace tsunamix::parameters
               "is only read with Geometry = bathymetry");
         return;
       }
-    check(p.mode == Mode::swe, where, "Geometry",
+    check(p.mode != Mode::coupled, where, "Geometry",
           "= bathymetry is implemented for Mode = swe (Dimension = 1: a CSV profile, "
-          "Dimension = 2: a raster); the SPH bed and the coupled coastal runs are not yet");
+          "Dimension = 2: a raster) and Mode = sph (Dimension = 2: a CSV profile, "
+          "Dimension = 3: a raster); the coupled coastal runs are not yet");
+    // the plan dimension of the bed: the SWE's own, the SPH's less the vertical
+    const int plan = coastal::Bed::plan_dimension_of(p);
     check(!p.bathymetry.file.empty(), where, "Bathymetry/File",
           std::string("is empty: Geometry = bathymetry needs ") +
-            (p.dimension == 1 ? "a CSV with header x,z" : "a raster GDAL reads (GeoTIFF, ESRI ASCII grid, netCDF)"));
+            (plan == 1 ? "a CSV with header x,z" : "a raster GDAL reads (GeoTIFF, ESRI ASCII grid, netCDF)"));
     // InputError names the file and what is wrong with it
-    const auto bed = coastal::Bed::read(p.bathymetry.file, p.dimension);
+    const auto bed = coastal::Bed::read(p.bathymetry.file, plan);
     const double yc = bed.y_centre();
     check(std::isfinite(w.still_water_level), where, "Waves/Still water level", "must be finite");
-    check(p.swe.cell_size < bed.x_max() - bed.x_min(), where, "SWE/Cell size",
-          "= " + number_text(p.swe.cell_size) + " m: must be below the extent of Bathymetry/File (" +
-            number_text(bed.x_max() - bed.x_min()) + " m)");
+    if (p.mode == Mode::swe)
+      check(p.swe.cell_size < bed.x_max() - bed.x_min(), where, "SWE/Cell size",
+            "= " + number_text(p.swe.cell_size) + " m: must be below the extent of Bathymetry/File (" +
+              number_text(bed.x_max() - bed.x_min()) + " m)");
+    else
+      {
+        const double dx = p.sph.particle_spacing;
+        check(2 * dx < bed.x_max() - bed.x_min() &&
+                (plan == 1 || dx < bed.y_max() - bed.y_min()),
+              where, "SPH/Particle spacing",
+              "= " + number_text(dx) + " m: the extent of Bathymetry/File must hold at least two "
+              "columns of particles");
+        check(p.sph.bed_slope == 0, where, "SPH/Bed slope",
+              "must be 0 with Geometry = bathymetry: the slope is the bed's (Bathymetry/File)");
+        check(p.dam_break.reservoir_end == ReservoirEnd::wall &&
+                p.dam_break.channel_end != ChannelEnd::outflow && !p.periodic_channel.enabled,
+              where, "Dam break/Reservoir end",
+              "= inflow, Dam break/Channel end = outflow and Periodic channel do not apply to "
+              "Geometry = bathymetry: the coastal SPH domain is closed by walls at both ends");
+        check(w.type != WaveType::surface_elevation, where, "Waves/Type",
+              "= surface elevation needs the SWE's seaward boundary: use Mode = swe (Mode = sph "
+              "takes none or solitary)");
+      }
     const double d_sea = w.still_water_level - bed.z(bed.x_min(), yc);
     if (w.type != WaveType::none)
       check(d_sea > 0, where, "Bathymetry/File",

@@ -69,7 +69,7 @@ namespace tsunamix::app
     profile_x1    = pc ? prm.periodic_channel.length : prm.dam_break.channel_length;
     if (prm.geometry == Geometry::bathymetry)
       {
-        const auto bed = coastal::Bed::read(prm.bathymetry.file, prm.dimension);
+        const auto bed = coastal::Bed::read(prm);
         profile_x0     = bed.x_min();
         profile_x1     = bed.x_max();
         for (const double x : G.positions)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/raster.h"
+#include "common/run_parameters.h"
 
 namespace tsunamix::coastal
 {
@@ -77,6 +78,15 @@ namespace tsunamix::coastal
     double y_max() const { return plan_dimension == 1 ? 0.0 : surface.y_max(); }
     /// the centre line y (2D), where gauges and the solitary crest's depth are read
     double y_centre() const { return 0.5 * (y_min() + y_max()); }
+
+    /// The plan dimension of a run's bed: the SWE's own dimension, the
+    /// SPH's (and so a coupled run's SPH) less the vertical.
+    static int plan_dimension_of(const RunParameters &p)
+    {
+      return p.mode == Mode::sph ? p.dimension - 1 : p.dimension;
+    }
+    /// Bathymetry/File of the run @p p, in its plan dimension.
+    static Bed read(const RunParameters &p) { return read(p.bathymetry.file, plan_dimension_of(p)); }
   };
 
   /**

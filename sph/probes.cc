@@ -29,15 +29,18 @@ namespace tsunamix::sph
   {}
 
   template <int dim>
-  bool Probes<dim>::probe_candidate(const std::size_t i) const
+  bool Probes<dim>::probe_candidate(const std::size_t i, const unsigned min_neighbours) const
   {
     const auto &P = system.particles();
-    return P.kind[i] == fluid && P.n_fluid_neighbours[i] >= probe_min_neighbours;
+    return P.kind[i] == fluid && P.n_fluid_neighbours[i] >= min_neighbours;
   }
 
   template <int dim>
-  typename Probes<dim>::MainBody Probes<dim>::main_body() const
+  typename Probes<dim>::MainBody Probes<dim>::main_body(const unsigned min_neighbours) const
   {
+    auto probe_candidate = [&](const std::size_t i) {
+      return this->probe_candidate(i, min_neighbours);
+    };
     const auto    &P    = system.particles();
     const double   gap  = system.kernel().support;
     const MPI_Comm comm = system.communicator();
@@ -110,7 +113,7 @@ namespace tsunamix::sph
     const MainBody body = main_body();
     const auto  &P    = system.particles();
     const double supp = system.kernel().support;
-    const double yc   = 0.5 * settings.channel_width;
+    const double yc   = settings.y_centre();
     std::sort(xs.begin(), xs.end());
     std::vector<Near> mine;
     if (!xs.empty())
@@ -214,7 +217,7 @@ namespace tsunamix::sph
   template <int dim>
   double Probes<dim>::depth_at(const double x, const std::vector<Near> &gathered) const
   {
-    return depth_at(x, 0.5 * settings.channel_width, gathered);
+    return depth_at(x, settings.y_centre(), gathered);
   }
 
   template <int dim>
@@ -255,21 +258,22 @@ namespace tsunamix::sph
       return c;
     };
     const double step    = dx / 8;
+    const double z_bed   = settings.bed_z(x, y);
     double       z       = z_top + supp;
     double       c_above = colour(z);
-    while (z > 0)
+    while (z > z_bed)
       {
-        const double z_below = std::max(0.0, z - step);
+        const double z_below = std::max(z_bed, z - step);
         const double c_below = colour(z_below);
         if (c_below >= 0.5)
           {
             // linear interpolation of the 1/2 crossing
             const double w = (c_below - 0.5) / std::max(c_below - c_above, 1e-300);
-            return std::max(0.0, z_below + w * (z - z_below));
+            return std::max(0.0, z_below + w * (z - z_below) - z_bed);
           }
         z       = z_below;
         c_above = c_below;
-        if (z <= 0)
+        if (z <= z_bed)
           break;
       }
     return 0.0;
@@ -293,7 +297,8 @@ namespace tsunamix::sph
                                                 const std::vector<Near> &gathered) const
   {
     const auto  &K = system.kernel();
-    const double h = depth_at(x, y, gathered);
+    const double h     = depth_at(x, y, gathered);
+    const double z_bed = settings.bed_z(x, y);
     if (!(h > 0))
       return {0.0, 0.0};
     std::vector<const Near *> near;
@@ -309,7 +314,7 @@ namespace tsunamix::sph
       {
         Vec<dim> point{};
         point[0]       = x;
-        point[dim - 1] = (m + 0.5) * h / nz;
+        point[dim - 1] = z_bed + (m + 0.5) * h / nz;
         if constexpr (dim == 3)
           point[1] = y;
         const auto [su, sw] = shepard_u(point, near);
@@ -324,14 +329,14 @@ namespace tsunamix::sph
   {
     const double start    = omp_get_wtime();
     const auto   gathered = gather_near(xs, false, dim == 3);
-    std::vector<double> ys{0.5 * settings.channel_width};
+    std::vector<double> ys{settings.y_centre()};
     if constexpr (dim == 3)
       {
-        const double W = settings.channel_width, l = system.kernel().l;
+        const double W = settings.channel_width, l = system.kernel().l, y0 = settings.y_min;
         const int    n = std::max(1, static_cast<int>(std::lround((W - 2 * l) / l)) + 1);
         ys.clear();
         for (int m = 0; m < n; ++m)
-          ys.push_back(n == 1 ? 0.5 * W : l + m * (W - 2 * l) / (n - 1));
+          ys.push_back(y0 + (n == 1 ? 0.5 * W : l + m * (W - 2 * l) / (n - 1)));
       }
     std::vector<std::array<double, 2>> out(xs.size(), {0.0, 0.0});
 #pragma omp parallel for schedule(dynamic, 1)
@@ -363,11 +368,19 @@ namespace tsunamix::sph
   }
 
   template <int dim>
+  double Probes<dim>::shoreline_position() const
+  {
+    const MainBody body = main_body(shoreline_min_neighbours);
+    return body.any ? body.x_hi : settings.front_when_dry;
+  }
+
+  template <int dim>
   std::vector<std::array<double, 2>> Probes<dim>::velocity_profile(const double x) const
   {
     const auto  &K        = system.kernel();
     const auto   gathered = gather_near({x}, false);
     const double h        = depth_at(x, gathered);
+    const double z_bed    = settings.bed_z(x, settings.y_centre());
     std::vector<std::array<double, 2>> profile;
     if (h < dx)
       return profile;
@@ -380,9 +393,9 @@ namespace tsunamix::sph
       {
         Vec<dim> point{};
         point[0]       = x;
-        point[dim - 1] = z;
+        point[dim - 1] = z_bed + z;
         if constexpr (dim == 3)
-          point[1] = 0.5 * settings.channel_width;
+          point[1] = settings.y_centre();
         const auto [su, sw] = shepard_u(point, near);
         if (sw > 0.2)
           profile.push_back({z, su / sw});

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,14 @@ namespace tsunamix::sph
     double channel_width    = 0; ///< m; 3D: the gauges stand on the centre line y = W/2
     double gravity          = 0; ///< m/s^2: the hydrostatic head of pressures()
     double front_when_dry   = 0; ///< front_position() with no water at all, m
+    double y_min            = 0; ///< m, 3D: the channel spans y_min <= y <= y_min + channel_width
+    /// Geometry = bathymetry: z of the bed under (x, y), m (depths and
+    /// sections are measured from it); empty: the flat bed z = 0
+    std::function<double(double, double)> bed;
+    /// z of the bed under (x, y): bed() or 0
+    double bed_z(const double x, const double y) const { return bed ? bed(x, y) : 0.0; }
+    /// the centre line y of the gauges (3D)
+    double y_centre() const { return y_min + 0.5 * channel_width; }
 
     /// From the SPH and DamBreak sections (front_when_dry: the reservoir's
     /// upstream wall, -reservoir_length).
@@ -69,6 +78,11 @@ namespace tsunamix::sph
     /// The downstream end of the main body (main_body()): isolated particles
     /// and drops ahead of it do not count.
     double front_position() const;
+    /// The landward end of the water on a beach (Geometry = bathymetry):
+    /// as front_position(), but a fluid particle with at least
+    /// shoreline_min_neighbours counts, so the thin swash tongue, one
+    /// particle thick, is water; a lone drop is not. Collective.
+    double shoreline_position() const;
     /// (z, u) at z = dx/2, 3 dx/2, ... below the depth at @p x (none if the
     /// depth is under dx); levels with too few particles are left out.
     std::vector<std::array<double, 2>> velocity_profile(double x) const;
@@ -95,6 +109,9 @@ namespace tsunamix::sph
     /// within 2l (a single particle has none, a drop of n particles n - 1; a
     /// one-layer sheet about 8, the free surface of a body about 25) ...
     static constexpr unsigned probe_min_neighbours = 5;
+    /// ... and for the shoreline, where the swash thins to one particle:
+    /// two fluid neighbours (a drop of two particles has one)
+    static constexpr unsigned shoreline_min_neighbours = 2;
 
     /// ... and belongs to the main body: the x interval of the largest group
     /// (most particles) of such particles that follow one another along x
@@ -119,14 +136,14 @@ namespace tsunamix::sph
       std::uint8_t  kind;
     };
 
-    bool probe_candidate(std::size_t i) const;
+    bool probe_candidate(std::size_t i, unsigned min_neighbours = probe_min_neighbours) const;
     /// The main body from bins of width 2l along x (from the least candidate
     /// x, found first): per bin the number of
     /// candidates and their least and largest x (integer sums and max
     /// reductions, so the same on any number of ranks). A gap wider than 2l
     /// can only lie between two occupied bins, and there it is the next bin's
     /// least x minus the previous one's largest. Collective.
-    MainBody main_body() const;
+    MainBody main_body(unsigned min_neighbours = probe_min_neighbours) const;
     /// Every rank's owned live particles within the kernel support of one
     /// of the vertical lines at @p xs (centre line in 3D), gathered on every
     /// rank and sorted by (x, id): the probes see the same particles in the

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <mpi.h>
 #include <istream>
+#include <memory>
 #include <ostream>
 
 #include "common/binary_io.h"
 #include "common/errors.h"
+#include "sph/bathymetry_geometry.h"
 #include "sph/checkpoint.h"
 #include "sph/dam_break_geometry.h"
 #include "common/exact_sum.h"
@@ -27,6 +29,34 @@ namespace tsunamix::sph
   using binary::put;
   using binary::put_vector;
 
+  namespace
+  {
+    /// Geometry = bathymetry: Bathymetry/File as the SPH reads it (2D: the
+    /// CSV profile, 3D: the raster); null otherwise.
+    std::shared_ptr<const coastal::Bed> read_bed(const RunParameters &p)
+    {
+      if (p.geometry != Geometry::bathymetry)
+        return nullptr;
+      return std::make_shared<const coastal::Bed>(
+        coastal::Bed::read(p));
+    }
+
+    /// The probes' settings; on a bed, depths are measured from it.
+    ProbeSettings probe_settings(const RunParameters &p,
+                                 const std::shared_ptr<const coastal::Bed> &bed)
+    {
+      auto s = ProbeSettings::from(p);
+      if (bed)
+        {
+          s.bed            = [bed](const double x, const double y) { return bed->z(x, y); };
+          s.front_when_dry = bed->x_min();
+          s.y_min          = bed->y_min();
+          s.channel_width  = bed->y_max() - bed->y_min();
+        }
+      return s;
+    }
+  } // namespace
+
   template <int dim>
   class SphSolver : public CouplableSolver
   {
@@ -35,11 +65,15 @@ namespace tsunamix::sph
       : prm(p)
       , dx(p.sph.particle_spacing)
       , system(p.sph, p.sph.particle_spacing, comm)
-      , probes(system, ProbeSettings::from(p))
+      , bed(read_bed(p))
+      , probes(system, probe_settings(p, bed))
       , structures(std::move(s))
     {
       if (p.sph.threads > 0)
         omp_set_num_threads(p.sph.threads);
+      if (bed && !structures.sites.empty())
+        throw InputError("Structures/Files: structures on a bed of Bathymetry/File (Geometry = "
+                         "bathymetry) are not implemented yet in the SPH");
     }
 
     void prepare() override
@@ -67,6 +101,22 @@ namespace tsunamix::sph
     /// The dam-break geometry with this run's open ends, or the periodic channel.
     DamBreakGeometry<dim> geometry()
     {
+      if (bed)
+        {
+          CoastalSea sea;
+          sea.bed               = [b = bed](const double x, const double y) { return b->z(x, y); };
+          sea.x0                = bed->x_min();
+          sea.x1                = bed->x_max();
+          sea.y0                = bed->y_min();
+          sea.y1                = bed->y_max();
+          const auto &w         = prm.waves;
+          sea.still_water_level = w.still_water_level;
+          if (w.type == WaveType::solitary)
+            sea.wave = coastal::SolitaryWave{
+              w.height, w.still_water_level - bed->z(w.crest_position, bed->y_centre()),
+              w.crest_position, prm.gravity()};
+          return make_bathymetry_geometry<dim>(sea, prm.sph, system.eos());
+        }
       if (prm.periodic_channel.enabled)
         return make_periodic_channel_geometry<dim>(prm.periodic_channel,
                                                    prm.dam_break.channel_width, prm.sph,
@@ -232,6 +282,16 @@ namespace tsunamix::sph
     }
 
     double front_position() const override { return probes.front_position(); }
+
+    /// The landward end of the water (Probes::shoreline_position()) on the
+    /// bed; 3D: the bed's z on the centre line at that x. Collective.
+    std::optional<std::array<double, 2>> shoreline() const override
+    {
+      if (!bed)
+        return std::nullopt;
+      const double x = probes.shoreline_position();
+      return std::array<double, 2>{x, bed->z(x, bed->y_centre())};
+    }
 
     bool   has_vertical_structure() const override { return true; }
     double probe_spacing() const override { return prm.sph.particle_spacing; }
@@ -511,7 +571,8 @@ namespace tsunamix::sph
     RunParameters       prm;
     double              dx;
     SphSystem<dim>      system;
-    Probes<dim>         probes; ///< on system (declared after it)
+    std::shared_ptr<const coastal::Bed> bed; ///< Geometry = bathymetry, else null
+    Probes<dim>         probes; ///< on system and bed (declared after them)
     StructureSites      structures;
     InflowData          inflow;
     Source              source; ///< coupling: the inlet's prescribed state in time

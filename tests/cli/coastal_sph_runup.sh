@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The SPH over a beach (cases/coastal/sph_solitary_beach.prm, Geometry =
+# bathymetry in Mode = sph): a solitary wave of H/d = 0.05 on a 1:5 beach,
+# 20 particles over the depth, run to 3.2 s (the run-up peaks near 2.8 s).
+# Its maximum run-up must lie within 10 % of the law R/d = 2.831
+# sqrt(cot beta) (H/d)^(5/4) (Synolakis 1987) and of the 1D SWE twin
+# (sph_solitary_beach_swe.prm, 5 mm cells); runup.csv must start at the
+# still shoreline within half a spacing in z and reach summary.json's maximum; no
+# particle is lost. The flat-sea gauge must see the crest pass at the wave's
+# height within 10 %. A short run on 1 rank against 2 ranks, and one
+# stopped on 1 rank and resumed on 3: runup.csv and gauges.csv bitwise.
+set -u
+exe=$1; src=$2
+w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
+cd "$w"
+fails=0
+sph=$src/cases/coastal/sph_solitary_beach.prm
+swe=$src/cases/coastal/sph_solitary_beach_swe.prm
+"$exe" run "$sph" -s "End time=3.2" -s "Output/Field interval=0" -o sph > sph.log 2>&1 ||
+  { echo "FAIL sph run"; tail sph.log; exit 1; }
+"$exe" run "$swe" -s "End time=3.2" -s "Output/Field interval=0" -o swe > swe.log 2>&1 ||
+  { echo "FAIL swe run"; tail swe.log; exit 1; }
+python3 - <<'PY' || fails=$((fails+1))
+import csv, json, math
+d, H, cot, dx = 0.2, 0.01, 5.0, 0.01
+law = d * 2.831 * math.sqrt(cot) * (H / d) ** 1.25
+a = json.load(open("sph/summary.json")); b = json.load(open("swe/summary.json"))
+R, Rs = a["runup"]["max"], b["runup"]["max"]
+ok = abs(R / law - 1) < 0.10 and abs(R / Rs - 1) < 0.10
+print(("ok  " if ok else "FAIL"), "SPH run-up %.5f m at t = %.2f s: %+.1f %% of the law's %.5f m, %+.1f %% of the SWE's %.5f m (t = %.2f s)"
+      % (R, a["runup"]["t_max"], 100 * (R / law - 1), law, 100 * (R / Rs - 1), Rs, b["runup"]["t_max"]))
+rows = list(csv.reader(open("sph/runup.csv")))
+x0, z0 = float(rows[1][1]), float(rows[1][2]); zmax = max(float(r[2]) for r in rows[1:])
+ok2 = rows[0] == ["t", "x", "z"] and abs(z0) <= 0.5 * dx + 1e-9 and abs(zmax - R) < 1e-12
+print(("ok  " if ok2 else "FAIL"), "runup.csv: %d rows, from (%.4f, %.4f) m (the still shoreline is 0, the last column of water holds one particle, dx/2 deep), highest z = summary's" % (len(rows) - 1, x0, z0))
+m = a["mass"]
+ok3 = m["relative_imbalance"] == 0 and a["sizes"]["particles_final"] == a["sizes"]["particles"]
+print(("ok  " if ok3 else "FAIL"), "mass: imbalance %g, %d of %d particles left" % (m["relative_imbalance"], a["sizes"]["particles_final"], a["sizes"]["particles"]))
+g = list(csv.DictReader(open("sph/gauges.csv")))
+peak = max(float(r["flat"]) for r in g) - d
+ok4 = abs(peak / H - 1) < 0.10
+print(("ok  " if ok4 else "FAIL"), "gauge at x = -4 m: crest %.2f mm above the level (H = %.0f mm)" % (1e3 * peak, 1e3 * H))
+raise SystemExit(0 if ok and ok2 and ok3 and ok4 else 1)
+PY
+short=( -s "End time=0.3" -s "Output/Field interval=0" )
+"$exe" run "$sph" "${short[@]}" -o one > one.log 2>&1 || { echo "FAIL 1-rank run"; tail one.log; exit 1; }
+mpirun --oversubscribe -np 2 "$exe" run "$sph" "${short[@]}" -o two > two.log 2>&1 ||
+  { echo "FAIL 2-rank run"; tail two.log; exit 1; }
+"$exe" run "$sph" "${short[@]}" -o cut --stop-after 400 > cut.log 2>&1
+rc=$?; [ $rc -eq 130 ] || { echo "FAIL cut run: exit $rc (want 130)"; tail cut.log; exit 1; }
+mpirun --oversubscribe -np 3 "$exe" run --resume cut/checkpoint > resume.log 2>&1 ||
+  { echo "FAIL resume"; tail -20 resume.log; exit 1; }
+for f in runup.csv gauges.csv; do
+  for o in two cut; do
+    cmp -s one/$f $o/$f && echo "ok   $f bitwise: 1 rank against $o" ||
+      { echo "FAIL $f: 1 rank and $o differ"; fails=$((fails+1)); }
+  done
+done
+echo "$fails failures"
+[ $fails -eq 0 ]
