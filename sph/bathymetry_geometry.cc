@@ -70,16 +70,18 @@ namespace tsunamix::sph
             x[1] = yc(j);
           // the sea over this column: still level plus the wave, where the bed is below the level
           const long ic = std::clamp(i, 0L, nX - 1);
+          // m layers of spacing dz = h / m over the column's depth h
           const double d   = sea.still_water_level - z0;
           const double eta = sea.wave && d > 0 ? sea.wave->elevation(x[0]) : 0.0;
           const long   m   = d > 0 ? std::lround((d + eta) / dx) : 0; // water layers
+          const double dz  = m > 0 ? (d + eta) / m : dx;
           const long   k_top =
             end_x || end_y ?
               std::max(0L, static_cast<long>(std::ceil((G.wall_top - z0) / dx - 0.5))) :
               m;
           for (long k = k_lo; k < k_top; ++k)
             {
-              x[dim - 1] = z0 + (k + 0.5) * dx;
+              x[dim - 1] = z0 + (k + 0.5) * (k < 0 || end_x || end_y ? dx : dz);
               if (k < 0 || end_x || end_y)
                 {
                   G.particles.add(x, eos.rho0, eos.rho0 * Vp, wall);
@@ -116,11 +118,12 @@ namespace tsunamix::sph
                     }
                   continue;
                 }
-              // water: hydrostatic under the column's lattice surface, the
-              // wave's depth-mean velocity and the vertical velocity that
-              // continuity and the bed give it (u z_b' - (z - z_b) du/dx)
-              const double rho = eos.hydrostatic_density(m * dx - (k + 0.5) * dx, g);
-              G.particles.add(x, rho, rho * Vp, fluid);
+              // water: hydrostatic under the column's surface, a volume of
+              // dx^(dim-1) dz, the wave's depth-mean velocity and the vertical
+              // velocity that continuity and the bed give it
+              // (u z_b' - (z - z_b) du/dx)
+              const double rho = eos.hydrostatic_density((m - k - 0.5) * dz, g);
+              G.particles.add(x, rho, rho * Vp / dx * dz, fluid);
               if (sea.wave)
                 {
                   const double y = dim == 3 ? x[1 % dim] : 0.0;
@@ -131,7 +134,7 @@ namespace tsunamix::sph
                   const double u    = u_at(x[0]);
                   const double dudx = (u_at(x[0] + 0.5 * dx) - u_at(x[0] - 0.5 * dx)) / dx;
                   const double sx   = (sea.bed(x[0] + 0.5 * dx, y) - sea.bed(x[0] - 0.5 * dx, y)) / dx;
-                  const double w    = u * sx - (k + 0.5) * dx * dudx;
+                  const double w    = u * sx - (k + 0.5) * dz * dudx;
                   G.particles.v[0].back()            = u;
                   G.particles.v_half[0].back()       = u;
                   G.particles.v[dim - 1].back()      = w;

@@ -8,9 +8,11 @@
  * solitary wave of Waves/Type = solitary riding on it.
  *
  * The lattice follows the bed column by column: column (i, j) stands at
- * x_i = x0 + (i + 1/2) dx (3D: y_j likewise) with its particles at
- * z = z_b(x_i, y_j) + (k + 1/2) dx, k < 0 the bed's wall particles, k >= 0
- * the water up to the surface. A column holds as many bed layers as reach
+ * x_i = x0 + (i + 1/2) dx (3D: y_j likewise) with its bed's wall particles
+ * at z = z_b(x_i, y_j) + (k + 1/2) dx, k < 0, and its water, of depth h to
+ * the still level plus the wave, in m = round(h / dx) layers of spacing
+ * dz = h / m at z_b + (k + 1/2) dz, 0 <= k < m, each of volume
+ * dx^(dim-1) dz: the surface is the wave's, not rounded to a layer. A column holds as many bed layers as reach
  * nl dx below the lowest bed within nl columns, so a steep bed leaves no
  * hole in the wall the kernel sees. The bed's surface layer (k = -1) has
  * the bed's unit normal. The domain's ends (x0, x1 and in 3D the sides)

@@ -8,7 +8,8 @@
 # still shoreline within half a spacing in z and reach summary.json's maximum; no
 # particle is lost. The flat-sea gauge must see the crest pass at the wave's
 # height within 10 %. A short run on 1 rank against 2 ranks, and one
-# stopped on 1 rank and resumed on 3: runup.csv and gauges.csv bitwise.
+# stopped on 1 rank and resumed on 3: runup.csv and gauges.csv bitwise. And
+# the 3D SPH over the same beach as a raster (a short run).
 set -u
 exe=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
@@ -56,5 +57,33 @@ for f in runup.csv gauges.csv; do
       { echo "FAIL $f: 1 rank and $o differ"; fails=$((fails+1)); }
   done
 done
+# 3D: the same beach as an ESRI ASCII grid 0.1 m wide (0.05 m pixels), 10
+# particles over the depth, 0.2 s: the raster read, the side walls, the
+# gauges on the centre line over the bed
+python3 - <<'PY'
+xs = [-6.4 + 0.05 * (i + 0.5) for i in range(138)]
+bed = lambda x: -0.2 if x < -1.0 else -0.2 + (x + 1.0) / 5.0
+with open("beach3d.asc", "w") as f:
+    f.write("ncols 138\nnrows 2\nxllcorner -6.4\nyllcorner 0\ncellsize 0.05\nNODATA_value -9999\n")
+    for _ in range(2):
+        f.write(" ".join("%.6f" % bed(x) for x in xs) + "\n")
+PY
+"$exe" run "$sph" -s "Dimension=3" -s "Bathymetry/File=$w/beach3d.asc" -s "SPH/Particle spacing=0.02" \
+  -s "End time=0.2" -s "Output/Field interval=0" -o three > three.log 2>&1 ||
+  { echo "FAIL 3D run"; tail three.log; exit 1; }
+python3 - <<'PY' || fails=$((fails+1))
+import csv, json
+s = json.load(open("three/summary.json"))
+g = list(csv.DictReader(open("three/gauges.csv")))
+flat = [float(r["flat"]) for r in g]
+mid = [float(r["mid_slope"]) for r in g]
+x0 = float(list(csv.reader(open("three/runup.csv")))[1][1])
+ok = (s["mass"]["relative_imbalance"] == 0 and s["sizes"]["particles_final"] == s["sizes"]["particles"]
+      and all(abs(h - 0.2) < 0.02 for h in flat) and all(abs(h - 0.1) < 0.02 for h in mid) and abs(x0) < 0.1)
+print(("ok  " if ok else "FAIL"), "3D over a raster: %d particles kept; the flat gauge %.4f-%.4f m (0.2), "
+      "mid-slope %.4f-%.4f m (0.1); shoreline at x = %.3f m" % (s["sizes"]["particles"], min(flat), max(flat),
+                                                                min(mid), max(mid), x0))
+raise SystemExit(0 if ok else 1)
+PY
 echo "$fails failures"
 [ $fails -eq 0 ]

@@ -184,6 +184,10 @@ TEST(SphBathymetry, SolitaryWaveStartsWithItsShallowWaterVelocity)
       u_max = std::max(u_max, G.particles.v[0][n]);
       if (std::abs(x + 1.0) < dx)
         top_at_crest = std::max(top_at_crest, z);
+      // each particle's volume is dx dz, dz = h / m over its column's depth h
+      const double h = -sea.bed(x, 0) + sea.wave->elevation(x);
+      const double dz = h / std::lround(h / dx);
+      EXPECT_NEAR(G.particles.mass[n] / G.particles.rho[n], dx * dz, 1e-15);
       // continuity on the flat bed: w = -(z - z_b) du/dx
       if (x < 1.0)
         {
@@ -193,8 +197,9 @@ TEST(SphBathymetry, SolitaryWaveStartsWithItsShallowWaterVelocity)
           EXPECT_NEAR(G.particles.v[1][n], -(z + d) * dudx, 1e-5) << x << " " << z;
         }
     }
-  // the crest column holds the still depth plus the wave's two layers
-  EXPECT_NEAR(top_at_crest, -d + (std::lround((d + H) / dx) - 0.5) * dx, 1e-12);
+  // the crest column holds round((d + H) / dx) layers over the depth d + H
+  const long m = std::lround((d + H) / dx);
+  EXPECT_NEAR(top_at_crest, -d + (m - 0.5) * (d + H) / m, 1e-5); // the column is dx/2 off the crest
   EXPECT_NEAR(u_max, sea.wave->velocity(-1.0, d), 1e-3 * u_max);
 }
 
