@@ -167,7 +167,7 @@ namespace tsunamix
     /// file, so that a hydrograph the SWE cannot take is named as such).
     const Section sections[] = {
       {bind_global, check_global, true, true, true},
-      {bind_coastal, check_coastal, true, true, false}, // so far SWE and SPH alone
+      {bind_coastal, check_coastal, true, true, true},
       {bind_dam_break, check_dam_break, true, true, true},
       {bind_periodic_channel, nullptr, true, true, true}, // checked with the SPH
       {bind_swe, check_swe, false, true, true},

@@ -24,8 +24,8 @@ namespace tsunamix::parameters
     b(p.geometry, "Geometry", "dam break", geometries,
       "dam break: the reservoir and channel of subsection Dam break; "
       "bathymetry: the domain and the bed of Bathymetry/File, the sea of "
-      "subsection Waves (so far Mode = swe, Dimension 1 or 2, and Mode = sph, "
-      "Dimension 2 or 3).");
+      "subsection Waves (so far Mode = swe, Dimension 1 or 2; Mode = sph, "
+      "Dimension 2 or 3; Mode = coupled, Dimension 2).");
     b.enter("Bathymetry");
     b(p.bathymetry.file, "File", "", Anything(),
       "Geometry = bathymetry: the bed, relative to the case file. 1D SWE: "
@@ -74,10 +74,11 @@ namespace tsunamix::parameters
               "is only read with Geometry = bathymetry");
         return;
       }
-    check(p.mode != Mode::coupled, where, "Geometry",
+    check(p.mode != Mode::coupled || p.dimension == 2, where, "Geometry",
           "= bathymetry is implemented for Mode = swe (Dimension = 1: a CSV profile, "
-          "Dimension = 2: a raster) and Mode = sph (Dimension = 2: a CSV profile, "
-          "Dimension = 3: a raster); the coupled coastal runs are not yet");
+          "Dimension = 2: a raster), Mode = sph (Dimension = 2: a CSV profile, "
+          "Dimension = 3: a raster) and Mode = coupled with Dimension = 2 (a CSV profile "
+          "for the 1D SWE and the 2D SPH); the 3D/2D coupled coastal runs are not yet");
     // the plan dimension of the bed: the SWE's own, the SPH's less the vertical
     const int plan = coastal::Bed::plan_dimension_of(p);
     check(!p.bathymetry.file.empty(), where, "Bathymetry/File",
@@ -87,11 +88,11 @@ namespace tsunamix::parameters
     const auto bed = coastal::Bed::read(p.bathymetry.file, plan);
     const double yc = bed.y_centre();
     check(std::isfinite(w.still_water_level), where, "Waves/Still water level", "must be finite");
-    if (p.mode == Mode::swe)
+    if (p.mode != Mode::sph)
       check(p.swe.cell_size < bed.x_max() - bed.x_min(), where, "SWE/Cell size",
             "= " + number_text(p.swe.cell_size) + " m: must be below the extent of Bathymetry/File (" +
               number_text(bed.x_max() - bed.x_min()) + " m)");
-    else
+    if (p.mode != Mode::swe)
       {
         const double dx = p.sph.particle_spacing;
         check(2 * dx < bed.x_max() - bed.x_min() &&
@@ -106,9 +107,10 @@ namespace tsunamix::parameters
               where, "Dam break/Reservoir end",
               "= inflow, Dam break/Channel end = outflow and Periodic channel do not apply to "
               "Geometry = bathymetry: the coastal SPH domain is closed by walls at both ends");
-        check(w.type != WaveType::surface_elevation, where, "Waves/Type",
-              "= surface elevation needs the SWE's seaward boundary: use Mode = swe (Mode = sph "
-              "takes none or solitary)");
+        check(p.mode == Mode::coupled || w.type != WaveType::surface_elevation, where,
+              "Waves/Type",
+              "= surface elevation needs the SWE's seaward boundary: use Mode = swe or "
+              "coupled (Mode = sph takes none or solitary)");
       }
     const double d_sea = w.still_water_level - bed.z(bed.x_min(), yc);
     if (w.type != WaveType::none)

@@ -64,6 +64,16 @@ def markdown(rows, versions, command):
                  % (r["solver"], r["spacing"], D / r["spacing"], r["R"], 100 * (r["R"] / LAW - 1),
                     r["t_max"], r["x_max"], r["imbalance"], r["wall"], r["throughput"],
                     "particle-steps/s" if r["solver"] == "sph" else "cell-updates/s"))
+    for solver in ("sph", "swe"):
+        series = sorted((r for r in rows if r["solver"] == solver), key=lambda r: -r["spacing"])
+        for a, b, c in zip(series, series[1:], series[2:]):
+            d1, d2 = b["R"] - a["R"], c["R"] - b["R"]
+            if d1 * d2 > 0 and d2 != 0:
+                p = math.log2(d1 / d2)
+                t.append("")
+                t.append("%s %g/%g/%g m: observed order %.2f, Richardson limit R = %.5f m (%+.1f %% of the law)"
+                         % (solver.upper(), a["spacing"], b["spacing"], c["spacing"], p,
+                            c["R"] + d2 / (2 ** p - 1), 100 * ((c["R"] + d2 / (2 ** p - 1)) / LAW - 1)))
     t += ["", "The SPH's shoreline is the landward end of the water counting every fluid "
           "particle with two fluid neighbours (sph/probes.h, shoreline_position()); the "
           "SWE's is where the surface of the last node deeper than 1e-4 m meets the bed "

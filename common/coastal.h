@@ -83,7 +83,7 @@ namespace tsunamix::coastal
     /// SPH's (and so a coupled run's SPH) less the vertical.
     static int plan_dimension_of(const RunParameters &p)
     {
-      return p.mode == Mode::sph ? p.dimension - 1 : p.dimension;
+      return p.mode == Mode::swe ? p.dimension : p.dimension - 1;
     }
     /// Bathymetry/File of the run @p p, in its plan dimension.
     static Bed read(const RunParameters &p) { return read(p.bathymetry.file, plan_dimension_of(p)); }

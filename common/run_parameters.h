@@ -5,6 +5,7 @@
  * file by app/parameters.cc (deal.II ParameterHandler) and read by the
  * solvers, which therefore never see deal.II headers. Units are SI.
  */
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,12 @@ namespace tsunamix
     /// absolute path (resolved against the case file). 1D SWE: CSV x,z
     /// (m, z up), x strictly increasing; the domain is its extent
     std::string file;
+    /// Not a parameter: coupled mode gives each solver its part of the
+    /// extent, the SWE [x_first, x_end = x_R] (its end the interface
+    /// boundary), the SPH [x_begin = x_i, x_last] (an inlet at x_i);
+    /// infinite = the file's own end
+    double x_begin = -std::numeric_limits<double>::infinity();
+    double x_end   = std::numeric_limits<double>::infinity();
   };
 
   /// Waves/Type.

@@ -24,6 +24,7 @@ namespace tsunamix::coupling
     s.dam_break.channel_end    = ChannelEnd::outflow;
     s.swe.right_boundary       = "state";
     s.swe.coupled              = true;
+    s.bathymetry.x_end         = o.x_swe; // Geometry = bathymetry: the SWE ends at x_R
     return s;
   }
 
@@ -40,6 +41,13 @@ namespace tsunamix::coupling
     p.inflow.depth   = o.x_inlet < 0 ? prm.dam_break.impoundment_depth :
                                        prm.dam_break.still_water_depth;
     p.inflow.velocity = 0.0;
+    if (prm.geometry == Geometry::bathymetry)
+      {
+        // the SPH starts at x_i on the bed, its inlet buffer at the still
+        // depth there (the coupling feeds it the SWE's state from the first step)
+        p.bathymetry.x_begin = o.x_inlet;
+        p.inflow.depth       = std::max(0.0, prm.waves.still_water_level - o.bed_at_inlet);
+      }
     return p;
   }
 
@@ -187,6 +195,15 @@ namespace tsunamix::coupling
       {
         return split(x,
                      [](const Solver &s, const std::vector<double> &xs) { return s.discharges(xs); });
+      }
+
+      /// The SPH's shoreline where the SPH holds it (its water reaches past
+      /// the inlet), else the SWE's. Collective (both).
+      std::optional<std::array<double, 2>> shoreline() const override
+      {
+        const auto s = sph->shoreline();
+        const auto f = swe->shoreline();
+        return s && (*s)[0] > overlap.x_inlet ? s : f;
       }
 
       double front_position() const override
@@ -391,6 +408,11 @@ namespace tsunamix::coupling
       double swe_cell_size() const
       {
         // the generated SWE mesh is uniform between its ends (make_solver refuses a Gmsh one)
+        if (prm.geometry == Geometry::bathymetry)
+          {
+            const double L = overlap.x_swe - overlap.x_begin; // [x_first, x_R] in uniform cells
+            return L / std::max(1L, std::lround(L / prm.swe.cell_size));
+          }
         const double L = prm.dam_break.reservoir_length, Lr = overlap.x_swe;
         if (Lr <= 0)
           return (L + Lr) / std::max(1L, std::lround((L + Lr) / prm.swe.cell_size));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/coastal.h"
 #include "common/errors.h"
 #include "geometry/polygon.h"
 
@@ -65,7 +66,23 @@ namespace tsunamix::coupling
     if (prm.dimension == 3 && (std::abs(ymin) > 1e-9 || std::abs(ymax - W) > 1e-9 * (1 + W)))
       throw InputError(what + ": the overlap spans y in [" + str(ymin) + ", " + str(ymax) +
                        "] but must span the channel width [0, " + str(W) + "] m");
-    if (xmin <= -db.reservoir_length || xmax >= db.channel_length)
+    o.x_begin = -db.reservoir_length;
+    if (prm.geometry == Geometry::bathymetry)
+      {
+        // the domain is the bed's extent (the SWE and the SPH share the profile)
+        const auto bed = coastal::Bed::read(prm.bathymetry.file, prm.dimension - 1);
+        o.x_begin      = bed.x_min();
+        o.bed_at_inlet = bed.z(xmin, bed.y_centre());
+        if (xmin <= bed.x_min() || xmax >= bed.x_max())
+          throw InputError(what + ": the overlap [" + str(xmin) + ", " + str(xmax) +
+                           "] m lies outside the extent of Bathymetry/File (" +
+                           str(bed.x_min()) + ", " + str(bed.x_max()) + ") m");
+        if (!(prm.waves.still_water_level - o.bed_at_inlet > 0))
+          throw InputError(what + ": the SPH inlet x_i = " + str(xmin) +
+                           " m lies on land (the bed there, z = " + str(o.bed_at_inlet) +
+                           " m, is not below Waves/Still water level): put it in the sea");
+      }
+    else if (xmin <= -db.reservoir_length || xmax >= db.channel_length)
       throw InputError(what + ": the overlap [" + str(xmin) + ", " + str(xmax) +
                        "] m lies outside the domain (-Reservoir length, Channel length) = (" +
                        str(-db.reservoir_length) + ", " + str(db.channel_length) + ") m");
@@ -82,10 +99,10 @@ namespace tsunamix::coupling
                        std::to_string(nb) + " dx = " + str(w_min) +
                        " m (the SPH sampling station for the SWE must lie in the fluid beyond "
                        "the buffer's reach)");
-    if (xmin + db.reservoir_length < 2.0 * prm.swe.cell_size)
+    if (xmin - o.x_begin < 2.0 * prm.swe.cell_size)
       throw InputError(what + ": the SWE keeps less than two cells upstream of the overlap");
     const double k = xmin / dx;
-    if (std::abs(k - std::round(k)) > 1e-6)
+    if (prm.geometry == Geometry::dam_break && std::abs(k - std::round(k)) > 1e-6)
       throw InputError(what + ": the SPH inlet x_i = " + str(xmin) +
                        " m must be a multiple of SPH/Particle spacing = " + str(dx) +
                        " m (so the dam at x = 0 lies between lattice columns)");

@@ -26,6 +26,10 @@ namespace tsunamix::coupling
     double x_inlet = 0;  ///< SPH inlet plane x_i, m
     double x_swe   = 0;  ///< SWE interface boundary x_R, m
     double width   = 0;  ///< channel width W, m
+    /// the domain's upstream end: -Reservoir length, or with Geometry =
+    /// bathymetry the bed's first x (the SWE's seaward boundary), m
+    double x_begin = 0;
+    double bed_at_inlet = 0; ///< Geometry = bathymetry: z of the bed at x_i, m (0 otherwise)
     std::string source;  ///< "default strip" or the polygon file
 
     /// From Coupling/Interface position, Overlap width and Overlap polygon

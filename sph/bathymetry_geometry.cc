@@ -13,7 +13,7 @@ namespace tsunamix::sph
 {
   template <int dim>
   DamBreakGeometry<dim> make_bathymetry_geometry(const CoastalSea &sea, const SphParameters &sph,
-                                                 const TaitEOS &eos)
+                                                 const TaitEOS &eos, const OpenEnds &ends)
   {
     DamBreakGeometry<dim> G;
     const double          dx = sph.particle_spacing;
@@ -53,12 +53,60 @@ namespace tsunamix::sph
           lo = std::min(lo, bed_at(ii, jj));
       return lo - nl * dx;
     };
+    // an inlet at x0 (coupled mode): nb columns of buffer slots on the bed
+    // of column 0 instead of the seaward wall
+    const int  nb       = ends.inlet ? buffer_layers(sph) : 0;
+    const double z_in   = bed_at(0, 0);
+    const long n_levels = ends.inlet ?
+                            std::max(static_cast<long>(std::ceil((G.wall_top - z_in) / dx - 0.5)),
+                                     static_cast<long>(std::ceil(1.5 * ends.max_inlet_depth / dx))) :
+                            0;
+    OpenBoundary inlet;
+    if (ends.inlet)
+      {
+        if constexpr (dim == 3)
+          throw InputError("Geometry = bathymetry: an SPH inlet (coupled mode) on a bed from a "
+                           "raster is not implemented yet (2D SPH / 1D SWE only)");
+        inlet.side    = OpenBoundary::upstream;
+        inlet.plane   = sea.x0;
+        inlet.layers  = nb;
+        inlet.depth   = nb * dx;
+        inlet.bed     = z_in;
+        inlet.profile = ends.profile;
+        inlet.z0      = ends.z0;
+        inlet.set_state({ends.inlet_depth, ends.inlet_velocity}, dx);
+      }
+    struct Slot
+    {
+      Vec<dim>      x;
+      std::uint64_t slot, generation;
+    };
+    std::vector<Slot> slots;
     const long j_lo = dim == 3 ? -nl : 0, j_hi = dim == 3 ? nY + nl : 1;
     double     box_z = std::numeric_limits<double>::infinity();
-    for (long i = -nl; i < nX + nl; ++i)
+    for (long i = -std::max<long>(nl, nb); i < nX + nl; ++i)
       for (long j = j_lo; j < j_hi; ++j)
         {
-          const bool   end_x = i < 0 || i >= nX;
+          if (ends.inlet && i < -nb)
+            continue;
+          if (ends.inlet && i < 0)
+            {
+              // the inlet buffer: its floor, and slot k of generation i + nb
+              Vec<dim> x{};
+              x[0] = xc(i);
+              for (long k = -nl; k < n_levels; ++k)
+                {
+                  x[dim - 1] = z_in + (k + 0.5) * dx;
+                  if (k < 0)
+                    G.particles.add(x, eos.rho0, eos.rho0 * Vp, wall);
+                  else
+                    slots.push_back({x, static_cast<std::uint64_t>(k),
+                                     static_cast<std::uint64_t>(i + nb)});
+                }
+              box_z = std::min(box_z, z_in - nl * dx);
+              continue;
+            }
+          const bool   end_x = (i < 0 && !ends.inlet) || i >= nX;
           const bool   end_y = dim == 3 && (j < 0 || j >= nY);
           const double z0    = bed_at(i, j);
           const double lo    = lowest_near(i, j);
@@ -142,10 +190,29 @@ namespace tsunamix::sph
                 }
             }
         }
+    if (ends.inlet)
+      {
+        // the slots' particles, ids after all others (the inlet numbers its
+        // births from there): active below the inflow depth, dormant above
+        const double g_in = gravity_components(sph).normal;
+        inlet.id_base     = G.particles.size();
+        inlet.n_slots     = static_cast<std::uint64_t>(n_levels);
+        for (const auto &sl : slots)
+          {
+            const double z      = sl.x[dim - 1] - inlet.bed;
+            const bool   active = z < inlet.state.h;
+            const double rho    = active ? eos.hydrostatic_density(inlet.state.h - z, g_in) : eos.rho0;
+            G.particles.add(sl.x, rho, rho * Vp, active ? sph::inlet : dormant);
+            G.particles.id.back()     = inlet.id_base + sl.slot + inlet.n_slots * sl.generation;
+            G.particles.v[0].back()      = inlet.u_at(z);
+            G.particles.v_half[0].back() = inlet.u_at(z);
+          }
+        G.boundaries.push_back(inlet);
+      }
     const double thick = nl * dx;
     G.box_low.fill(-std::numeric_limits<double>::infinity());
     G.box_high.fill(std::numeric_limits<double>::infinity());
-    G.box_low[0]       = sea.x0 - thick - dx;
+    G.box_low[0]       = ends.inlet ? sea.x0 - nb * dx - dx : sea.x0 - thick - dx;
     G.box_high[0]      = sea.x0 + nX * dx + thick + dx;
     G.box_low[dim - 1] = box_z - dx;
     if constexpr (dim == 3)
@@ -158,7 +225,9 @@ namespace tsunamix::sph
   }
 
   template DamBreakGeometry<2> make_bathymetry_geometry<2>(const CoastalSea &,
-                                                           const SphParameters &, const TaitEOS &);
+                                                           const SphParameters &, const TaitEOS &,
+                                                           const OpenEnds &);
   template DamBreakGeometry<3> make_bathymetry_geometry<3>(const CoastalSea &,
-                                                           const SphParameters &, const TaitEOS &);
+                                                           const SphParameters &, const TaitEOS &,
+                                                           const OpenEnds &);
 } // namespace tsunamix::sph

@@ -40,10 +40,13 @@ namespace tsunamix::sph
     std::optional<coastal::SolitaryWave> wave; ///< the initial solitary wave, if any
   };
 
-  /// The particles, the domain box and the walls of @p sea (no open ends,
-  /// no structures yet). Throws InputError where the extent holds fewer
-  /// than two columns.
+  /// The particles, the domain box and the walls of @p sea (no structures
+  /// yet). With @p ends.inlet (coupled mode, 2D only) the seaward end x0 is
+  /// an inlet (open_boundary.h) on the bed of the first column instead of a
+  /// wall: its buffer's slots from that bed up to the wall top or 1.5 x the
+  /// largest inflow depth, its state @p ends' depth and velocity. Throws
+  /// InputError where the extent holds fewer than two columns.
   template <int dim>
   DamBreakGeometry<dim> make_bathymetry_geometry(const CoastalSea &sea, const SphParameters &sph,
-                                                 const TaitEOS &eos);
+                                                 const TaitEOS &eos, const OpenEnds &ends = {});
 } // namespace tsunamix::sph

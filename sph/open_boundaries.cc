@@ -96,7 +96,7 @@ namespace tsunamix::sph
                                              const OpenBoundary &b) const
   {
     const int    vert = dim - 1;
-    const double z    = Q.x[vert][i];
+    const double z    = Q.x[vert][i] - b.bed; // above the buffer's floor
     const double h    = b.state.h;
     if (b.side == OpenBoundary::upstream)
       {
@@ -271,12 +271,17 @@ namespace tsunamix::sph
     // buffer may sit within the half-spacing tolerance: such a pair would
     // overlap, and the pressure spike throws the fluid particle through the
     // floor. The fluid particle joins the buffer instead (the owner decides
-    // from positions alone, so any rank count decides the same).
+    // from positions alone, so any rank count decides the same). Any
+    // backward buffer speed gives rebirths at the near end, also a slow
+    // one below the reverse-flow threshold of pass() (where stray fluid is
+    // still reflected, not taken back): the backwash of a wave turns there
+    // (a coupled coastal run threw particles through the inlet's floor at
+    // U_b = -0.9 % of sqrt(g h_b) before this covered it).
     const OpenBoundary *in = nullptr;
     for (const auto &b : boundaries_)
       if (b.side == OpenBoundary::upstream)
         in = &b;
-    if (!in || !(in->U_buffer < -0.01 * std::sqrt(prm.gravity * std::max(in->state.h, 0.0))))
+    if (!in || !(in->U_buffer < 0.0))
       return;
     const double r2_min = 0.36 * dx * dx;
     ExactSum     removed;

@@ -82,6 +82,9 @@ namespace tsunamix::sph
     double          plane = 0;  ///< m
     int             layers = 0; ///< buffer depth in particle spacings
     double          depth = 0;  ///< layers * dx, m
+    /// z of the buffer's floor, m (the bed under a coastal inlet; 0 on the
+    /// flat bed): every z of the buffer (h_b, u(z), the slots) is measured from it
+    double          bed   = 0;
     VelocityProfile profile = VelocityProfile::uniform;
     double          z0 = 1e-5;  ///< log-law roughness length, m
     SectionState    state;      ///< current (h_b, U_b)

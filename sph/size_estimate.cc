@@ -34,13 +34,14 @@ namespace tsunamix::sph
       const double nl  = s.wall_layers > 0 ? s.wall_layers : std::ceil(2 * s.smoothing_length_ratio);
       const double level = prm.waves.still_water_level;
       const double H     = prm.waves.type == WaveType::solitary ? prm.waves.height : 0.0;
-      const long   nX    = std::max(1L, std::lround((bed.x_max() - bed.x_min()) / dx));
+      const double x0    = std::max(bed.x_min(), prm.bathymetry.x_begin); // coupled: x_i
+      const long   nX    = std::max(1L, std::lround((bed.x_max() - x0) / dx));
       const long   nY    = prm.dimension == 3 ? std::max(1L, std::lround((bed.y_max() - bed.y_min()) / dx)) : 1;
       double       particles = 0, z_low = 1e300;
       for (long j = 0; j < nY; ++j)
         for (long i = 0; i < nX; ++i)
           {
-            const double x = bed.x_min() + (i + 0.5) * dx, y = bed.y_min() + (j + 0.5) * dx;
+            const double x = x0 + (i + 0.5) * dx, y = bed.y_min() + (j + 0.5) * dx;
             const double z = bed.z(x, y), z_next = bed.z(std::min(x + dx, bed.x_max()), y);
             z_low = std::min(z_low, z);
             particles += std::max(0.0, level + H - z) / dx + nl + 1 + std::abs(z_next - z) / dx;

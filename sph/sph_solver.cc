@@ -49,7 +49,7 @@ namespace tsunamix::sph
       if (bed)
         {
           s.bed            = [bed](const double x, const double y) { return bed->z(x, y); };
-          s.front_when_dry = bed->x_min();
+          s.front_when_dry = std::max(bed->x_min(), p.bathymetry.x_begin);
           s.y_min          = bed->y_min();
           s.channel_width  = bed->y_max() - bed->y_min();
         }
@@ -101,22 +101,6 @@ namespace tsunamix::sph
     /// The dam-break geometry with this run's open ends, or the periodic channel.
     DamBreakGeometry<dim> geometry()
     {
-      if (bed)
-        {
-          CoastalSea sea;
-          sea.bed               = [b = bed](const double x, const double y) { return b->z(x, y); };
-          sea.x0                = bed->x_min();
-          sea.x1                = bed->x_max();
-          sea.y0                = bed->y_min();
-          sea.y1                = bed->y_max();
-          const auto &w         = prm.waves;
-          sea.still_water_level = w.still_water_level;
-          if (w.type == WaveType::solitary)
-            sea.wave = coastal::SolitaryWave{
-              w.height, w.still_water_level - bed->z(w.crest_position, bed->y_centre()),
-              w.crest_position, prm.gravity()};
-          return make_bathymetry_geometry<dim>(sea, prm.sph, system.eos());
-        }
       if (prm.periodic_channel.enabled)
         return make_periodic_channel_geometry<dim>(prm.periodic_channel,
                                                    prm.dam_break.channel_width, prm.sph,
@@ -131,6 +115,22 @@ namespace tsunamix::sph
           inflow.discharge_q = prm.inflow.discharge;
           if (!prm.inflow.hydrograph_file.empty())
             inflow.read_hydrograph(prm.inflow.hydrograph_file);
+        }
+      if (bed)
+        {
+          CoastalSea sea;
+          sea.bed               = [b = bed](const double x, const double y) { return b->z(x, y); };
+          sea.x0                = std::max(bed->x_min(), prm.bathymetry.x_begin); // coupled: x_i
+          sea.x1                = bed->x_max();
+          sea.y0                = bed->y_min();
+          sea.y1                = bed->y_max();
+          const auto &w         = prm.waves;
+          sea.still_water_level = w.still_water_level;
+          if (w.type == WaveType::solitary)
+            sea.wave = coastal::SolitaryWave{
+              w.height, w.still_water_level - bed->z(w.crest_position, bed->y_centre()),
+              w.crest_position, prm.gravity()};
+          return make_bathymetry_geometry<dim>(sea, prm.sph, system.eos(), ends);
         }
       return make_dam_break_geometry<dim>(prm.dam_break, prm.sph, system.eos(), ends,
                                           structures);

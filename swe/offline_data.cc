@@ -228,9 +228,10 @@ namespace tsunamix::swe
     if constexpr (dim == 1)
       if (bed)
         {
-          // Geometry = bathymetry: the profile's extent in uniform cells
-          x_min = bed->x_min();
-          x_max = bed->x_max();
+          // Geometry = bathymetry: the profile's extent (coupled: up to the
+          // interface x_R) in uniform cells
+          x_min = std::max(bed->x_min(), prm.bathymetry.x_begin);
+          x_max = std::min(bed->x_max(), prm.bathymetry.x_end);
           auto tria = std::make_unique<parallel::shared::Triangulation<1>>(
             comm, Triangulation<1>::none, /*allow_artificial_cells=*/true,
             parallel::shared::Triangulation<1>::partition_zorder);
@@ -268,8 +269,8 @@ namespace tsunamix::swe
       {
         // Geometry = bathymetry: the raster's extent in cells of about the
         // cell size; x_min is the sea (id 1), x_max id 2, the sides walls
-        x_min = bed->x_min();
-        x_max = bed->x_max();
+        x_min = std::max(bed->x_min(), prm.bathymetry.x_begin);
+        x_max = std::min(bed->x_max(), prm.bathymetry.x_end);
         y_centre = bed->y_centre();
         const unsigned nx = std::max<unsigned>(1, std::lround((x_max - x_min) / h));
         const unsigned ny = std::max<unsigned>(1, std::lround((bed->y_max() - bed->y_min()) / h));

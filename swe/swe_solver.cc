@@ -74,8 +74,9 @@ namespace tsunamix::swe
     if (!(s.cell_size > 0) || !std::isfinite(s.cell_size))
       fail("SWE/Cell size", "= " + std::to_string(s.cell_size) + ": must be > 0 m");
     const bool coastal = prm.geometry == Geometry::bathymetry;
-    if (coastal && s.coupled)
-      fail("Geometry", "= bathymetry: implemented for Mode = swe only (not yet coupled)");
+    if (coastal && s.coupled && prm.dimension != 1)
+      fail("Geometry", "= bathymetry: coupled with the 1D SWE only (Dimension = 2); the 3D/2D "
+                       "coupled coastal runs are not yet");
     if (coastal && !s.mesh_file.empty())
       fail("SWE/Mesh file", "cannot be used with Geometry = bathymetry (the mesh covers the "
                             "raster's extent)");

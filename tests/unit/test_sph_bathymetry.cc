@@ -276,3 +276,47 @@ TEST(SphBathymetry, StillWaterOverABeachStaysStill)
   EXPECT_LT(v3 / c, 0.1) << v3;
   EXPECT_LT(rms / c, 0.02) << rms; // 1.1 % measured
 }
+
+TEST(SphBathymetry, CoupledInletStandsOnTheBed)
+{
+  // the SPH of a coupled coastal run starts at x_i = -0.5 m on the 1:5 beach
+  // (0.2 m of still water there): the inlet buffer's floor and slots sit on
+  // the bed of the first column, its state measured from that bed
+  const double       dx  = 0.01;
+  const auto         sph = beach_sph(dx);
+  const sph::TaitEOS eos(sph.reference_density, sph.speed_of_sound, sph.gamma);
+  auto               sea = beach(0.3, -0.5, 5.0, -0.5, 0.5);
+  sph::OpenEnds      ends;
+  ends.inlet           = true;
+  ends.inlet_depth     = 0.3;
+  ends.inlet_velocity  = 0.1;
+  ends.max_inlet_depth = 0.3;
+  const auto G = sph::make_bathymetry_geometry<2>(sea, sph, eos, ends);
+  ASSERT_EQ(G.boundaries.size(), 1u);
+  const auto  &b     = G.boundaries[0];
+  const double z_bed = sea.bed(-0.5 + 0.5 * dx, 0);
+  EXPECT_EQ(b.side, sph::OpenBoundary::upstream);
+  EXPECT_EQ(b.plane, -0.5);
+  EXPECT_DOUBLE_EQ(b.bed, z_bed);
+  EXPECT_DOUBLE_EQ(b.state.h, 0.3);
+  int active = 0, dormant = 0;
+  for (std::size_t n = 0; n < G.particles.size(); ++n)
+    {
+      const double x = G.particles.x[0][n], z = G.particles.x[1][n];
+      const auto   k = G.particles.kind[n];
+      if (k == sph::inlet || k == sph::dormant)
+        {
+          EXPECT_LT(x, b.plane);
+          EXPECT_GT(x, b.plane - b.depth);
+          EXPECT_GT(z, z_bed);
+          (k == sph::inlet ? active : dormant) += 1;
+          EXPECT_EQ(k == sph::inlet, z - z_bed < 0.3);
+          EXPECT_DOUBLE_EQ(G.particles.v[0][n], b.u_at(z - z_bed));
+        }
+      if (k == sph::wall && x < b.plane)
+        EXPECT_LT(z, z_bed); // the buffer's floor, no wall at the seaward end
+    }
+  EXPECT_EQ(active, b.layers * 30); // 30 levels below h = 0.3 m in each of the buffer's columns
+  EXPECT_GT(dormant, 0);
+  EXPECT_GT(G.box_low[0], b.plane - b.depth - 2 * dx);
+}
