@@ -31,7 +31,7 @@ expect2 "eta file missing"    "Waves/File.*is empty"                 run $case -
 expect2 "eta NaN"             "Waves/File.*not finite"               run $case -o o14 -s "Waves/Type=surface elevation" -s "Waves/File=eta_nan.csv"
 expect2 "waves without bed"   "Waves/Type.*Geometry = bathymetry"    run $case -o o15 -s "Geometry=dam break"
 expect2 "2D with a CSV"        "Bathymetry/File.*not a raster"        run $case -o o16 -s "Dimension=2"
-expect2 "coupled not yet"     "Geometry.*coupled coastal runs are not yet" run $case -o o17 -s "Mode=coupled" -s "Dimension=2"
+expect2 "coupled 3D not yet"  "Geometry.*3D/2D coupled coastal runs are not yet" run $case -o o17 -s "Mode=coupled" -s "Dimension=3"
 expect2 "unknown wave type"   "Type"                                 run $case -o o18 -s "Waves/Type=tsunami"
 expect2 "raster, no georef"   "Bathymetry/File.*no georeferencing"   run bp4_solitary_runup_2d.prm -o o19 -s "$f=plain.pgm"
 expect2 "not a raster"        "Bathymetry/File.*not a raster"        run bp4_solitary_runup_2d.prm -o o20 -s "$f=bp4_beach.csv"
@@ -44,7 +44,12 @@ expect2 "SPH bed slope"       "SPH/Bed slope.*must be 0"             run $sc -o 
 expect2 "SPH spacing"         "SPH/Particle spacing.*two columns"    run $sc -o o24 -s "SPH/Particle spacing=4"
 expect2 "SPH inlet"           "Dam break/Reservoir end.*walls at both ends" run $sc -o o25 -s "Dam break/Reservoir end=inflow"
 expect2 "SPH structures"      "Structures/Files.*not implemented yet" run $sc -o o26 -s "Structures/Files=$src/meshes/square_0.1.xz" -s "Structures/Offsets=0.2 0.05"
-for k in $(seq 1 26); do
+# coupled (cases/coastal/bp4_coupled.prm): the overlap must lie in the bed's extent, x_i in the sea
+cp "$src"/cases/coastal/bp4_coupled.prm .
+cc=bp4_coupled.prm
+expect2 "overlap off the bed" "overlap.*outside the extent of Bathymetry/File" run $cc -o o27 -s "Coupling/Interface position=-75"
+expect2 "inlet on land"       "SPH inlet x_i = 1 m lies on land"    run $cc -o o28 -s "Coupling/Interface position=1"
+for k in $(seq 1 28); do
   if [ -e o$k ]; then echo "FAIL o$k: an output directory was left behind"; fails=$((fails+1)); fi
 done
 # a gauge off the bed's extent is no error, but the log says it reads 0
