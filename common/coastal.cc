@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
+#include <tuple>
 #include <sstream>
 
 #include "common/errors.h"
@@ -129,6 +133,33 @@ namespace tsunamix::coastal
   }
 
   double SolitaryWave::half_length() const { return std::acosh(10.0) / k(); }
+
+  Bed Bed::read(const std::string &file, const int plan_dimension)
+  {
+    static std::mutex lock;
+    static std::map<std::tuple<std::string, int, std::filesystem::file_time_type, std::uintmax_t>, Bed>
+                    cache;
+    std::error_code ec, ec_size;
+    const auto      when = std::filesystem::last_write_time(file, ec); // missing: the reader says so
+    const auto      size = std::filesystem::file_size(file, ec_size);
+    if (ec_size)
+      ec = ec_size;
+    const std::lock_guard<std::mutex> guard(lock);
+    const auto key = std::make_tuple(file, plan_dimension, when, size);
+    if (!ec)
+      if (const auto it = cache.find(key); it != cache.end())
+        return it->second;
+    Bed b;
+    b.plan_dimension = plan_dimension;
+    if (plan_dimension == 1)
+      b.profile = BedProfile::read(file);
+    else
+      b.surface = BedSurface::read(file);
+    if (!ec)
+      cache.emplace(key, b);
+    return b;
+  }
+
 
   std::array<double, 2> incoming_wave_state(const double still_depth, const double eta_in,
                                             const double gravity)

@@ -58,16 +58,11 @@ namespace tsunamix::coastal
     BedProfile profile;
     BedSurface surface;
 
-    static Bed read(const std::string &file, const int plan_dimension)
-    {
-      Bed b;
-      b.plan_dimension = plan_dimension;
-      if (plan_dimension == 1)
-        b.profile = BedProfile::read(file);
-      else
-        b.surface = BedSurface::read(file);
-      return b;
-    }
+    /// The file in @p plan_dimension: read and checked once per process
+    /// (file, dimension, modification time and size), then copied from that read;
+    /// the parameter checks, both solvers, the overlap and the recorder
+    /// all ask for it.
+    static Bed read(const std::string &file, int plan_dimension);
     double z(const double x, const double y = 0) const
     {
       return plan_dimension == 1 ? profile.z(x) : surface.z(x, y);

@@ -314,7 +314,9 @@ TEST(SphBathymetry, CoupledInletStandsOnTheBed)
           EXPECT_DOUBLE_EQ(G.particles.v[0][n], b.u_at(z - z_bed));
         }
       if (k == sph::wall && x < b.plane)
-        EXPECT_LT(z, z_bed); // the buffer's floor, no wall at the seaward end
+        {
+          EXPECT_LT(z, z_bed); // the buffer's floor, no wall at the seaward end
+        }
     }
   EXPECT_EQ(active, b.layers * 30); // 30 levels below h = 0.3 m in each of the buffer's columns
   EXPECT_GT(dormant, 0);
