@@ -85,7 +85,7 @@ def main():
     ap.add_argument("--spacings", default="0.02,0.01")
     ap.add_argument("--threads", type=int, default=1)
     a = ap.parse_args()
-    todo = [("swe_alone", None)] + [("coupled_dx%g" % s, float(s)) for s in a.spacings.split(",")]
+    todo = [("swe_alone", None)] + [("coupled_dx%g" % float(s), float(s)) for s in a.spacings.split(",")]
     os.makedirs(a.out, exist_ok=True)
     if not a.analyse_only:
         with ThreadPoolExecutor(a.jobs) as pool:
