@@ -14,10 +14,7 @@
 # against 2 ranks and one stopped on 1 rank and resumed on 3: gauges.csv,
 # runup.csv and mass.csv bitwise.
 set -u
-exe=$1; src=$2
-w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
-cd "$w"
-fails=0
+source "$2/tests/tools/cli_common.sh"
 case=$src/cases/coastal/bp4_coupled.prm
 args=( -s "SPH/Particle spacing=0.02" -s "Output/Field interval=0" )
 "$exe" run "$case" "${args[@]}" -s "End time=19" -o cpl > cpl.log 2>&1 || { echo "FAIL coupled run"; tail cpl.log; exit 1; }
@@ -46,19 +43,6 @@ print(("ok  " if ok3 else "FAIL"), "ledger: counted-once imbalance %.1e of the i
       % (imb, c["sph"]["residual"], c["sph"]["particles_created"], c["sph"]["inlet_net_inflow"]))
 raise SystemExit(0 if ok and ok2 and ok3 else 1)
 PY
-short=( "${args[@]}" -s "End time=1" )
-"$exe" run "$case" "${short[@]}" -o one > one.log 2>&1 || { echo "FAIL 1-rank run"; tail one.log; exit 1; }
-mpirun --oversubscribe -np 2 "$exe" run "$case" "${short[@]}" -o two > two.log 2>&1 ||
-  { echo "FAIL 2-rank run"; tail two.log; exit 1; }
-"$exe" run "$case" "${short[@]}" -o cut --stop-after 500 > cut.log 2>&1
-rc=$?; [ $rc -eq 130 ] || { echo "FAIL cut run: exit $rc (want 130)"; tail cut.log; exit 1; }
-mpirun --oversubscribe -np 3 "$exe" run --resume cut/checkpoint > resume.log 2>&1 ||
-  { echo "FAIL resume"; tail -20 resume.log; exit 1; }
-for f in gauges.csv runup.csv mass.csv; do
-  for o in two cut; do
-    cmp -s one/$f $o/$f && echo "ok   $f bitwise: 1 rank against $o" ||
-      { echo "FAIL $f: 1 rank and $o differ"; fails=$((fails+1)); }
-  done
-done
+ranks_and_resume "$case" 500 "gauges.csv runup.csv mass.csv" "${args[@]}" -s "End time=1"
 echo "$fails failures"
 [ $fails -eq 0 ]

@@ -12,10 +12,7 @@
 # stopped on 1 rank and resumed on 3: runup.csv and gauges.csv bitwise. And
 # the 3D SPH over the same beach as a raster (a short run).
 set -u
-exe=$1; src=$2
-w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
-cd "$w"
-fails=0
+source "$2/tests/tools/cli_common.sh"
 sph=$src/cases/coastal/sph_solitary_beach.prm
 swe=$src/cases/coastal/sph_solitary_beach_swe.prm
 "$exe" run "$sph" -s "End time=3.2" -s "Output/Field interval=0" -o sph > sph.log 2>&1 ||
@@ -57,19 +54,7 @@ print(("ok  " if ok4 else "FAIL"), "gauge at x = -4 m at t = 0: %.2f mm above th
 raise SystemExit(0 if ok and ok2 and ok3 and ok4 else 1)
 PY
 short=( -s "End time=0.3" -s "Output/Field interval=0" )
-"$exe" run "$sph" "${short[@]}" -o one > one.log 2>&1 || { echo "FAIL 1-rank run"; tail one.log; exit 1; }
-mpirun --oversubscribe -np 2 "$exe" run "$sph" "${short[@]}" -o two > two.log 2>&1 ||
-  { echo "FAIL 2-rank run"; tail two.log; exit 1; }
-"$exe" run "$sph" "${short[@]}" -o cut --stop-after 400 > cut.log 2>&1
-rc=$?; [ $rc -eq 130 ] || { echo "FAIL cut run: exit $rc (want 130)"; tail cut.log; exit 1; }
-mpirun --oversubscribe -np 3 "$exe" run --resume cut/checkpoint > resume.log 2>&1 ||
-  { echo "FAIL resume"; tail -20 resume.log; exit 1; }
-for f in runup.csv gauges.csv; do
-  for o in two cut; do
-    cmp -s one/$f $o/$f && echo "ok   $f bitwise: 1 rank against $o" ||
-      { echo "FAIL $f: 1 rank and $o differ"; fails=$((fails+1)); }
-  done
-done
+ranks_and_resume "$sph" 400 "runup.csv gauges.csv" "${short[@]}"
 # 3D: the same beach as an ESRI ASCII grid 0.1 m wide (0.05 m pixels), 10
 # particles over the depth, 0.2 s: the raster read, the side walls, the
 # gauges on the centre line over the bed
