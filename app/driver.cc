@@ -336,7 +336,25 @@ namespace tsunamix
     Recorder     rec(*solver, prm, out_dir, resuming, root);
     const double t_setup = wall_clock();
     if (resuming)
-      rec.read_checkpoint();
+      {
+        rec.read_checkpoint();
+        // the sample counts in the checkpoint follow the intervals it was
+        // written with: an interval edited in run.prm since would put the
+        // next sample before the checkpoint's time, and the loop would step
+        // back in time to reach it
+        const double t = solver->time(), eps = 1e-12 * std::max(1.0, prm.end_time);
+        const std::pair<double, const char *> next[] = {
+          {rec.next_gauge_time(), "Gauges/Output interval"},
+          {rec.next_velocity_time(), "Gauges/Velocity profile interval"},
+          {rec.next_field_time(), "Output/Field interval"}};
+        for (const auto &[when, name] : next)
+          if (when < t - eps)
+            throw InputError("--resume " + opt.resume + ": " + name + " in " +
+                             (out_dir / "run.prm").string() + " differs from the run's that wrote "
+                             "the checkpoint (its next sample would fall at t = " + number_text(when) +
+                             " s, before the checkpoint's t = " + number_text(t) +
+                             " s): restore the value the run started with");
+      }
     else
       solver->prepare();
     const double setup_seconds = wall_clock() - t_setup;

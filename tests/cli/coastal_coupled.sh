@@ -44,5 +44,10 @@ print(("ok  " if ok3 else "FAIL"), "ledger: counted-once imbalance %.1e of the i
 raise SystemExit(0 if ok and ok2 and ok3 else 1)
 PY
 ranks_and_resume "$case" 500 "gauges.csv runup.csv mass.csv" "${args[@]}" -s "End time=1"
+# a sampling interval edited in run.prm between the stop and the resume is
+# refused (before, the loop stepped back in time to the next sample)
+"$exe" run "$case" "${args[@]}" -s "End time=1" -o edit --stop-after 300 > edit.log 2>&1
+sed -i 's/^\( *set Field interval *=\).*$/\1 0.01/' edit/run.prm
+expect2 "interval edited before --resume" "Output/Field interval in .*run.prm differs" run --resume edit/checkpoint
 echo "$fails failures"
 [ $fails -eq 0 ]
