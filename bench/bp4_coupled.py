@@ -74,8 +74,8 @@ def markdown(rows, versions, command):
                     "—" if sp is None else "%.1e" % r["imbalance"], r["wall"],
                     "—" if sp is None else "%.3g" % r["pps"]))
     t += ["", "The SWE alone is bench/results/coastal_runup.md's 0.02 m run. Wall times are what "
-          "these runs took on the 2-core development machine (the coupled runs on 2 threads, "
-          "two at a time with --jobs 2): not a speed benchmark.", ""]
+          "these runs took on the 2-core development machine, one OpenMP thread each (SPH/Threads "
+          "= --threads), two at a time with --jobs 2: not a speed benchmark.", ""]
     return "\n".join(t) + "\n"
 
 
@@ -97,7 +97,7 @@ def main():
             continue
         s = json.load(open(os.path.join(d, "summary.json")))
         versions.add(s.get("version", "?"))
-        c = s.get("coupling", {})
+        c = s.get("coupling") or {}
         rows.append(dict(name=name, spacing=spacing, R=s["runup"]["max"], t_max=s["runup"]["t_max"],
                          x_max=s["runup"]["x_max"], crest=crest(d), wall=s["wall_seconds"],
                          swe_to_sph=c.get("exchange", {}).get("swe_to_sph"),
