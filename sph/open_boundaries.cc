@@ -50,6 +50,7 @@ namespace tsunamix::sph
   {
     const bool near    = births_near_plane_;
     births_near_plane_ = 0;
+    absorb_due_        = absorb_due_ || near;
     return near;
   }
 
@@ -264,24 +265,26 @@ namespace tsunamix::sph
 
   template <int dim>
   void OpenBoundaries<dim>::absorb_overlapped_fluid(ParticleSet<dim> &P, const std::size_t owned,
-                                                     const NeighbourList<dim> &list)
+                                                     const NeighbourList<dim> &list,
+                                                     const bool reborn_near)
   {
     // In reverse flow the buffer moves upstream and its particles that pass
     // the far end are reborn at the near end, where fluid that followed the
     // buffer may sit within the half-spacing tolerance: such a pair would
     // overlap, and the pressure spike throws the fluid particle through the
     // floor. The fluid particle joins the buffer instead (the owner decides
-    // from positions alone, so any rank count decides the same). Any
-    // backward buffer speed gives rebirths at the near end, also a slow
-    // one below the reverse-flow threshold of pass() (where stray fluid is
-    // still reflected, not taken back): the backwash of a wave turns there
-    // (a coupled coastal run threw particles through the inlet's floor at
-    // U_b = -0.9 % of sqrt(g h_b) before this covered it).
+    // from positions alone, so any rank count decides the same). Rebirths
+    // at the near end also come with a slow backward buffer, below the
+    // reverse-flow threshold of pass() (where stray fluid is still
+    // reflected, not taken back): the backwash of a wave turns there (a
+    // coupled coastal run threw particles through the inlet's floor at
+    // U_b = -0.9 % of sqrt(g h_b) before @p reborn_near covered it).
     const OpenBoundary *in = nullptr;
     for (const auto &b : boundaries_)
       if (b.side == OpenBoundary::upstream)
         in = &b;
-    if (!in || !(in->U_buffer < 0.0))
+    if (!in ||
+        !(reborn_near || in->U_buffer < -0.01 * std::sqrt(prm.gravity * std::max(in->state.h, 0.0))))
       return;
     const double r2_min = 0.36 * dx * dx;
     ExactSum     removed;

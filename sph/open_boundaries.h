@@ -59,17 +59,28 @@ namespace tsunamix::sph
     /// Has the buffer speed risen above what the last bound assumed?
     bool speed_rose() const;
     /// Was a buffer particle born near the plane since the last call (then
-    /// the pair lists must be rebuilt)? Resets the flag.
+    /// the pair lists must be rebuilt)? Resets the flag, and remembers a
+    /// yes for take_absorb_due().
     bool take_births_near_plane();
+    /// Did take_births_near_plane() say yes on this rank since the last
+    /// call (then the rebuild it forced must absorb overlapped fluid)?
+    /// Resets the flag.
+    bool take_absorb_due()
+    {
+      const bool due = absorb_due_;
+      absorb_due_    = false;
+      return due;
+    }
 
     /// After the drift of the fluid by @p dt: the buffer particles' motion,
     /// the transitions and the births (open_boundaries.cc).
     void pass(ParticleSet<dim> &P, std::size_t owned, double dt);
-    /// After a rebuild, in reverse flow at the inlet: fluid within 0.6 dx
-    /// of an inlet particle (one reborn at the buffer's near end) joins the
-    /// buffer (gone, inflow -= m), so that no two particles overlap.
+    /// After a rebuild, in reverse flow at the inlet or after buffer
+    /// particles were reborn at its near end on any rank (@p reborn_near,
+    /// the same on every rank): fluid within 0.6 dx of an inlet particle
+    /// joins the buffer (gone, inflow -= m), so that no two particles overlap.
     void absorb_overlapped_fluid(ParticleSet<dim> &P, std::size_t owned,
-                                 const NeighbourList<dim> &list);
+                                 const NeighbourList<dim> &list, bool reborn_near);
     /// At a rebuild: the births since the last one join @p P. Are there any?
     bool take_pending(ParticleSet<dim> &P);
     /// The mass of fluid that left beyond outflow_x (drift).
@@ -108,6 +119,7 @@ namespace tsunamix::sph
     ParticleSet<dim>   pending;
     unsigned long long n_births           = 0; ///< this rank's
     int                births_near_plane_ = 0; ///< rebuild at the next evaluation
+    bool               absorb_due_        = false; ///< that rebuild absorbs overlapped fluid
     double             buffer_speed_assumed = 0; ///< by the last displacement bound
   };
 

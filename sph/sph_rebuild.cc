@@ -63,7 +63,11 @@ namespace tsunamix::sph
         rep = true;
       }
     distribution_.record(list.n_builds(), imb, rep, compute_seconds());
-    open.absorb_overlapped_fluid(P, owned, list);
+    // overlapped fluid after near-end rebirths on any rank (the same decision everywhere)
+    int reborn_near = open.take_absorb_due() ? 1 : 0;
+    if (n_ranks() > 1)
+      MPI_Allreduce(MPI_IN_PLACE, &reborn_near, 1, MPI_INT, MPI_MAX, communicator());
+    open.absorb_overlapped_fluid(P, owned, list, reborn_near != 0);
   }
 
   template <int dim>
