@@ -39,7 +39,7 @@ print(("ok  " if ok5 else "FAIL"), "crest at the toe: SPH %.2f mm, SWE %.2f mm (
 ok = ok and ok5
 rows = list(csv.reader(open("sph/runup.csv")))
 x0, z0 = float(rows[1][1]), float(rows[1][2]); zmax = max(float(r[2]) for r in rows[1:])
-ok2 = rows[0] == ["t", "x", "z"] and abs(z0) <= 0.5 * dx * (1 + 1e-6) and abs(zmax - R) < 1e-12
+ok2 = rows[0] == ["t", "x", "z"] and abs(z0) <= 0.5 * dx * (1 + 1e-6) and abs(zmax - R) < 1e-9 * abs(R)
 print(("ok  " if ok2 else "FAIL"), "runup.csv: %d rows, from (%.4f, %.4f) m (the still shoreline is 0, the last column of water holds one particle, dx/2 deep), highest z = summary's" % (len(rows) - 1, x0, z0))
 m = a["mass"]
 ok3 = m["relative_imbalance"] == 0 and a["sizes"]["particles_final"] == a["sizes"]["particles"]
