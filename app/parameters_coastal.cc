@@ -85,7 +85,7 @@ namespace tsunamix::parameters
           std::string("is empty: Geometry = bathymetry needs ") +
             (plan == 1 ? "a CSV with header x,z" : "a raster GDAL reads (GeoTIFF, ESRI ASCII grid, netCDF)"));
     // InputError names the file and what is wrong with it
-    const auto bed = coastal::Bed::read(p.bathymetry.file, plan);
+    const auto bed = coastal::Bed::read(p);
     const double yc = bed.y_centre();
     check(std::isfinite(w.still_water_level), where, "Waves/Still water level", "must be finite");
     if (p.mode != Mode::sph)

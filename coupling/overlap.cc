@@ -70,7 +70,7 @@ namespace tsunamix::coupling
     if (prm.geometry == Geometry::bathymetry)
       {
         // the domain is the bed's extent (the SWE and the SPH share the profile)
-        const auto bed = coastal::Bed::read(prm.bathymetry.file, prm.dimension - 1);
+        const auto bed = coastal::Bed::read(prm); // the coupled run's plan dimension
         o.x_begin      = bed.x_min();
         o.bed_at_inlet = bed.z(xmin, bed.y_centre());
         if (xmin <= bed.x_min() || xmax >= bed.x_max())
